@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.16)
+project(dynamic_gap LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(catkin REQUIRED)
+catkin_python_setup()
+catkin_package()
+
+# The ROS-free core (cpp/ has its own CMakeLists and builds alone too).
+add_subdirectory(cpp)
+
+# Python bindings: dynamic_gap._core, next to the pure-Python package.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "Python used by pybind11")
+find_package(pybind11 CONFIG REQUIRED)
+file(GLOB DYNAMIC_GAP_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/bindings/*.cpp)
+pybind11_add_module(_core MODULE ${DYNAMIC_GAP_BINDINGS})
+target_link_libraries(_core PRIVATE dynamic_gap_core)
+set_target_properties(_core PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # gtests of the core (catkin_add_gtest inside).
+  add_subdirectory(test/cpp)
+  # catkin has no pytest macro: run pytest as a catkin test target, so `colcon test`
+  # (ctest) executes it and collects its JUnit XML. If pytest does not write the XML,
+  # catkin's run_tests.py reports a failure instead of silently passing.
+  set(_pytest_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-python.xml)
+  catkin_run_tests_target(pytest python pytest-python.xml
+    COMMAND "${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test/python -p no:cacheprovider --junitxml=${_pytest_xml}"
+    DEPENDENCIES _core
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

@@ -1,0 +1,82 @@
+/// @file perception.hpp
+/// @brief The scan half of the pipeline: scan -> gaps -> simplified gaps -> association
+///        -> per-point EKF -> ungaps, run once per laser scan.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dynamic_gap/association.hpp"
+#include "dynamic_gap/detection.hpp"
+#include "dynamic_gap/ego_motion.hpp"
+#include "dynamic_gap/estimation.hpp"
+#include "dynamic_gap/scan.hpp"
+#include "dynamic_gap/status.hpp"
+#include "dynamic_gap/ungap.hpp"
+
+namespace dynamic_gap {
+
+/// @brief Composition of the per-stage configs of the scan half.
+struct PerceptionConfig {
+  ScanConfig scan;
+  DetectionConfig detection;
+  UngapConfig ungap;
+  AssociationConfig association;
+  EstimationConfig estimation;
+  EgoAccelerationConfig ego_acceleration;
+  /// Longest time between two scans over which tracks are carried (s); after a longer
+  /// silence every point starts a new filter, since a constant-velocity guess that old is
+  /// worth less than none.
+  double max_scan_interval = 0.5;
+  /// @brief Validates every stage's config; throws InvalidConfig naming the field.
+  void validate() const;
+};
+
+/// @brief One scan with the ego motion and time it was taken at.
+struct PerceptionInput {
+  LaserScan scan;     ///< in the robot frame
+  EgoMotion ego;      ///< odometry twist at the scan's time
+  double time = 0.0;  ///< s, any epoch, strictly increasing
+};
+
+/// @brief What the scan half knows after one scan.
+struct PerceptionOutput {
+  Status status = Status::Ok;
+  std::string reason;              ///< why status is not Ok, or a note (e.g. tracks reset)
+  std::vector<Gap> raw_gaps;       ///< detected, before simplification (untracked)
+  std::vector<Gap> gaps;           ///< simplified and tracked: the gaps planning uses
+  std::vector<Ungap> ungaps;       ///< dynamic ungaps between adjacent gaps; see Ungap::receding
+  Vec2 ego_acceleration = Vec2::Zero();  ///< a_e used by the filters (m/s^2)
+  bool tracks_reset = false;       ///< every point started a new filter this scan
+  bool full_circle = false;        ///< the scan covered 360 degrees
+};
+
+/// @brief Keeps the gap-point filters across scans. Single-threaded and deterministic;
+///        never throws on bad input (reports a Status), only on bad configuration.
+class GapPerception {
+ public:
+  explicit GapPerception(const PerceptionConfig& config = {});
+  /// @brief Processes one scan. On a non-Ok status nothing is changed.
+  PerceptionOutput update(const PerceptionInput& input);
+  /// @brief Forgets every track (e.g. after a relocalisation).
+  void reset();
+  const PerceptionConfig& config() const { return config_; }
+  /// @brief Number of gap points currently tracked.
+  std::size_t track_count() const { return tracks_.size(); }
+
+ private:
+  struct Track {
+    long id;
+    GapPointFilter filter;
+  };
+  PerceptionConfig config_;
+  EgoAccelerationEstimator acceleration_;
+  bool has_previous_ = false;
+  double previous_time_ = 0.0;
+  EgoMotion previous_ego_;
+  std::vector<Track> tracks_;  ///< in the order of the previous scan's gap points
+  long next_id_ = 0;
+};
+
+}  // namespace dynamic_gap

@@ -1,0 +1,149 @@
+#include "dynamic_gap/detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dynamic_gap/errors.hpp"
+
+namespace dynamic_gap {
+namespace {
+
+GapPoint make_point(const PolarScan& scan, std::size_t beam, bool fov_edge = false) {
+  GapPoint p;
+  p.beam = beam;
+  p.range = scan.range(beam);
+  p.bearing = scan.bearing(beam);
+  p.position = scan.point(beam);
+  p.fov_edge = fov_edge;
+  return p;
+}
+
+Gap make_gap(const GapPoint& right, const GapPoint& left, GapKind kind) {
+  Gap g;
+  g.right() = right;
+  g.left() = left;
+  g.kind = kind;
+  return g;
+}
+
+/// Counter-clockwise beam offset of beam i from the anchor beam (full circle), or i itself.
+std::size_t unrolled(const PolarScan& scan, std::size_t anchor, std::size_t i) {
+  const std::size_t n = scan.size();
+  return scan.full_circle() ? (i + n - anchor) % n : i;
+}
+
+/// Beam where counter-clockwise ordering starts: beam 0 of a partial scan; on a full
+/// circle the first free beam after a return, so that no free run is cut (beam 0 when
+/// there is no free beam). Merging never crosses the anchor.
+std::size_t ordering_anchor(const PolarScan& scan) {
+  const std::size_t n = scan.size();
+  if (!scan.full_circle()) return 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!scan.is_free((i + n - 1) % n) && scan.is_free(i)) return i;
+  }
+  return 0;
+}
+
+/// True when the left (or right) end of a gap is a near edge: an obstacle edge that the
+/// free space of the gap lies beyond.
+bool is_near_edge(const Gap& g, Side s) {
+  if (g.point(s).fov_edge) return false;
+  return g.kind == GapKind::Swept || g.near_side() == s;
+}
+
+}  // namespace
+
+void DetectionConfig::validate() const {
+  require_config(std::isfinite(min_gap_width) && min_gap_width > 0.0, "detection.min_gap_width",
+                 "finite and > 0", min_gap_width);
+  require_config(keep_swept_span > 0.0 && keep_swept_span <= kTwoPi, "detection.keep_swept_span",
+                 "in (0, 2*pi]", keep_swept_span);
+}
+
+std::vector<Gap> detect_gaps(const PolarScan& scan, const DetectionConfig& config) {
+  config.validate();
+  const std::size_t n = scan.size();
+  const bool full = scan.full_circle();
+  std::vector<Gap> gaps;
+
+  if (scan.count(BeamKind::NoReturn) == n) {
+    // Nothing in range anywhere: the whole field of view is one swept gap.
+    gaps.push_back(make_gap(make_point(scan, 0, !full), make_point(scan, n - 1, !full), GapKind::Swept));
+    return gaps;
+  }
+
+  const std::size_t anchor = ordering_anchor(scan);
+  auto beam = [&](std::size_t k) { return (anchor + k) % n; };
+  // Radial gaps: consecutive returns far enough apart.
+  const std::size_t pairs = full ? n : n - 1;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const std::size_t i = beam(k), j = beam(k + 1);
+    if (scan.is_free(i) || scan.is_free(j)) continue;
+    if ((scan.point(j) - scan.point(i)).norm() >= config.min_gap_width) {
+      gaps.push_back(make_gap(make_point(scan, i), make_point(scan, j), GapKind::Radial));
+    }
+  }
+  // Swept gaps: maximal runs of free beams. The anchor starts a run (full circle) or is
+  // beam 0 (partial), so no run crosses the end of the unrolled order.
+  for (std::size_t k = 0; k < n;) {
+    if (!scan.is_free(beam(k))) {
+      ++k;
+      continue;
+    }
+    std::size_t last = k;
+    while (last + 1 < n && scan.is_free(beam(last + 1))) ++last;
+    const bool right_edge = !full && k == 0;
+    const bool left_edge = !full && last == n - 1;
+    const GapPoint right = make_point(scan, right_edge ? beam(k) : beam(k + n - 1), right_edge);
+    const GapPoint left = make_point(scan, left_edge ? beam(last) : beam(last + 1), left_edge);
+    const Gap g = make_gap(right, left, GapKind::Swept);
+    if (g.width() >= config.min_gap_width || g.angular_span() >= config.keep_swept_span) {
+      gaps.push_back(g);
+    }
+    k = last + 1;
+  }
+  std::stable_sort(gaps.begin(), gaps.end(), [&](const Gap& a, const Gap& b) {
+    return unrolled(scan, anchor, a.right().beam) < unrolled(scan, anchor, b.right().beam);
+  });
+  return gaps;
+}
+
+bool segment_is_free(const PolarScan& scan, const GapPoint& a, const GapPoint& b) {
+  const std::size_t n = scan.size();
+  const Vec2 d = b.position - a.position;
+  const double num = cross(a.position, d);
+  std::size_t i = (a.beam + 1) % n;
+  for (std::size_t steps = 0; i != b.beam && steps < n; i = (i + 1) % n, ++steps) {
+    const double th = scan.bearing(i);
+    const Vec2 u(std::cos(th), std::sin(th));
+    const double den = cross(u, d);
+    if (den <= 0.0) return false;  // the ray misses the segment: not between a and b
+    if (scan.range(i) <= num / den) return false;
+  }
+  return true;
+}
+
+std::vector<Gap> simplify_gaps(const PolarScan& scan, const std::vector<Gap>& raw,
+                               const DetectionConfig& config) {
+  config.validate();
+  std::vector<Gap> out;
+  out.reserve(raw.size());
+  for (const Gap& g : raw) {
+    bool merged = false;
+    if (is_near_edge(g, Side::Left)) {
+      for (std::size_t c = 0; c < out.size() && !merged; ++c) {
+        if (!is_near_edge(out[c], Side::Right)) continue;
+        Gap m = make_gap(out[c].right(), g.left(), GapKind::Swept);
+        if (m.angular_span() >= kPi || m.width() < config.min_gap_width) continue;
+        if (!segment_is_free(scan, m.right(), m.left())) continue;
+        out.erase(out.begin() + static_cast<long>(c), out.end());
+        out.push_back(m);
+        merged = true;
+      }
+    }
+    if (!merged) out.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace dynamic_gap

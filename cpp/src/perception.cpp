@@ -1,0 +1,131 @@
+#include "dynamic_gap/perception.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "dynamic_gap/errors.hpp"
+
+namespace dynamic_gap {
+
+void PerceptionConfig::validate() const {
+  scan.validate();
+  detection.validate();
+  ungap.validate();
+  association.validate();
+  estimation.validate();
+  ego_acceleration.validate();
+  require_config(std::isfinite(max_scan_interval) && max_scan_interval > 0.0,
+                 "perception.max_scan_interval", "finite and > 0", max_scan_interval);
+}
+
+GapPerception::GapPerception(const PerceptionConfig& config)
+    : config_(config), acceleration_(config.ego_acceleration) {
+  config_.validate();
+}
+
+void GapPerception::reset() {
+  tracks_.clear();
+  has_previous_ = false;
+  acceleration_.reset();
+}
+
+PerceptionOutput GapPerception::update(const PerceptionInput& in) {
+  PerceptionOutput out;
+  auto fail = [&](Status s, const std::string& why) {
+    out.status = s;
+    out.reason = why;
+    return out;
+  };
+  if (!std::isfinite(in.time)) return fail(Status::InvalidTime, detail::describe("time", "finite", in.time));
+  const double dt = in.time - previous_time_;
+  if (has_previous_ && !(dt > 0.0)) {
+    std::ostringstream os;
+    os << "time must increase between scans (got " << in.time << " after " << previous_time_
+       << ", dt = " << dt << " s)";
+    return fail(Status::InvalidTime, os.str());
+  }
+  try {
+    in.ego.validate();
+  } catch (const InvalidInput& e) {
+    return fail(Status::InvalidEgoMotion, e.what());
+  }
+  std::optional<PolarScan> scan;
+  try {
+    scan.emplace(in.scan, config_.scan);
+  } catch (const InvalidInput& e) {
+    return fail(Status::InvalidScan, e.what());
+  }
+  out.full_circle = scan->full_circle();
+  out.raw_gaps = detect_gaps(*scan, config_.detection);
+  out.gaps = simplify_gaps(*scan, out.raw_gaps, config_.detection);
+
+  // Tracks survive only across a short enough interval.
+  const bool carry = has_previous_ && dt <= config_.max_scan_interval;
+  if (has_previous_ && !carry) {
+    std::ostringstream os;
+    os << "tracks reset: " << dt << " s since the previous scan exceeds "
+       << "perception.max_scan_interval = " << config_.max_scan_interval << " s";
+    out.reason = os.str();
+    out.tracks_reset = true;
+    acceleration_.reset();
+  }
+  // The estimator is fed every scan, so it is ready if an external source stops.
+  const Vec2 derived = carry ? acceleration_.update(dt, in.ego.linear_velocity, in.ego.angular_velocity)
+                             : acceleration_.start(in.ego.linear_velocity, in.ego.angular_velocity);
+  const Vec2 acc = in.ego.linear_acceleration ? *in.ego.linear_acceleration : derived;
+  out.ego_acceleration = acc;
+
+  std::vector<Vec2> current;
+  for (const Gap& g : out.gaps) {
+    for (Side s : kSides) current.push_back(g.point(s).position);
+  }
+  PointAssociation assoc;
+  if (carry) {
+    // Held inputs over the step: midpoint of the previous and current twist.
+    const Vec2 v_mid = 0.5 * (previous_ego_.linear_velocity + in.ego.linear_velocity);
+    const double w_mid = 0.5 * (previous_ego_.angular_velocity + in.ego.angular_velocity);
+    std::vector<Vec2> previous;
+    for (const Track& t : tracks_) previous.push_back(t.filter.position());
+    assoc = associate_points(compensate_ego_motion(previous, v_mid, w_mid, dt), current,
+                             config_.association);
+    for (Track& t : tracks_) t.filter.predict(dt, w_mid, acc);
+  } else {
+    assoc.previous_of_current.assign(current.size(), -1);
+  }
+
+  std::vector<Track> next;
+  next.reserve(current.size());
+  for (std::size_t j = 0; j < current.size(); ++j) {
+    const long i = assoc.previous_of_current[j];
+    if (i >= 0) {
+      Track t = tracks_[static_cast<std::size_t>(i)];
+      t.filter.update(current[j]);
+      next.push_back(t);
+    } else {
+      next.push_back({next_id_++, GapPointFilter(current[j], in.ego.linear_velocity, config_.estimation)});
+    }
+  }
+  tracks_ = std::move(next);
+
+  std::size_t k = 0;
+  for (Gap& g : out.gaps) {
+    for (Side s : kSides) {
+      GapPoint& p = g.point(s);
+      const Track& t = tracks_[k++];
+      p.track_id = t.id;
+      p.relative_velocity = t.filter.relative_velocity();
+      p.velocity = t.filter.world_velocity(in.ego.linear_velocity);
+      const Vec4 sd = t.filter.covariance().diagonal().cwiseSqrt();
+      p.position_std = sd.head<2>();
+      p.velocity_std = sd.tail<2>();
+    }
+  }
+  out.ungaps = detect_ungaps(out.gaps, out.full_circle, config_.ungap);
+
+  has_previous_ = true;
+  previous_time_ = in.time;
+  previous_ego_ = in.ego;
+  return out;
+}
+
+}  // namespace dynamic_gap

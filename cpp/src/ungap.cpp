@@ -1,0 +1,50 @@
+#include "dynamic_gap/ungap.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dynamic_gap/errors.hpp"
+
+namespace dynamic_gap {
+
+void UngapConfig::validate() const {
+  require_config(std::isfinite(min_speed) && min_speed >= 0.0, "ungap.min_speed",
+                 "finite and >= 0", min_speed);
+}
+
+std::vector<Ungap> detect_ungaps(const std::vector<Gap>& gaps, bool full_circle,
+                                 const UngapConfig& config) {
+  config.validate();
+  std::vector<GapPointRef> order;
+  order.reserve(2 * gaps.size());
+  for (std::size_t g = 0; g < gaps.size(); ++g) {
+    for (Side s : kSides) order.push_back({g, s});
+  }
+  auto point = [&](const GapPointRef& r) -> const GapPoint& { return gaps[r.gap].point(r.side); };
+  std::stable_sort(order.begin(), order.end(), [&](const GapPointRef& a, const GapPointRef& b) {
+    return point(a).bearing < point(b).bearing;
+  });
+
+  std::vector<Ungap> ungaps;
+  const std::size_t m = order.size();
+  if (m < 2) return ungaps;
+  const std::size_t pairs = full_circle ? m : m - 1;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const GapPointRef& a = order[k];
+    const GapPointRef& b = order[(k + 1) % m];
+    if (a.gap == b.gap) continue;
+    const GapPoint& pa = point(a);
+    const GapPoint& pb = point(b);
+    const bool dynamic = pa.velocity.norm() >= config.min_speed &&
+                         pb.velocity.norm() >= config.min_speed &&
+                         pa.velocity.dot(pb.velocity) > 0.0;
+    if (!dynamic) continue;
+    Ungap u;
+    u.points = {a, b};
+    u.receding = pa.position.dot(pa.velocity) > 0.0 && pb.position.dot(pb.velocity) > 0.0;
+    ungaps.push_back(u);
+  }
+  return ungaps;
+}
+
+}  // namespace dynamic_gap

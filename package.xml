@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>dynamic_gap</name>
+  <version>0.1.0</version>
+  <description>
+    Dynamic Gap: a gap-based local planner for mobile robots among moving people.
+    C++17 + Eigen core (ROS-free), pybind11 bindings, and ROS 1 glue.
+  </description>
+  <maintainer email="dynamic-gap@users.noreply.invalid">dynamic_gap maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>eigen</build_depend>
+  <build_depend>pybind11-dev</build_depend>
+  <build_depend>python3-dev</build_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+
+  <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-scipy</test_depend>
+</package>

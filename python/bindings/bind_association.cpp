@@ -1,0 +1,26 @@
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "dynamic_gap/association.hpp"
+
+namespace py = pybind11;
+
+namespace dynamic_gap::python {
+
+void bind_association(py::module_& m) {
+  py::class_<AssociationConfig>(m, "AssociationConfig")
+      .def(py::init<>())
+      .def_readwrite("max_distance", &AssociationConfig::max_distance)
+      .def("validate", &AssociationConfig::validate);
+  py::class_<PointAssociation>(m, "PointAssociation")
+      .def_readonly("previous_of_current", &PointAssociation::previous_of_current)
+      .def_readonly("distance", &PointAssociation::distance);
+  m.def("associate_points", &associate_points, py::arg("previous"), py::arg("current"),
+        py::arg("config") = AssociationConfig{});
+  m.def("compensate_ego_motion", &compensate_ego_motion, py::arg("previous"),
+        py::arg("velocity"), py::arg("omega"), py::arg("dt"));
+}
+
+}  // namespace dynamic_gap::python

@@ -1,0 +1,23 @@
+#include <pybind11/pybind11.h>
+
+#include "bindings.hpp"
+#include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/status.hpp"
+
+namespace py = pybind11;
+
+namespace dynamic_gap::python {
+
+void bind_errors(py::module_& m) {
+  // Both are ValueErrors in Python: a bad value was passed in.
+  py::register_exception<InvalidConfig>(m, "InvalidConfig", PyExc_ValueError);
+  py::register_exception<InvalidInput>(m, "InvalidInput", PyExc_ValueError);
+  py::enum_<Status>(m, "Status")
+      .value("OK", Status::Ok)
+      .value("INVALID_SCAN", Status::InvalidScan)
+      .value("INVALID_EGO_MOTION", Status::InvalidEgoMotion)
+      .value("INVALID_TIME", Status::InvalidTime)
+      .def("__str__", [](Status s) { return to_string(s); });
+}
+
+}  // namespace dynamic_gap::python

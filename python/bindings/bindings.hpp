@@ -1,0 +1,17 @@
+// Declarations of the per-module binding functions, called from module.cpp.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace dynamic_gap::python {
+void bind_errors(pybind11::module_& m);
+void bind_scan(pybind11::module_& m);
+void bind_gap(pybind11::module_& m);
+void bind_detection(pybind11::module_& m);
+void bind_ungap(pybind11::module_& m);
+void bind_assignment(pybind11::module_& m);
+void bind_association(pybind11::module_& m);
+void bind_ego_motion(pybind11::module_& m);
+void bind_estimation(pybind11::module_& m);
+void bind_perception(pybind11::module_& m);
+}  // namespace dynamic_gap::python

@@ -1,0 +1,17 @@
+// The compiled core as the Python module dynamic_gap._core; the package re-exports it.
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "dynamic_gap C++ core: every stage of the Dynamic Gap pipeline";
+  using namespace dynamic_gap::python;
+  bind_errors(m);
+  bind_scan(m);
+  bind_gap(m);
+  bind_detection(m);
+  bind_ungap(m);
+  bind_assignment(m);
+  bind_association(m);
+  bind_ego_motion(m);
+  bind_estimation(m);
+  bind_perception(m);
+}

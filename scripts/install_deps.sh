@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package dynamic_gap needs to build, run and test.
+# Debian 12 (bookworm) and 13 (trixie) ship ROS 1 under these names; there is no
+# ROS apt repository and no rosdep database, so the list is spelled out here and
+# in the README. Safe to run again: apt skips what is already installed.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain and the core's dependencies
+  build-essential cmake git pkg-config libeigen3-dev pybind11-dev googletest libgtest-dev
+  # catkin + colcon
+  catkin python3-catkin-pkg python3-empy colcon python3-colcon-core python3-colcon-ros
+  python3-colcon-cmake python3-colcon-library-path python3-colcon-test-result
+  python3-colcon-package-selection python3-colcon-output python3-colcon-metadata
+  python3-colcon-parallel-executor python3-colcon-defaults
+  # ROS 1 from Debian (roscpp, rospy, pluginlib, tf2, dynamic_reconfigure, rostest, msgs)
+  ros-base-dev libtf2-ros-dev libtf2-geometry-msgs-dev liblaser-geometry-dev
+  python3-rospy python3-rostest python3-rosunit python3-roslaunch rosbash
+  python3-dynamic-reconfigure python3-tf2-ros
+  # Python side: tests, tooling, plots
+  python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib python3-yaml
+)
+
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
