@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Every test: installs, builds, checks the core is ROS-free, builds and runs the core's
+# gtests with plain CMake (no catkin, as a user without ROS would), then `colcon test`
+# (gtest + pytest through catkin) and a summary that fails when any suite ran no test.
+set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+cd "$REPO_ROOT"
+
+bash scripts/check_core_is_ros_free.sh
+bash scripts/build.sh
+
+echo "== core alone: plain CMake + ctest =="
+cmake -S cpp -B build/core_standalone -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build build/core_standalone -j"$(nproc)"
+ctest --test-dir build/core_standalone --output-on-failure -j"$(nproc)" | tail -n 3
+
+echo "== colcon test =="
+colcon test --event-handlers console_cohesion+ --return-code-on-test-failure || true
+python3 scripts/summarize_tests.py build/dynamic_gap/test_results/dynamic_gap

@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""Summarises the JUnit XML files that `colcon test` left, and fails the run when a suite
+is missing, ran no test, or had a failure. Skipped tests are counted apart, never as passed.
+"""
+
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+
+def suite_counts(path):
+    root = ET.parse(path).getroot()
+    suites = [root] if root.tag == "testsuite" else root.findall("testsuite")
+    totals = {"tests": 0, "failures": 0, "errors": 0, "skipped": 0}
+    for suite in suites:
+        for key in totals:
+            totals[key] += int(suite.get(key, 0) or 0)
+    return totals
+
+
+def main(results_dir):
+    files = sorted(Path(results_dir).glob("*.xml"))
+    if not files:
+        print(f"no test results in {results_dir}")
+        return 1
+    passed = failed = skipped = 0
+    ok = True
+    kinds = set()
+    for f in files:
+        c = suite_counts(f)
+        bad = c["failures"] + c["errors"]
+        good = c["tests"] - bad - c["skipped"]
+        passed, failed, skipped = passed + good, failed + bad, skipped + c["skipped"]
+        kinds.add(f.name.split("-")[0])
+        flag = ""
+        if c["tests"] == 0:
+            flag, ok = "  <- ran no test", False
+        elif bad:
+            flag, ok = "  <- failures", False
+        print(f"{f.name:40s} {c['tests']:5d} tests {bad:3d} failed {c['skipped']:3d} skipped{flag}")
+    for needed in ("gtest", "pytest"):
+        if needed not in kinds:
+            print(f"no {needed} results: that suite did not run")
+            ok = False
+    print(f"{passed} passed, {failed} failed, {skipped} skipped")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "build/dynamic_gap/test_results/dynamic_gap"))
