@@ -1,7 +1,9 @@
 #include "dynamic_gap/association.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "dynamic_gap/assignment.hpp"
 #include "dynamic_gap/errors.hpp"
@@ -18,9 +20,32 @@ PointAssociation associate_points(const std::vector<Vec2>& previous,
                                   const AssociationConfig& config) {
   config.validate();
   const long np = static_cast<long>(previous.size()), nc = static_cast<long>(current.size());
-  Eigen::MatrixXd cost(np, nc);
   for (long i = 0; i < np; ++i) {
-    for (long j = 0; j < nc; ++j) cost(i, j) = (previous[i] - current[j]).norm();
+    require_input(previous[i].allFinite(), "previous[" + std::to_string(i) + "]", "finite",
+                  previous[i].transpose());
+  }
+  for (long j = 0; j < nc; ++j) {
+    require_input(current[j].allFinite(), "current[" + std::to_string(j) + "]", "finite",
+                  current[j].transpose());
+  }
+  const double tau = config.max_distance;
+  // Gating inside the assignment, not only after it. The paper solves the assignment on raw
+  // distances and then discards pairs over tau; but an assignment of min(np, nc) pairs is
+  // forced to pair far, unrelated points too, and on raw distances those far pairs can
+  // outweigh a valid one: a point staying put (0.5 m) while one point vanishes 50 m to one
+  // side and another appears 50 m to the other gives 50 + 50 < 0.5 + 100, so the raw
+  // optimum pairs the static point with the far new one and both pairs are then gated away
+  // (see the association tests). Every pair over tau therefore costs the same `out_of_gate`,
+  // larger than any sum of in-gate distances: the solution keeps the most pairs within tau
+  // and, among those, the least total distance. When the raw optimum has every pair within
+  // tau it is unchanged.
+  const double out_of_gate = tau * static_cast<double>(std::min(np, nc) + 1);
+  Eigen::MatrixXd distance(np, nc), cost(np, nc);
+  for (long i = 0; i < np; ++i) {
+    for (long j = 0; j < nc; ++j) {
+      distance(i, j) = (previous[i] - current[j]).norm();
+      cost(i, j) = distance(i, j) <= tau ? distance(i, j) : out_of_gate;
+    }
   }
   PointAssociation out;
   out.previous_of_current.assign(nc, -1);
@@ -28,9 +53,9 @@ PointAssociation associate_points(const std::vector<Vec2>& previous,
   const Assignment a = solve_assignment(cost);
   for (long j = 0; j < nc; ++j) {
     const long i = a.col_to_row[j];
-    if (i >= 0 && cost(i, j) <= config.max_distance) {
+    if (i >= 0 && distance(i, j) <= tau) {
       out.previous_of_current[j] = i;
-      out.distance[j] = cost(i, j);
+      out.distance[j] = distance(i, j);
     }
   }
   return out;

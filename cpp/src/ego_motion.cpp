@@ -20,14 +20,17 @@ void EgoMotion::validate() const {
 Displacement integrate_twist(const Vec2& velocity, double omega, double dt) {
   const double th = omega * dt;
   // V(th) = [[sin th / th, -(1 - cos th)/th], [(1 - cos th)/th, sin th / th]], the SE(2)
-  // left Jacobian; its series is used near th = 0 where the closed form loses precision.
+  // left Jacobian; its series is used near th = 0. 1 - cos th is written 2 sin^2(th/2):
+  // the subtraction cancels catastrophically for small th (just above the series switch
+  // it cost ~1e-10 m per step, see the ego-motion tests), the half-angle form does not.
   double a, b;
   if (std::abs(th) < 1e-6) {
     a = 1.0 - th * th / 6.0;
     b = th / 2.0;
   } else {
+    const double h = std::sin(0.5 * th);
     a = std::sin(th) / th;
-    b = (1.0 - std::cos(th)) / th;
+    b = 2.0 * h * h / th;
   }
   Mat2 v;
   v << a, -b, b, a;

@@ -28,7 +28,8 @@ Mat2 measurement_covariance(const Vec2& z, const EstimationConfig& c) {
   Mat2 j;  // d(x, y) / d(r, beta)
   j << std::cos(b), -r * std::sin(b), std::sin(b), r * std::cos(b);
   const Vec2 var(c.range_noise * c.range_noise, c.bearing_noise * c.bearing_noise);
-  return j * var.asDiagonal() * j.transpose();
+  const Mat2 m = j * var.asDiagonal() * j.transpose();
+  return 0.5 * (m + m.transpose());  // the product is symmetric only up to rounding
 }
 
 Mat4 transition(double dt, double omega, const Vec2& a, Vec4* input_effect) {
@@ -68,6 +69,8 @@ Mat4 transition(double dt, double omega, const Vec2& a, Vec4* input_effect) {
 GapPointFilter::GapPointFilter(const Vec2& z, const Vec2& ego_velocity, const EstimationConfig& c)
     : config_(c) {
   config_.validate();
+  require_input(z.allFinite(), "measured position", "finite", z.transpose());
+  require_input(ego_velocity.allFinite(), "ego velocity", "finite", ego_velocity.transpose());
   x_ << z, -ego_velocity;
   p_.setZero();
   p_.block<2, 2>(0, 0) = Mat2::Identity() * c.initial_position_std * c.initial_position_std;
@@ -76,6 +79,8 @@ GapPointFilter::GapPointFilter(const Vec2& z, const Vec2& ego_velocity, const Es
 
 void GapPointFilter::predict(double dt, double omega, const Vec2& a) {
   require_input(std::isfinite(dt) && dt > 0.0, "dt", "finite and > 0", dt);
+  require_input(std::isfinite(omega), "omega", "finite", omega);
+  require_input(a.allFinite(), "ego acceleration", "finite", a.transpose());
   Vec4 u;
   const Mat4 f = transition(dt, omega, a, &u);
   // White acceleration noise: isotropic, so the rotation of the frame leaves it unchanged.
@@ -86,8 +91,10 @@ void GapPointFilter::predict(double dt, double omega, const Vec2& a) {
   qd.block<2, 2>(2, 0) = qd.block<2, 2>(0, 2);
   qd.block<2, 2>(2, 2) = Mat2::Identity() * q * dt;
   x_ = f * x_ + u;
-  p_ = f * p_ * f.transpose() + qd;
-  p_ = 0.5 * (p_ + p_.transpose());
+  const Mat4 p = f * p_ * f.transpose() + qd;
+  // Symmetrize from a copy: `p_ = 0.5 * (p_ + p_.transpose())` reads entries it has already
+  // overwritten (Eigen aliasing) and left P asymmetric (see the covariance property test).
+  p_ = 0.5 * (p + p.transpose());
 }
 
 void GapPointFilter::update(const Vec2& z) {
@@ -100,8 +107,8 @@ void GapPointFilter::update(const Vec2& z) {
   x_ += k * (z - x_.head<2>());
   Eigen::Matrix<double, 4, 4> ikh = Mat4::Identity();
   ikh.block<4, 2>(0, 0) -= k;
-  p_ = ikh * p_ * ikh.transpose() + k * r * k.transpose();
-  p_ = 0.5 * (p_ + p_.transpose());
+  const Mat4 p = ikh * p_ * ikh.transpose() + k * r * k.transpose();
+  p_ = 0.5 * (p + p.transpose());  // from a copy, as in predict
 }
 
 }  // namespace dynamic_gap

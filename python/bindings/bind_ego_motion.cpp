@@ -35,7 +35,10 @@ void bind_ego_motion(py::module_& m) {
       .def("update", &EgoAccelerationEstimator::update, py::arg("dt"), py::arg("velocity"),
            py::arg("omega"))
       .def("reset", &EgoAccelerationEstimator::reset)
-      .def_property_readonly("acceleration", &EgoAccelerationEstimator::acceleration);
+      // A copy, not a view into the estimator that the next update would overwrite.
+      .def_property_readonly("acceleration", [](const EgoAccelerationEstimator& e) {
+        return Vec2(e.acceleration());
+      });
 }
 
 }  // namespace dynamic_gap::python

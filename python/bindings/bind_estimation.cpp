@@ -32,8 +32,11 @@ void bind_estimation(py::module_& m) {
       .def("predict", &GapPointFilter::predict, py::arg("dt"), py::arg("omega"),
            py::arg("ego_acceleration"))
       .def("update", &GapPointFilter::update, py::arg("measured"))
-      .def_property_readonly("state", &GapPointFilter::state)
-      .def_property_readonly("covariance", &GapPointFilter::covariance)
+      // Copies, not views: state() and covariance() return references into the filter, and
+      // a numpy view of them would change under the caller's feet at the next predict/update.
+      .def_property_readonly("state", [](const GapPointFilter& f) { return Vec4(f.state()); })
+      .def_property_readonly("covariance",
+                             [](const GapPointFilter& f) { return Mat4(f.covariance()); })
       .def_property_readonly("position", &GapPointFilter::position)
       .def_property_readonly("relative_velocity", &GapPointFilter::relative_velocity)
       .def("world_velocity", &GapPointFilter::world_velocity, py::arg("ego_velocity"));

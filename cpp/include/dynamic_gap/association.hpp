@@ -23,7 +23,9 @@ struct PointAssociation {
   std::vector<double> distance;           ///< distance of that match (m), or +inf
 };
 
-/// @brief Matches previous points to current points by minimum total distance.
+/// @brief Matches previous points to current points: the most pairs within tau_assoc and,
+///        among those, the least total distance (pairs over tau are never reported).
+/// @throws InvalidConfig for a bad config, InvalidInput for a non-finite point.
 /// @param previous points of the previous scan already expressed in the current robot
 ///        frame (see compensate_ego_motion), so that the robot's own motion between the two
 ///        scans does not count as distance.
