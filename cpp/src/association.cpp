@@ -13,6 +13,15 @@ namespace dynamic_gap {
 void AssociationConfig::validate() const {
   require_config(std::isfinite(max_distance) && max_distance > 0.0, "association.max_distance",
                  "finite and > 0", max_distance);
+  require_config(std::isfinite(max_point_speed) && max_point_speed >= 0.0,
+                 "association.max_point_speed", "finite and >= 0", max_point_speed);
+  require_config(std::isfinite(gate_margin) && gate_margin >= 0.0, "association.gate_margin",
+                 "finite and >= 0", gate_margin);
+}
+
+double gate_distance(const AssociationConfig& config, double dt) {
+  if (config.max_point_speed <= 0.0) return config.max_distance;
+  return std::min(config.max_distance, config.gate_margin + config.max_point_speed * dt);
 }
 
 PointAssociation associate_points(const std::vector<Vec2>& previous,

@@ -34,7 +34,7 @@ std::size_t unrolled(const PolarScan& scan, std::size_t anchor, std::size_t i) {
 
 /// Beam where counter-clockwise ordering starts: beam 0 of a partial scan; on a full
 /// circle the first free beam after a return, so that no free run is cut (beam 0 when
-/// there is no free beam). Merging never crosses the anchor.
+/// there is no free beam). Merges across the anchor are made by simplify_gaps' wrap pass.
 std::size_t ordering_anchor(const PolarScan& scan) {
   const std::size_t n = scan.size();
   if (!scan.full_circle()) return 0;
@@ -49,6 +49,34 @@ std::size_t ordering_anchor(const PolarScan& scan) {
 bool is_near_edge(const Gap& g, Side s) {
   if (g.point(s).fov_edge) return false;
   return g.kind == GapKind::Swept || g.near_side() == s;
+}
+
+/// True when every beam strictly between a and b (counter-clockwise) ends at least as far as
+/// the farther of the two: what lies between is beyond both ends.
+bool beyond_both_ends(const PolarScan& scan, const GapPoint& a, const GapPoint& b) {
+  const std::size_t n = scan.size();
+  const double radius = std::max(a.range, b.range);
+  for (std::size_t i = (a.beam + 1) % n, steps = 0; i != b.beam && steps < n;
+       i = (i + 1) % n, ++steps) {
+    if (scan.range(i) < radius) return false;
+  }
+  return true;
+}
+
+/// The gap from the right end of `right_of` to the left end of `left_of` when it is a valid
+/// merge: both ends near edges, span < pi, wide enough, and every beam in between ends
+/// beyond both ends (which makes the straight segment between them free too: it lies inside
+/// the disc of the farther end's radius). A free segment alone is not enough: it runs as
+/// close as r cos(span / 2) to the robot, so merges on it swallowed moving discs (and the
+/// gap points that carry their motion) and joined two doors of a room across the wall
+/// corner between them, a "gap" whose far side is that wall; which of two such merges won
+/// also flipped as the robot moved, resetting tracks (see the perception tests).
+bool try_merge(const PolarScan& scan, const Gap& right_of, const Gap& left_of,
+               const DetectionConfig& config, Gap& merged) {
+  if (!is_near_edge(right_of, Side::Right) || !is_near_edge(left_of, Side::Left)) return false;
+  merged = make_gap(right_of.right(), left_of.left(), GapKind::Swept);
+  if (merged.angular_span() >= kPi || merged.width() < config.min_gap_width) return false;
+  return beyond_both_ends(scan, merged.right(), merged.left());
 }
 
 }  // namespace
@@ -79,7 +107,7 @@ std::vector<Gap> detect_gaps(const PolarScan& scan, const DetectionConfig& confi
   for (std::size_t k = 0; k < pairs; ++k) {
     const std::size_t i = beam(k), j = beam(k + 1);
     if (scan.is_free(i) || scan.is_free(j)) continue;
-    if ((scan.point(j) - scan.point(i)).norm() >= config.min_gap_width) {
+    if (std::abs(scan.range(j) - scan.range(i)) >= config.min_gap_width) {
       gaps.push_back(make_gap(make_point(scan, i), make_point(scan, j), GapKind::Radial));
     }
   }
@@ -128,20 +156,35 @@ std::vector<Gap> simplify_gaps(const PolarScan& scan, const std::vector<Gap>& ra
   config.validate();
   std::vector<Gap> out;
   out.reserve(raw.size());
+  Gap m;
   for (const Gap& g : raw) {
     bool merged = false;
-    if (is_near_edge(g, Side::Left)) {
-      for (std::size_t c = 0; c < out.size() && !merged; ++c) {
-        if (!is_near_edge(out[c], Side::Right)) continue;
-        Gap m = make_gap(out[c].right(), g.left(), GapKind::Swept);
-        if (m.angular_span() >= kPi || m.width() < config.min_gap_width) continue;
-        if (!segment_is_free(scan, m.right(), m.left())) continue;
-        out.erase(out.begin() + static_cast<long>(c), out.end());
-        out.push_back(m);
-        merged = true;
-      }
+    for (std::size_t c = 0; c < out.size() && !merged; ++c) {
+      if (!try_merge(scan, out[c], g, config, m)) continue;
+      out.erase(out.begin() + static_cast<long>(c), out.end());
+      out.push_back(m);
+      merged = true;
     }
     if (!merged) out.push_back(g);
+  }
+  if (!scan.full_circle()) return out;
+  // Wrap pass. The pass above merges a gap only with gaps before it in the list, so on a
+  // full circle an opening across the start of the list (the ordering anchor, or beam 0
+  // when nothing is free) was never merged, and the result depended on where the scan
+  // starts: the same room turned by 180 degrees gave other gaps. Continue the pass once
+  // round: each gap at the start of the list may merge with the earliest gap at the end of
+  // the list (counter-clockwise before it, across the start), under the same conditions. The
+  // merged gap replaces both ends of the list and goes last (its right end is the latest).
+  for (std::size_t k = 0; k < out.size();) {
+    bool merged = false;
+    for (std::size_t c = k + 1; c < out.size() && !merged; ++c) {
+      if (!try_merge(scan, out[c], out[k], config, m)) continue;
+      out.erase(out.begin() + static_cast<long>(c), out.end());
+      out.erase(out.begin(), out.begin() + static_cast<long>(k) + 1);
+      out.push_back(m);
+      merged = true;
+    }
+    k = merged ? 0 : k + 1;  // after a merge the next unvisited gap is first
   }
   return out;
 }

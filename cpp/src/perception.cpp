@@ -86,8 +86,9 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
     const double w_mid = 0.5 * (previous_ego_.angular_velocity + in.ego.angular_velocity);
     std::vector<Vec2> previous;
     for (const Track& t : tracks_) previous.push_back(t.filter.position());
-    assoc = associate_points(compensate_ego_motion(previous, v_mid, w_mid, dt), current,
-                             config_.association);
+    AssociationConfig gated = config_.association;
+    gated.max_distance = gate_distance(config_.association, dt);
+    assoc = associate_points(compensate_ego_motion(previous, v_mid, w_mid, dt), current, gated);
     for (Track& t : tracks_) t.filter.predict(dt, w_mid, acc);
   } else {
     assoc.previous_of_current.assign(current.size(), -1);

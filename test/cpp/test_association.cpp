@@ -192,3 +192,22 @@ TEST(Association, CompensationOfAMovingPointLeavesOnlyItsOwnMotion) {
   const Vec2 expected = rotation(-after.th) * u * dt;
   EXPECT_NEAR((cur - comp - expected).norm(), 0.0, 1e-9);
 }
+
+TEST(Association, SpeedGateTightensTauToWhatAPointCanTravel) {
+  AssociationConfig c;  // tau 1.0 m, 3 m/s, margin 0.15 m
+  EXPECT_NEAR(gate_distance(c, 0.04), 0.15 + 3.0 * 0.04, 1e-12);  // 25 Hz: 0.27 m
+  EXPECT_NEAR(gate_distance(c, 1.0), 1.0, 1e-12);                 // capped by tau
+  c.max_point_speed = 0.0;                                        // gate off: tau alone
+  EXPECT_NEAR(gate_distance(c, 0.04), 1.0, 1e-12);
+  c.max_point_speed = -1.0;
+  EXPECT_THROW(c.validate(), InvalidConfig);
+  c.max_point_speed = 3.0;
+  c.gate_margin = std::numeric_limits<double>::quiet_NaN();
+  try {
+    c.validate();
+    FAIL();
+  } catch (const InvalidConfig& e) {
+    EXPECT_NE(std::string(e.what()).find("association.gate_margin must be finite and >= 0"),
+              std::string::npos);
+  }
+}

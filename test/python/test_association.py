@@ -99,3 +99,14 @@ def test_compensation_needed_for_translation_and_rotation():
     comp = dg.associate_points(dg.compensate_ego_motion(world, v, w, dt), cur)
     assert list(comp.previous_of_current) == list(range(8))
     assert max(comp.distance) < 1e-7
+
+
+def test_speed_gate_tightens_tau():
+    c = dg.AssociationConfig()
+    assert dg.gate_distance(c, 0.04) == pytest.approx(0.15 + 3.0 * 0.04)
+    assert dg.gate_distance(c, 1.0) == pytest.approx(c.max_distance)
+    c.max_point_speed = 0.0
+    assert dg.gate_distance(c, 0.04) == pytest.approx(c.max_distance)
+    c.max_point_speed = -2.0
+    with pytest.raises(dg.InvalidConfig, match=r"association.max_point_speed must be finite and >= 0 \(got -2\)"):
+        c.validate()

@@ -13,9 +13,25 @@ namespace dynamic_gap {
 struct AssociationConfig {
   /// tau_assoc: matches farther apart than this are discarded and a new filter starts (m).
   double max_distance = 1.0;
+  /// Fastest a gap point moves in the world (m/s); with gate_margin it tightens the gate to
+  /// what a point can really travel between two scans (see gate_distance). 0 turns it off.
+  double max_point_speed = 3.0;
+  /// Measurement slack of the speed gate (m): a gap edge jumps by a beam, more at grazing
+  /// incidence.
+  double gate_margin = 0.15;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
+
+/// @brief Association gate for scans dt seconds apart (m):
+///        min(max_distance, gate_margin + max_point_speed * dt).
+///
+/// Deviation from the paper, which gates by tau_assoc alone: at 25 Hz a 1 m gate lets a
+/// track that loses its corner (the gap structure changed) jump to another corner up to 1 m
+/// away, read by the filter as a velocity of up to 25 m/s (6.6 m/s was measured in a static
+/// scene, see the perception tests). Such a jump is a different physical point and gets a
+/// new filter, as the paper prescribes for far matches.
+double gate_distance(const AssociationConfig& config, double dt);
 
 /// @brief Result of associating previous points with current points.
 struct PointAssociation {

@@ -55,10 +55,14 @@ struct Gap {
 
   /// @brief The side whose point is nearer to the robot.
   Side near_side() const { return left().range < right().range ? Side::Left : Side::Right; }
-  /// @brief Counter-clockwise angle from the right to the left point, in [0, 2pi) (rad).
+  /// @brief Counter-clockwise angle from the right to the left point, in (0, 2pi] (rad).
+  ///
+  /// Two ends at the same bearing make a gap all the way round, not an empty one: on a 360
+  /// degree scan with a single return (a thin pole in open space) the swept gap starts and
+  /// ends at that return. Reporting 0 there made detection drop the only gap of the scan.
   double angular_span() const {
     const double s = wrap_angle(left().bearing - right().bearing);
-    return s < 0.0 ? s + kTwoPi : s;
+    return s <= 0.0 ? s + kTwoPi : s;
   }
   /// @brief Euclidean distance between the two gap points (m).
   double width() const { return (left().position - right().position).norm(); }

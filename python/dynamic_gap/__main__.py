@@ -1,0 +1,81 @@
+"""Command line: ``python3 -m dynamic_gap <command> [options]``.
+
+Each command is one small function registered in ``COMMANDS``; adding one (e.g. a
+benchmark) means writing its ``add_*_arguments`` and ``run_*`` pair, nothing else.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Callable
+
+from dynamic_gap.scene import ScanGeometry, demo_scene
+
+
+def add_perception_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--duration", type=float, default=3.0, help="simulated time (s)")
+    p.add_argument("--rate", type=float, default=25.0, help="scan rate (Hz)")
+    p.add_argument("--beams", type=int, default=512, help="beams of the 360 degree scan")
+    p.add_argument("--range-max", type=float, default=5.0, help="laser range_max (m)")
+    p.add_argument("--noise", type=float, default=0.01, help="range noise std (m); 0 for exact scans")
+    p.add_argument("--seed", type=int, default=0, help="seed of the range noise")
+    p.add_argument("--every", type=int, default=5, help="print every Nth frame (the last is always printed)")
+    p.add_argument("--png", type=Path, default=Path("out/perception_last_frame.png"), help="figure of the last frame")
+    p.add_argument("--no-png", action="store_true", help="skip the figure")
+
+
+def run_perception_command(args: argparse.Namespace) -> int:
+    """Runs the demo scene through GapPerception, prints frames and the velocity check."""
+    from dynamic_gap import perception_demo as demo
+
+    if args.every < 1 or args.beams < 2 or args.rate <= 0 or args.duration < 0:
+        print("--every and --rate must be > 0, --beams >= 2, --duration >= 0", file=sys.stderr)
+        return 2
+    scene = demo_scene()
+    geometry = ScanGeometry.full_circle(args.beams, args.range_max)
+    run = demo.run_perception(scene, geometry, args.duration, args.rate, args.noise, args.seed)
+    last = len(run.steps) - 1
+    for i, step in enumerate(run.steps):
+        if i % args.every == 0 or i == last:
+            print("\n".join(demo.format_step(i, step)))
+    print()
+    errors = demo.format_errors(demo.edge_errors(run))
+    print("\n".join(errors))
+    if not args.no_png:
+        from dynamic_gap.plotting import plot_perception
+
+        args.png.parent.mkdir(parents=True, exist_ok=True)
+        note = "\n".join(demo.format_errors_short(demo.edge_errors(run)))
+        plot_perception(scene, run.steps[-1].frame, run.steps[-1].output, args.png, note=note)
+        print(f"saved {args.png}")
+    return 0
+
+
+COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
+    "perception": (
+        "run the scan half (gaps, tracking, ungaps) over synthetic scans of moving discs and walls",
+        add_perception_arguments,
+        run_perception_command,
+    ),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python3 -m dynamic_gap", description="Dynamic Gap local planner tools")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name, (help_text, add_arguments, run) in COMMANDS.items():
+        p = sub.add_parser(name, help=help_text, description=help_text)
+        add_arguments(p)
+        p.set_defaults(run=run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return args.run(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,180 @@
+"""Experiment One [paper: Experiment One: Assumption-satisfying Experiments].
+
+A single random gap around a robot at the origin; the gap is inflated (C++ core), its goal
+placed, the parallel-navigation (PN) test run, and the PN trajectory simulated against the
+moving gap points. Each trial ends in exactly one of
+
+* ``passed``      the robot reaches the goal between the gap points without touching them;
+* ``infeasible``  the gap cannot be inflated for the robot, or the PN conditions fail;
+* ``closed``      PN is feasible but the manipulated gap closes (its points cross in
+                  bearing, seen from the start) before the intercept time;
+* ``collisions``  the robot comes within ``robot_radius`` of a gap point at some time before
+                  the intercept, or reaches the intercept outside the gap's angular sector.
+
+Sampling follows the paper: left point bearing U[pi/2, 3pi/2], right point bearing
+U[-pi/2, pi/2], ranges U[0.25, 1.0] m, velocities of uniform direction and speed U[0, 1]
+m/s; robot radius 0.20 m inflated by the manipulation stage (inflation ratio 1.5); the
+robot drives at its maximum speed, 1 m/s, along the PN heading.
+
+Usage::
+
+    python3 -m dynamic_gap.montecarlo --trials 10000 --seed 0 --json result.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections import Counter
+
+import numpy as np
+
+import dynamic_gap as dg
+
+OUTCOMES = ("passed", "infeasible", "closed", "collisions")
+
+
+def sample_gap(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Draws one gap: (p_right, v_right, p_left, v_left), robot frame, m and m/s."""
+
+    def point(bearing_lo: float, bearing_hi: float) -> tuple[np.ndarray, np.ndarray]:
+        bearing = rng.uniform(bearing_lo, bearing_hi)
+        rng_range = rng.uniform(0.25, 1.0)
+        speed = rng.uniform(0.0, 1.0)
+        heading = rng.uniform(-math.pi, math.pi)
+        p = rng_range * np.array([math.cos(bearing), math.sin(bearing)])
+        v = speed * np.array([math.cos(heading), math.sin(heading)])
+        return p, v
+
+    p_l, v_l = point(0.5 * math.pi, 1.5 * math.pi)
+    p_r, v_r = point(-0.5 * math.pi, 0.5 * math.pi)
+    return p_r, v_r, p_l, v_l
+
+
+def make_gap(p_r: np.ndarray, v_r: np.ndarray, p_l: np.ndarray, v_l: np.ndarray) -> "dg.Gap":
+    """A swept gap (no radial conversion) with the given world-velocity points."""
+
+    def gap_point(p: np.ndarray, v: np.ndarray) -> "dg.GapPoint":
+        q = dg.GapPoint()
+        q.position = p
+        q.range = float(np.hypot(*p))
+        q.bearing = float(math.atan2(p[1], p[0]))
+        q.velocity = v
+        return q
+
+    gap = dg.Gap()
+    gap.kind = dg.GapKind.SWEPT
+    gap.right = gap_point(p_r, v_r)
+    gap.left = gap_point(p_l, v_l)
+    return gap
+
+
+def _span_track(p_r, v_r, p_l, v_l, t):
+    """Continuous (unwrapped) counter-clockwise span right -> left about the origin at times t."""
+    r = p_r[None, :] + t[:, None] * v_r[None, :]
+    left = p_l[None, :] + t[:, None] * v_l[None, :]
+    b_r = np.unwrap(np.arctan2(r[:, 1], r[:, 0]))
+    b_l = np.unwrap(np.arctan2(left[:, 1], left[:, 0]))
+    span0 = (b_l[0] - b_r[0]) % (2.0 * math.pi)
+    if span0 == 0.0:
+        span0 = 2.0 * math.pi
+    return span0 + (b_l - b_l[0]) - (b_r - b_r[0]), b_r
+
+
+def _min_distance(p0: np.ndarray, v: np.ndarray, t_end: float) -> float:
+    """min over [0, t_end] of ||p0 + v t|| (exact: relative motion is linear)."""
+    vv = float(v @ v)
+    t = 0.0 if vv == 0.0 else min(max(-float(p0 @ v) / vv, 0.0), t_end)
+    return float(np.hypot(*(p0 + v * t)))
+
+
+def run_trial(p_r, v_r, p_l, v_l, config: "dg.ManipulationConfig", robot_speed: float = 1.0,
+              dt: float = 0.01) -> tuple[str, str]:
+    """Classifies one gap. Returns (outcome, reason)."""
+    result = dg.manipulate_gaps([make_gap(p_r, v_r, p_l, v_l)], [], config)
+    if result.dropped:
+        return "infeasible", "inflation:" + result.dropped[0].reason.name.lower()
+    manip = result.gaps[0].gap
+    goal = dg.place_gap_goal(manip)
+    pn = dg.parallel_navigation(goal.position, goal.velocity, robot_speed)
+    if not pn.feasible:
+        return "infeasible", "pn"
+    t_star = pn.time
+    n = max(2, int(math.ceil(t_star / dt)) + 1)
+    t = np.linspace(0.0, t_star, n)
+
+    m_r, m_l = manip.right, manip.left
+    span_m, _ = _span_track(m_r.position, m_r.velocity, m_l.position, m_l.velocity, t)
+    if np.min(span_m) <= 0.0:
+        return "closed", "closed"
+
+    # Simulate: a first-order holonomic robot at full speed along the PN heading.
+    u = robot_speed * np.array([math.cos(pn.heading), math.sin(pn.heading)])
+    e = t[:, None] * u[None, :]
+    for p, v in ((p_r, v_r), (p_l, v_l)):
+        sampled = np.min(np.hypot(*(p[None, :] + t[:, None] * v[None, :] - e).T))
+        if min(sampled, _min_distance(p, v - u, t_star)) <= config.robot_radius:
+            return "collisions", "contact"
+    # Passing between: the intercept point lies inside the original gap's sector at t*.
+    span_o, b_r = _span_track(p_r, v_r, p_l, v_l, t)
+    offset = (pn.heading - b_r[-1]) % (2.0 * math.pi)
+    if not (span_o[-1] > 0.0 and offset < span_o[-1]):
+        return "collisions", "outside"
+    if np.linalg.norm(e[-1] - (goal.position + goal.velocity * t_star)) > 1e-6:
+        return "collisions", "missed_goal"  # PN did not meet the goal: a bug, never expected
+    return "passed", "passed"
+
+
+def run_montecarlo(trials: int, seed: int, details: bool = False, dt: float = 0.01,
+                   robot_radius: float = 0.2, inflation_ratio: float = 1.5,
+                   robot_speed: float = 1.0) -> dict:
+    """Runs Experiment One. Returns {"trials","passed","infeasible","closed","collisions"}
+    (plus "reasons", a count per detailed reason, when details is set)."""
+    config = dg.ManipulationConfig()
+    config.robot_radius = robot_radius
+    config.inflation_ratio = inflation_ratio
+    config.validate()
+    rng = np.random.default_rng(seed)
+    counts = Counter()
+    reasons = Counter()
+    for _ in range(trials):
+        outcome, reason = run_trial(*sample_gap(rng), config, robot_speed, dt)
+        counts[outcome] += 1
+        reasons[reason] += 1
+    out = {"trials": trials}
+    out.update({k: counts[k] for k in OUTCOMES})
+    if details:
+        out["reasons"] = dict(sorted(reasons.items()))
+    return out
+
+
+PAPER = {"trials": 10000, "passed": 6987, "infeasible": 2668, "closed": 345, "collisions": 0}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="dynamic_gap.montecarlo", description=__doc__.split("\n")[0])
+    parser.add_argument("--trials", type=int, default=10000)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--json", metavar="PATH", help="write the counts as JSON here")
+    parser.add_argument("--dt", type=float, default=0.01, help="simulation step (s)")
+    args = parser.parse_args(argv)
+    start = time.perf_counter()
+    res = run_montecarlo(args.trials, args.seed, details=True, dt=args.dt)
+    elapsed = time.perf_counter() - start
+    scale = args.trials / PAPER["trials"]
+    print(f"Experiment One: {args.trials} trials, seed {args.seed}, {elapsed:.1f} s")
+    print(f"{'outcome':<12}{'ours':>8}{'paper (scaled)':>16}")
+    for k in OUTCOMES:
+        print(f"{k:<12}{res[k]:>8}{PAPER[k] * scale:>16.0f}")
+    print("reasons: " + ", ".join(f"{k}={v}" for k, v in res["reasons"].items()))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({k: res[k] for k in ("trials",) + OUTCOMES}, f, indent=2)
+    return 1 if res["collisions"] else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
