@@ -297,7 +297,7 @@ TEST(GapPointFilter, StaticWorldHasNoVelocityBiasWithDefaults) {
 TEST(GapPointFilter, MovingObstacleConvergesToItsVelocity) {
   // An obstacle walking at 1.0 m/s in the world (-0.6, 0.8), seen from a robot driving a
   // circle (0.5 m/s, -0.8 rad/s). Filters start with the static-world prior (error 1 m/s).
-  EstimationConfig c;  // defaults: process_noise 0.5 suits walking people
+  EstimationConfig c;  // defaults: process_noise 0.1 suits walking people
   const Vec2 u(-0.6, 0.8), v(0.5, 0.0);
   const double w = -0.8;
   // Noise-free: the model is exact, the error decays to nothing (measured: < 0.05 m/s from

@@ -21,8 +21,11 @@ using Mat4 = Eigen::Matrix<double, 4, 4>;
 
 struct EstimationConfig {
   /// Power spectral density of the white acceleration driving each point (m^2/s^3):
-  /// how quickly a point may change velocity. 0.5 fits people walking.
-  double process_noise = 0.5;
+  /// how quickly a point may change velocity. 0.1 gives a velocity time constant of about
+  /// 0.4 s at 25 Hz, enough for walking people, while keeping static corners still:
+  /// benchmarks/estimation_tuning.py measured, on the demo scene, false receding ungaps per
+  /// frame 0.009 (0.1) vs 0.079 (0.5) and moving-edge velocity error 0.073 vs 0.115 m/s.
+  double process_noise = 0.1;
   /// Standard deviation of a range reading (m).
   double range_noise = 0.03;
   /// Standard deviation of a bearing (rad): about one beam of a 512-beam scan, since a
