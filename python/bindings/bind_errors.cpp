@@ -16,8 +16,8 @@ void bind_errors(py::module_& m) {
       .value("OK", Status::Ok)
       .value("INVALID_SCAN", Status::InvalidScan)
       .value("INVALID_EGO_MOTION", Status::InvalidEgoMotion)
-      .value("INVALID_TIME", Status::InvalidTime)
-      .def("__str__", [](Status s) { return to_string(s); });
+      .value("INVALID_TIME", Status::InvalidTime);
+  m.def("status_name", &to_string, py::arg("status"), "Lower-case name used in logs.");
 }
 
 }  // namespace dynamic_gap::python
