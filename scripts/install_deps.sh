@@ -29,5 +29,18 @@ for p in "${PACKAGES[@]}"; do
 done
 if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  # A name that this Debian release does not ship (the lists differ between 12 and 13) is
+  # reported and skipped instead of failing the whole install; the build then says what
+  # is really missing.
+  available=()
+  for p in "${missing[@]}"; do
+    if apt-cache show "$p" > /dev/null 2>&1; then
+      available+=("$p")
+    else
+      echo "install_deps: package '$p' is not available on this Debian release; skipped" >&2
+    fi
+  done
+  if [ ${#available[@]} -gt 0 ]; then
+    $SUDO apt-get install -y -qq --no-install-recommends "${available[@]}"
+  fi
 fi
