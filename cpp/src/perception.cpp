@@ -122,6 +122,12 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
     }
   }
   out.ungaps = detect_ungaps(out.gaps, out.full_circle, config_.ungap);
+  for (std::size_t u = 0; u < out.ungaps.size(); ++u) {
+    for (Side s : kSides) {
+      const GapPointRef& ref = out.ungaps[u].point(s);
+      out.gaps[ref.gap].point(ref.side).ungap_id = static_cast<long>(u);
+    }
+  }
 
   has_previous_ = true;
   previous_time_ = in.time;

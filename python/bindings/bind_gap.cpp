@@ -24,6 +24,7 @@ void bind_gap(py::module_& m) {
       .def_readwrite("velocity", &GapPoint::velocity)
       .def_readwrite("position_std", &GapPoint::position_std)
       .def_readwrite("velocity_std", &GapPoint::velocity_std)
+      .def_readwrite("ungap_id", &GapPoint::ungap_id)
       .def("__repr__", [](const GapPoint& p) {
         return "<GapPoint beam=" + std::to_string(p.beam) + " range=" + std::to_string(p.range) +
                " bearing=" + std::to_string(p.bearing) + " track=" + std::to_string(p.track_id) + ">";

@@ -250,6 +250,27 @@ TEST(Perception, MirrorPartialFieldOfView) {
   EXPECT_GT(ungaps, 0u) << "the scene should exercise ungaps";
 }
 
+TEST(Perception, UngapPointsCarryTheirUngapId) {
+  const std::vector<Step> steps = run(mirror_world(), Beams::symmetric(541, 1.5 * kPi), 2.0);
+  std::size_t seen = 0;
+  for (const Step& st : steps) {
+    const PerceptionOutput& o = st.out;
+    std::size_t tagged = 0;
+    for (const Gap& g : o.gaps) {
+      for (Side s : kSides) tagged += g.point(s).ungap_id >= 0;
+    }
+    EXPECT_EQ(tagged, 2 * o.ungaps.size());  // ungaps never share a point
+    for (std::size_t u = 0; u < o.ungaps.size(); ++u) {
+      for (Side s : kSides) {
+        const GapPointRef& r = o.ungaps[u].point(s);
+        EXPECT_EQ(o.gaps[r.gap].point(r.side).ungap_id, static_cast<long>(u));
+      }
+    }
+    seen += o.ungaps.size();
+  }
+  EXPECT_GT(seen, 0u);
+}
+
 // Across the seam at +/-pi too, where detection starts its counter-clockwise order at an
 // anchor beam: the result must not depend on where that anchor falls.
 TEST(Perception, MirrorFullCircle) {

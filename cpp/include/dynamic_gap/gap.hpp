@@ -33,6 +33,9 @@ struct GapPoint {
   Vec2 velocity = Vec2::Zero();           ///< gap-only velocity v_{s/e} + v_e: world motion in the robot frame (m/s)
   Vec2 position_std = Vec2::Zero();       ///< posterior standard deviation of x, y (m)
   Vec2 velocity_std = Vec2::Zero();       ///< posterior standard deviation of v_x, v_y (m/s)
+  /// Index of the ungap this point belongs to in the scan's ungap list, or -1. Propagation
+  /// uses it so that the two ends of one moving obstacle are never read as a gap.
+  long ungap_id = -1;
 };
 
 /// @brief How a gap was detected.
