@@ -1,0 +1,35 @@
+/// @file trajectory.hpp
+/// @brief A local trajectory: timed robot states in the robot frame at planning time.
+#pragma once
+
+#include <vector>
+
+#include "dynamic_gap/geometry.hpp"
+
+namespace dynamic_gap {
+
+/// @brief One state of a trajectory, in the (fixed) robot frame at planning time.
+struct TrajectoryPoint {
+  double time = 0.0;              ///< s after planning time
+  Vec2 position = Vec2::Zero();   ///< m
+  double heading = 0.0;           ///< rad; the direction of travel, or the body yaw for a unicycle
+  Vec2 velocity = Vec2::Zero();   ///< m/s
+};
+
+/// @brief Where a candidate trajectory comes from.
+enum class TrajectorySource {
+  GapTube,  ///< through a gap tube
+  Ungap,    ///< trailing a receding obstacle inside an ungap
+  Idle,     ///< standing still (no feasible candidate)
+};
+
+/// @brief A candidate or chosen trajectory.
+struct Trajectory {
+  std::vector<TrajectoryPoint> points;  ///< increasing time, first at time 0 (the robot now)
+  TrajectorySource source = TrajectorySource::GapTube;
+  long index = -1;  ///< index of the tube or ungap it was built for, -1 for Idle
+  bool empty() const { return points.empty(); }
+  double duration() const { return points.empty() ? 0.0 : points.back().time; }
+};
+
+}  // namespace dynamic_gap
