@@ -14,4 +14,7 @@ PYBIND11_MODULE(_core, m) {
   bind_ego_motion(m);
   bind_estimation(m);
   bind_perception(m);
+  bind_manipulation(m);
+  bind_goals(m);
+  bind_pursuit_guidance(m);
 }

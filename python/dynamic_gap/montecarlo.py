@@ -9,12 +9,22 @@ moving gap points. Each trial ends in exactly one of
 * ``closed``      PN is feasible but the manipulated gap closes (its points cross in
                   bearing, seen from the start) before the intercept time;
 * ``collisions``  the robot comes within ``robot_radius`` of a gap point at some time before
-                  the intercept, or reaches the intercept outside the gap's angular sector.
+                  the intercept, or crosses the line through the gap points outside the
+                  segment between them (it goes round a point instead of between).
 
 Sampling follows the paper: left point bearing U[pi/2, 3pi/2], right point bearing
 U[-pi/2, pi/2], ranges U[0.25, 1.0] m, velocities of uniform direction and speed U[0, 1]
 m/s; robot radius 0.20 m inflated by the manipulation stage (inflation ratio 1.5); the
 robot drives at its maximum speed, 1 m/s, along the PN heading.
+
+Known result (seed 0, 10,000 trials): 7 contact collisions. Inflation is a t = 0
+construction (each point pushed h_s across its line of sight) and the inflated points
+translate with the obstacle edges; when a gap turns and narrows a lot before the intercept,
+the fixed offset no longer lies across the robot's path and the real point comes within
+robot_radius of the robot, although the robot passes between the inflated points exactly
+as Theorem 1 says. ``--safety-check`` (the planner's pose-wise scoring rule) removes them.
+Since point speeds are <= 1 m/s = robot speed, the goal is never faster than the robot and
+PN is always feasible here: every "infeasible" trial is one the gap cannot be inflated for.
 
 Usage::
 
@@ -92,8 +102,13 @@ def _min_distance(p0: np.ndarray, v: np.ndarray, t_end: float) -> float:
 
 
 def run_trial(p_r, v_r, p_l, v_l, config: "dg.ManipulationConfig", robot_speed: float = 1.0,
-              dt: float = 0.01) -> tuple[str, str]:
-    """Classifies one gap. Returns (outcome, reason)."""
+              dt: float = 0.01, safety_check: bool = False) -> tuple[str, str]:
+    """Classifies one gap. Returns (outcome, reason).
+
+    safety_check adds what the planner's later stages do and the paper's protocol does not:
+    a PN trajectory whose clearance to a (propagated) gap point falls to r_infl before the
+    intercept is discarded, as pose-wise scoring (C(d) = inf for d <= r_infl) would, and the
+    trial counts as infeasible."""
     result = dg.manipulate_gaps([make_gap(p_r, v_r, p_l, v_l)], [], config)
     if result.dropped:
         return "infeasible", "inflation:" + result.dropped[0].reason.name.lower()
@@ -114,14 +129,24 @@ def run_trial(p_r, v_r, p_l, v_l, config: "dg.ManipulationConfig", robot_speed: 
     # Simulate: a first-order holonomic robot at full speed along the PN heading.
     u = robot_speed * np.array([math.cos(pn.heading), math.sin(pn.heading)])
     e = t[:, None] * u[None, :]
-    for p, v in ((p_r, v_r), (p_l, v_l)):
-        sampled = np.min(np.hypot(*(p[None, :] + t[:, None] * v[None, :] - e).T))
-        if min(sampled, _min_distance(p, v - u, t_star)) <= config.robot_radius:
-            return "collisions", "contact"
-    # Passing between: the intercept point lies inside the original gap's sector at t*.
-    span_o, b_r = _span_track(p_r, v_r, p_l, v_l, t)
-    offset = (pn.heading - b_r[-1]) % (2.0 * math.pi)
-    if not (span_o[-1] > 0.0 and offset < span_o[-1]):
+    clearance = min(
+        min(np.min(np.hypot(*(p[None, :] + t[:, None] * v[None, :] - e).T)),
+            _min_distance(p, v - u, t_star))
+        for p, v in ((p_r, v_r), (p_l, v_l)))
+    if safety_check and clearance <= config.inflated_radius:
+        return "infeasible", "safety_check"
+    if clearance <= config.robot_radius:
+        return "collisions", "contact"
+    # Passing outside: the robot crosses the line through the two gap points, from the side
+    # the robot approaches a convex gap from, at a point beyond one of them (it went round a
+    # point instead of between). A reflex gap's line lies behind the robot: no crossing test.
+    r = p_r[None, :] + t[:, None] * v_r[None, :]
+    w = p_l[None, :] + t[:, None] * v_l[None, :] - r
+    q = e - r
+    side = w[:, 0] * q[:, 1] - w[:, 1] * q[:, 0]
+    lam = np.einsum("ij,ij->i", q, w) / np.einsum("ij,ij->i", w, w)
+    crossing = np.nonzero((side[:-1] > 0.0) & (side[1:] <= 0.0))[0] + 1
+    if np.any((lam[crossing] < 0.0) | (lam[crossing] > 1.0)):
         return "collisions", "outside"
     if np.linalg.norm(e[-1] - (goal.position + goal.velocity * t_star)) > 1e-6:
         return "collisions", "missed_goal"  # PN did not meet the goal: a bug, never expected
@@ -130,7 +155,7 @@ def run_trial(p_r, v_r, p_l, v_l, config: "dg.ManipulationConfig", robot_speed: 
 
 def run_montecarlo(trials: int, seed: int, details: bool = False, dt: float = 0.01,
                    robot_radius: float = 0.2, inflation_ratio: float = 1.5,
-                   robot_speed: float = 1.0) -> dict:
+                   robot_speed: float = 1.0, safety_check: bool = False) -> dict:
     """Runs Experiment One. Returns {"trials","passed","infeasible","closed","collisions"}
     (plus "reasons", a count per detailed reason, when details is set)."""
     config = dg.ManipulationConfig()
@@ -141,7 +166,7 @@ def run_montecarlo(trials: int, seed: int, details: bool = False, dt: float = 0.
     counts = Counter()
     reasons = Counter()
     for _ in range(trials):
-        outcome, reason = run_trial(*sample_gap(rng), config, robot_speed, dt)
+        outcome, reason = run_trial(*sample_gap(rng), config, robot_speed, dt, safety_check)
         counts[outcome] += 1
         reasons[reason] += 1
     out = {"trials": trials}
@@ -160,9 +185,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", metavar="PATH", help="write the counts as JSON here")
     parser.add_argument("--dt", type=float, default=0.01, help="simulation step (s)")
+    parser.add_argument("--safety-check", action="store_true",
+                        help="discard PN trajectories that come within r_infl of a gap point "
+                        "(as pose-wise scoring would); they count as infeasible")
     args = parser.parse_args(argv)
     start = time.perf_counter()
-    res = run_montecarlo(args.trials, args.seed, details=True, dt=args.dt)
+    res = run_montecarlo(args.trials, args.seed, details=True, dt=args.dt,
+                         safety_check=args.safety_check)
     elapsed = time.perf_counter() - start
     scale = args.trials / PAPER["trials"]
     print(f"Experiment One: {args.trials} trials, seed {args.seed}, {elapsed:.1f} s")
