@@ -53,12 +53,33 @@ def run_perception_command(args: argparse.Namespace) -> int:
     return 0
 
 
+BENCHMARKS = {
+    "montecarlo": ("Experiment One: single random gaps through pursuit guidance", "dynamic_gap.montecarlo"),
+}
+
+
+def add_bench_arguments(p: argparse.ArgumentParser) -> None:
+    import importlib
+
+    sub = p.add_subparsers(dest="benchmark", required=True, metavar="BENCHMARK")
+    for name, (help_text, module) in BENCHMARKS.items():
+        b = sub.add_parser(name, help=help_text, description=help_text)
+        importlib.import_module(module).add_arguments(b)
+
+
+def run_bench_command(args: argparse.Namespace) -> int:
+    import importlib
+
+    return importlib.import_module(BENCHMARKS[args.benchmark][1]).run(args)
+
+
 COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
     "perception": (
         "run the scan half (gaps, tracking, ungaps) over synthetic scans of moving discs and walls",
         add_perception_arguments,
         run_perception_command,
     ),
+    "bench": ("run a benchmark and save its numbers", add_bench_arguments, run_bench_command),
 }
 
 

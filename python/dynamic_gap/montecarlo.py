@@ -22,13 +22,15 @@ construction (each point pushed h_s across its line of sight) and the inflated p
 translate with the obstacle edges; when a gap turns and narrows a lot before the intercept,
 the fixed offset no longer lies across the robot's path and the real point comes within
 robot_radius of the robot, although the robot passes between the inflated points exactly
-as Theorem 1 says. ``--safety-check`` (the planner's pose-wise scoring rule) removes them.
+as Theorem 1 says. The planner's pose-wise scoring rule (C(d) = inf within r_infl of an
+obstacle) rejects those trajectories; it is applied by default, ``--no-safety-check``
+runs the bare PN policy.
 Since point speeds are <= 1 m/s = robot speed, the goal is never faster than the robot and
 PN is always feasible here: every "infeasible" trial is one the gap cannot be inflated for.
 
 Usage::
 
-    python3 -m dynamic_gap.montecarlo --trials 10000 --seed 0 --json result.json
+    python3 -m dynamic_gap bench montecarlo --trials 10000 --seed 0 --json result.json
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ import math
 import sys
 import time
 from collections import Counter
+from pathlib import Path
 
 import numpy as np
 
@@ -179,30 +182,46 @@ def run_montecarlo(trials: int, seed: int, details: bool = False, dt: float = 0.
 PAPER = {"trials": 10000, "passed": 6987, "infeasible": 2668, "closed": 345, "collisions": 0}
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="dynamic_gap.montecarlo", description=__doc__.split("\n")[0])
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of ``bench montecarlo`` (also ``python3 -m dynamic_gap.montecarlo``)."""
     parser.add_argument("--trials", type=int, default=10000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", metavar="PATH", help="write the counts as JSON here")
     parser.add_argument("--dt", type=float, default=0.01, help="simulation step (s)")
-    parser.add_argument("--safety-check", action="store_true",
-                        help="discard PN trajectories that come within r_infl of a gap point "
-                        "(as pose-wise scoring would); they count as infeasible")
-    args = parser.parse_args(argv)
+    parser.add_argument("--no-safety-check", dest="safety_check", action="store_false",
+                        help="keep PN trajectories that come within r_infl of a gap point "
+                        "(the bare PN policy, without the planner's pose-wise scoring rule)")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the protocol, prints ours beside the paper's split, writes the JSON."""
+    if args.trials < 1 or args.dt <= 0:
+        print("--trials must be >= 1 and --dt > 0", file=sys.stderr)
+        return 2
     start = time.perf_counter()
     res = run_montecarlo(args.trials, args.seed, details=True, dt=args.dt,
                          safety_check=args.safety_check)
     elapsed = time.perf_counter() - start
     scale = args.trials / PAPER["trials"]
-    print(f"Experiment One: {args.trials} trials, seed {args.seed}, {elapsed:.1f} s")
+    check = "with" if args.safety_check else "without"
+    print(f"Experiment One: {args.trials} trials, seed {args.seed}, {check} the scoring check, "
+          f"{elapsed:.1f} s")
     print(f"{'outcome':<12}{'ours':>8}{'paper (scaled)':>16}")
     for k in OUTCOMES:
         print(f"{k:<12}{res[k]:>8}{PAPER[k] * scale:>16.0f}")
     print("reasons: " + ", ".join(f"{k}={v}" for k, v in res["reasons"].items()))
     if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         with open(args.json, "w") as f:
             json.dump({k: res[k] for k in ("trials",) + OUTCOMES}, f, indent=2)
+        print(f"saved {args.json}")
     return 1 if res["collisions"] else 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="dynamic_gap.montecarlo", description=__doc__.split("\n")[0])
+    add_arguments(parser)
+    return run(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

@@ -44,3 +44,17 @@ def test_help_lists_subcommands_and_bad_usage_fails():
     assert run_cli().returncode != 0  # a subcommand is required
     bad = run_cli("perception", "--every", "0", "--no-png")
     assert bad.returncode == 2 and "--every" in bad.stderr
+
+
+def test_bench_montecarlo_writes_the_split(tmp_path):
+    import json
+
+    out = tmp_path / "mc" / "split.json"
+    result = run_cli("bench", "montecarlo", "--trials", "200", "--seed", "3", "--json", str(out))
+    assert result.returncode == 0, result.stderr
+    split = json.loads(out.read_text())
+    assert set(split) == {"trials", "passed", "infeasible", "closed", "collisions"}
+    assert split["trials"] == 200
+    assert split["passed"] + split["infeasible"] + split["closed"] + split["collisions"] == 200
+    assert split["collisions"] == 0
+    assert re.search(r"^passed +\d+ +\d+$", result.stdout, re.M)
