@@ -1,0 +1,88 @@
+"""Configs from plain dictionaries and YAML, with the dotted parameter names used everywhere
+(C++ fields, Python attributes, ROS parameters): ``estimation.process_noise`` is
+``config.estimation.process_noise``.
+
+Unknown names are errors (a typo in a YAML file must not be silently ignored), values are
+checked by the C++ ``validate()`` of the config, whose message names the field and value.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterator, Mapping
+
+from dynamic_gap._core import InvalidConfig
+
+
+def _fields(obj: Any) -> list[str]:
+    return [n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n))]
+
+
+def _is_config(value: Any) -> bool:
+    return hasattr(value, "validate") and not isinstance(value, (int, float, bool, str))
+
+
+def flatten(config: Any, prefix: str = "") -> Iterator[tuple[str, Any]]:
+    """Yields (dotted name, value) for every leaf parameter of a config."""
+    for name in _fields(config):
+        value = getattr(config, name)
+        if _is_config(value):
+            yield from flatten(value, f"{prefix}{name}.")
+        else:
+            yield f"{prefix}{name}", value
+
+
+def _coerce(name: str, current: Any, value: Any) -> Any:
+    """The value in the type of the parameter's default; a bool must be a bool (YAML's
+    yes/no included), an int must be integral."""
+    if isinstance(current, bool):
+        if not isinstance(value, bool):
+            raise InvalidConfig(f"{name} must be true or false (got {value!r})")
+        return value
+    if isinstance(current, int):
+        if isinstance(value, bool) or not float(value).is_integer():
+            raise InvalidConfig(f"{name} must be an integer (got {value!r})")
+        return int(value)
+    if isinstance(current, float):
+        if isinstance(value, bool):
+            raise InvalidConfig(f"{name} must be a number (got {value!r})")
+        try:
+            return float(value)
+        except (TypeError, ValueError):
+            raise InvalidConfig(f"{name} must be a number (got {value!r})") from None
+    return value
+
+
+def apply(config: Any, values: Mapping[str, Any], prefix: str = "") -> Any:
+    """Sets parameters from a nested mapping ({"estimation": {"process_noise": 0.1}}) or
+    dotted keys ({"estimation.process_noise": 0.1}); returns the config, validated."""
+    for key, value in values.items():
+        head, _, rest = str(key).partition(".")
+        if head not in _fields(config):
+            known = ", ".join(sorted(_fields(config)))
+            raise InvalidConfig(f"unknown parameter '{prefix}{key}' (known here: {known})")
+        target = getattr(config, head)
+        if rest:
+            apply(target, {rest: value}, f"{prefix}{head}.")
+            setattr(config, head, target)  # pybind11 returns copies of nested structs
+        elif _is_config(target):
+            if not isinstance(value, Mapping):
+                raise InvalidConfig(f"'{prefix}{head}' is a group of parameters, not a value (got {value!r})")
+            apply(target, value, f"{prefix}{head}.")
+            setattr(config, head, target)
+        else:
+            setattr(config, head, _coerce(f"{prefix}{head}", target, value))
+    if not prefix:
+        config.validate()
+    return config
+
+
+def load_yaml(path: str | Path, config: Any) -> Any:
+    """Reads a YAML file of parameters into `config` (see `apply`)."""
+    import yaml
+
+    with open(path) as f:
+        data = yaml.safe_load(f) or {}
+    if not isinstance(data, Mapping):
+        raise InvalidConfig(f"{path}: the top level must be a mapping of parameters")
+    return apply(config, data)
