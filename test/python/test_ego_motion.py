@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import dynamic_gap as dg
+from numeric import rk4
 
 
 def rk4_twist(v, w, dt, steps=2000):
@@ -14,15 +15,7 @@ def rk4_twist(v, w, dt, steps=2000):
         c, sn = math.cos(s[2]), math.sin(s[2])
         return np.array([c * v[0] - sn * v[1], sn * v[0] + c * v[1], w])
 
-    s = np.zeros(3)
-    h = dt / steps
-    for _ in range(steps):
-        k1 = f(s)
-        k2 = f(s + 0.5 * h * k1)
-        k3 = f(s + 0.5 * h * k2)
-        k4 = f(s + h * k3)
-        s = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return s
+    return rk4(f, np.zeros(3), dt, steps)
 
 
 def test_arc_chord():

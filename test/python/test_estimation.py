@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import dynamic_gap as dg
+from numeric import rk4
 
 
 def rot(a):
@@ -24,14 +25,7 @@ def rk4_model(x, dt, w, a, steps=2000):
     def f(s):
         return np.concatenate([s[2:] - cross_z(w, s[:2]), -a - cross_z(w, s[2:])])
 
-    h = dt / steps
-    for _ in range(steps):
-        k1 = f(x)
-        k2 = f(x + 0.5 * h * k1)
-        k3 = f(x + 0.5 * h * k2)
-        k4 = f(x + h * k3)
-        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return x
+    return rk4(f, x, dt, steps)
 
 
 def pose_at(v, w, t):
