@@ -12,8 +12,14 @@ bash scripts/build.sh
 echo "== core alone: plain CMake + ctest =="
 cmake -S cpp -B build/core_standalone -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build/core_standalone -j"$(nproc)"
-ctest --test-dir build/core_standalone --output-on-failure -j"$(nproc)" | tail -n 3
+log=build/core_standalone/ctest.log
+if ! ctest --test-dir build/core_standalone --output-on-failure -j"$(nproc)" > "$log" 2>&1; then
+  cat "$log"
+  exit 1
+fi
+tail -n 3 "$log"
 
 echo "== colcon test =="
+rm -rf build/dynamic_gap/test_results  # results of tests that no longer exist must not count
 colcon test --event-handlers console_cohesion+ --return-code-on-test-failure || true
 python3 scripts/summarize_tests.py build/dynamic_gap/test_results/dynamic_gap
