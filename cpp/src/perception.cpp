@@ -129,6 +129,7 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
     }
   }
 
+  out.scan = std::move(scan);
   has_previous_ = true;
   previous_time_ = in.time;
   previous_ego_ = in.ego;

@@ -17,4 +17,14 @@ void bind_perception(pybind11::module_& m);
 void bind_manipulation(pybind11::module_& m);
 void bind_goals(pybind11::module_& m);
 void bind_pursuit_guidance(pybind11::module_& m);
+void bind_gap_tube(pybind11::module_& m);
+void bind_propagation(pybind11::module_& m);
+void bind_feasibility(pybind11::module_& m);
+void bind_trajectory(pybind11::module_& m);
+void bind_scan_propagation(pybind11::module_& m);
+void bind_scoring(pybind11::module_& m);
+void bind_switching(pybind11::module_& m);
+void bind_rollout(pybind11::module_& m);
+void bind_control(pybind11::module_& m);
+void bind_projection(pybind11::module_& m);
 }  // namespace dynamic_gap::python

@@ -17,4 +17,14 @@ PYBIND11_MODULE(_core, m) {
   bind_manipulation(m);
   bind_goals(m);
   bind_pursuit_guidance(m);
+  bind_gap_tube(m);
+  bind_propagation(m);
+  bind_feasibility(m);
+  bind_trajectory(m);
+  bind_scan_propagation(m);
+  bind_scoring(m);
+  bind_switching(m);
+  bind_rollout(m);
+  bind_control(m);
+  bind_projection(m);
 }

@@ -17,7 +17,7 @@ namespace dynamic_gap {
 struct TubeSegment {
   Gap gap;
   double start = 0.0;     ///< s after planning time
-  double lifespan = 0.0;  ///< s; the segments of a tube add up to the horizon
+  double lifespan = 0.0;  ///< s; the segments of a tube add up to the horizon (unless truncated)
   /// Right-to-left (free space between the points) vs left-to-right (the gap exists but is
   /// closed, e.g. while two crossing agents overlap; it may reopen later).
   bool available = true;
@@ -27,6 +27,9 @@ struct TubeSegment {
 struct GapTube {
   std::vector<TubeSegment> segments;
   std::size_t source = 0;  ///< index of the (manipulated) gap at t = 0 that starts the tube
+  /// True when propagation stopped at the gap's first change (the earlier version's mode):
+  /// the last segment then ends where the gap's dynamics change, not at the horizon.
+  bool truncated = false;
   double horizon() const {
     double t = 0.0;
     for (const TubeSegment& s : segments) t += s.lifespan;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,7 @@ struct PerceptionOutput {
   Vec2 ego_acceleration = Vec2::Zero();  ///< a_e used by the filters (m/s^2)
   bool tracks_reset = false;       ///< every point started a new filter this scan
   bool full_circle = false;        ///< the scan covered 360 degrees
+  std::optional<PolarScan> scan;   ///< the clean scan, when status is Ok (later stages use it)
 };
 
 /// @brief Keeps the gap-point filters across scans. Single-threaded and deterministic;

@@ -1,0 +1,163 @@
+/// @file planner.hpp
+/// @brief The orchestrator: one call per control cycle turns a scan, odometry and the global
+///        path into a velocity command, through every stage of the Dynamic Gap pipeline.
+///
+/// Inputs are all arguments (scan, odometry, path, time); nothing is read from a clock or a
+/// topic. The planner owns its stages by value and is single-threaded and deterministic,
+/// except for the diagnostic stage timings (a monotonic clock, never used to decide).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dynamic_gap/control.hpp"
+#include "dynamic_gap/feasibility.hpp"
+#include "dynamic_gap/manipulation.hpp"
+#include "dynamic_gap/perception.hpp"
+#include "dynamic_gap/projection.hpp"
+#include "dynamic_gap/propagation.hpp"
+#include "dynamic_gap/rollout.hpp"
+#include "dynamic_gap/scan_propagation.hpp"
+#include "dynamic_gap/scoring.hpp"
+#include "dynamic_gap/switching.hpp"
+
+namespace dynamic_gap {
+
+/// @brief The variants the benchmark compares.
+enum class PlannerMode {
+  DynamicGapPlus,  ///< the paper's planner: full gap tubes and ungaps ("dgap+")
+  DynamicGap,      ///< the authors' earlier version: tubes only until a gap's dynamics first
+                   ///< change, no ungaps ("dgap")
+  StaticGap,       ///< a static-world gap planner: every velocity taken as zero ("static-gap")
+};
+
+/// @brief Benchmark name of a mode ("dgap+", "dgap", "static-gap").
+std::string mode_name(PlannerMode mode);
+
+/// @brief What the robot is and can do; copied into every stage that needs it.
+struct RobotConfig {
+  RobotModel model = RobotModel::Holonomic;
+  double radius = 0.2;                ///< inscribed radius r_inscr (m)
+  double inflation_ratio = 1.5;       ///< tau_infl >= 1 (TurtleBot2 deployment: 1.25)
+  double max_linear_velocity = 0.4;   ///< m/s (TurtleBot2 deployment)
+  double max_angular_velocity = 0.8;  ///< rad/s
+  void validate() const;
+};
+
+/// @brief Planning horizon and sampling; copied into propagation, rollout, scan propagation.
+struct HorizonConfig {
+  double horizon = 5.0;  ///< T (s), TurtleBot2 deployment
+  double step = 0.5;     ///< trajectory samples and propagated scans (s)
+  void validate() const;
+};
+
+/// @brief How the local waypoint p* is taken from the global path, and when the goal counts
+///        as reached.
+struct GoalConfig {
+  double waypoint_distance = 2.0;  ///< p*: first path point at least this far (m), else the goal
+  double xy_tolerance = 0.2;       ///< goal reached within this distance (m)
+  void validate() const;
+};
+
+/// @brief The whole configuration: one composition of the stages' own configs.
+///
+/// Fields that several stages share (robot size and limits, the horizon) are set once in
+/// `robot` and `horizon`; the planner writes them into the stage configs (resolved()), so
+/// their copies there (rollout.max_speed, control.max_linear_velocity, scoring.inflated_radius,
+/// propagation.horizon, ...) are ignored when the planner is used.
+struct PlannerConfig {
+  PlannerMode mode = PlannerMode::DynamicGapPlus;
+  RobotConfig robot;
+  HorizonConfig horizon;
+  GoalConfig goal;
+  PerceptionConfig perception;
+  ManipulationConfig manipulation;
+  PropagationConfig propagation;
+  FeasibilityConfig feasibility;
+  RolloutConfig rollout;
+  ScanPropagationConfig scan_propagation;
+  ScoringConfig scoring;  ///< scoring.social_weight > 0 is "DGap+Social"
+  SwitchingConfig switching;
+  ControlConfig control;
+  ProjectionConfig projection;
+
+  /// @brief A copy with the shared fields written into the stage configs.
+  PlannerConfig resolved() const;
+  /// @brief Validates every part (after resolving); throws InvalidConfig naming the field.
+  void validate() const;
+};
+
+/// @brief A planar pose (m, m, rad).
+struct Pose2 {
+  Vec2 position = Vec2::Zero();
+  double yaw = 0.0;
+};
+
+/// @brief Everything one cycle needs.
+struct PlannerInput {
+  LaserScan scan;          ///< in the robot frame (the ROS layer applies the mounting offset)
+  EgoMotion ego;           ///< odometry twist in the body frame
+  Pose2 odom_pose;         ///< robot pose in the odometry frame: carries trajectories across cycles
+  std::vector<Vec2> path;  ///< global path in the robot frame at `time`; its last point is the goal
+  double time = 0.0;       ///< s, strictly increasing
+};
+
+/// @brief Wall-clock duration of each stage of the cycle (ms, diagnostics only).
+struct StageTimings {
+  double perception = 0.0, manipulation = 0.0, propagation = 0.0, feasibility = 0.0,
+         rollout = 0.0, scan_propagation = 0.0, scoring = 0.0, control = 0.0, total = 0.0;
+};
+
+/// @brief Everything one cycle produced.
+struct PlannerOutput {
+  Status status = Status::Ok;
+  std::string reason;
+  Command command;                    ///< body-frame velocity command (zero unless Ok)
+  Trajectory chosen;                  ///< the tracked trajectory, in the current robot frame
+  bool switched = false;              ///< the tracked trajectory was replaced this cycle
+  SwitchDecision switch_decision;
+  std::vector<Trajectory> candidates; ///< candidate trajectories (current robot frame)
+  std::vector<TrajectoryCost> costs;  ///< one per candidate
+  std::vector<Gap> gaps;              ///< simplified, tracked gaps
+  std::vector<Ungap> ungaps;
+  std::vector<ManipulatedGap> manipulated;
+  std::vector<GapTube> tubes;
+  std::vector<FeasibilityResult> feasibility;  ///< one per tube
+  Vec2 waypoint = Vec2::Zero();       ///< p* used this cycle (robot frame)
+  bool projection_active = false;     ///< the safety filter changed the command
+  StageTimings timings;
+};
+
+/// @brief The Dynamic Gap planner.
+class Planner {
+ public:
+  explicit Planner(const PlannerConfig& config = {});
+  /// @brief One cycle. Never throws on bad input: a non-Ok status with a reason and a zero
+  ///        command. Throws InvalidConfig only from the constructor.
+  PlannerOutput update(const PlannerInput& input);
+  /// @brief Forgets tracks and the tracked trajectory.
+  void reset();
+  const PlannerConfig& config() const { return config_; }
+
+ private:
+  struct Tracked {
+    Trajectory trajectory;  ///< in the robot frame at planning time
+    Pose2 origin;           ///< odometry pose at planning time
+    double planned_at = 0.0;
+    std::array<long, 2> track_ids{-1, -1};  ///< gap (or ungap) point tracks it was built for
+  };
+
+  std::vector<Trajectory> make_candidates(const PerceptionOutput& perceived,
+                                          PlannerOutput& out, const Vec2& waypoint,
+                                          std::vector<std::array<long, 2>>& ids);
+  Trajectory in_current_frame(const Tracked& t, const Pose2& now, double time) const;
+  bool still_feasible(const Tracked& t, const PlannerOutput& out) const;
+
+  PlannerConfig config_;  ///< resolved
+  GapPerception perception_;
+  TrajectoryScorer scorer_;
+  std::optional<Tracked> current_;
+};
+
+}  // namespace dynamic_gap

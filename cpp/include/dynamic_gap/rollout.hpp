@@ -1,0 +1,95 @@
+/// @file rollout.hpp
+/// @brief Gap trajectory rollout [paper: Gap Trajectory Generation, Gap Trajectory Rollout]:
+///        timed robot trajectories toward gap goals, through gap tubes and behind ungaps.
+///
+/// Every trajectory starts at the robot (origin, time 0, body yaw 0) and is expressed in the
+/// fixed robot frame at planning time. Points are sampled every `step` seconds and, in
+/// addition, at every event (intercept, change of tube segment, end), so that a piecewise
+/// constant velocity is represented exactly by linear interpolation between points.
+/// TrajectoryPoint::velocity is the velocity on the interval that starts at the point (the
+/// last point keeps the final interval's velocity: the robot is still moving when the
+/// trajectory ends unless it was holding).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "dynamic_gap/gap_tube.hpp"
+#include "dynamic_gap/goals.hpp"
+#include "dynamic_gap/trajectory.hpp"
+
+namespace dynamic_gap {
+
+/// @brief The kinematic model of the robot; shared by rollout, control and projection.
+enum class RobotModel {
+  Holonomic,          ///< first-order, omnidirectional: the paper's model (Theorem 1)
+  DifferentialDrive,  ///< unicycle: forward speed and yaw rate only (TurtleBot2)
+};
+
+struct RolloutConfig {
+  /// Spacing of the trajectory samples (s); events add samples in between.
+  double step = 0.5;
+  /// Planning horizon T (s): no trajectory lasts longer.
+  double horizon = 5.0;
+  /// Robot speed v_e used for the PN course (m/s); the speed of the trajectories.
+  double max_speed = 0.4;
+  /// Holonomic: the paper's open-loop PN lines. DifferentialDrive: the unicycle-feasible
+  /// variant (closed-loop PN from the unicycle's state, rate-limited heading).
+  RobotModel model = RobotModel::Holonomic;
+  /// Yaw-rate limit of the unicycle variant (rad/s).
+  double max_angular_velocity = 0.8;
+  /// Unicycle heading gain: omega = clamp(heading_gain * heading error) (1/s); the turn is
+  /// at the rate limit until the error is below max_angular_velocity / heading_gain.
+  double heading_gain = 4.0;
+  /// Integration step of the unicycle variant (s); the holonomic rollout is exact.
+  double integration_step = 0.05;
+  /// Distance driven past the intercept point, through the gap, before the trajectory ends
+  /// (m). The default is two TurtleBot2 inflated radii (2 * 1.25 * 0.2).
+  double pass_distance = 0.5;
+  /// Ungap trailing: commanded velocity v_g + trail_gain * (goal - robot) (1/s).
+  double trail_gain = 1.0;
+  /// @brief Throws InvalidConfig naming the field and value.
+  void validate() const;
+};
+
+/// @brief Parallel-navigation trajectory toward a gap goal moving with constant velocity.
+///
+/// Holonomic: drive from the origin along the intercept heading gamma_e at max_speed until
+/// t_intercept (where the robot meets the goal at p_g + v_g t_intercept), then keep the same
+/// velocity for pass_distance. Keeping the PN velocity is what carries the robot through the
+/// gap: relative to the goal it moves along the fixed line of sight, so it crosses the gap's
+/// chord at the goal and continues away from the chord on the far side. The trajectory ends
+/// there (it is not padded to the horizon: a robot parked behind a gap would be scored
+/// against obstacles it has nothing to do with) or at the horizon if that comes first.
+/// Where PN has no solution the course is re-aimed at the goal's current position every
+/// step (pure pursuit); feasibility analysis is expected to have rejected such goals.
+Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config);
+
+/// @brief Trajectory through a gap tube, chaining its segments (goals[i] is segment i's goal
+///        at the segment's start time; ignored for unavailable segments).
+///
+/// While an available segment lasts the robot flies PN toward its goal, solved from where the
+/// robot is when the segment begins, with the goal's state at that time; meeting the goal ends
+/// the tube as in rollout_goal. When a segment is unavailable (the gap is closed) the robot
+/// holds its position until the segment ends (the unicycle turns in place toward the goal of
+/// the next available segment meanwhile), then continues toward the reopened gap's goal.
+/// If no goal is met, the trajectory ends with the tube's last segment (the horizon, or
+/// earlier for a truncated tube: nothing is known about the gap beyond it).
+/// Throws InvalidInput when goals.size() != tube.segments.size().
+Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
+                        const RolloutConfig& config);
+
+/// @brief rollout_tube with each available segment's goal placed by place_gap_goal (which
+///        throws InvalidInput for a segment whose span is not in (0, pi)).
+Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
+                        std::optional<Vec2> waypoint = std::nullopt);
+
+/// @brief Trajectory trailing a receding obstacle inside an ungap: PN toward the (inward
+///        inflated) ungap goal, then shadowing it with its velocity (clipped to max_speed)
+///        until the horizon.
+Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config);
+
+/// @brief The robot standing at the origin until the horizon (source Idle).
+Trajectory idle_trajectory(const RolloutConfig& config);
+
+}  // namespace dynamic_gap

@@ -1,0 +1,138 @@
+/// @file scoring.hpp
+/// @brief Trajectory scoring [paper: Gap Trajectory Scoring, Pose-wise Scoring, eq. traj_cost]
+///        and the optional relative-velocity cost [paper: Experiment Five, eq. rel_vel_cost],
+///        as small scorer objects (prepare once per cycle, score each candidate).
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dynamic_gap/geometry.hpp"
+#include "dynamic_gap/scan_propagation.hpp"
+#include "dynamic_gap/trajectory.hpp"
+
+namespace dynamic_gap {
+
+struct ScoringConfig {
+  double terminal_weight = 1.0;  ///< w: weight of the distance from p[N] to the waypoint (1/m)
+  double obstacle_weight = 1.0;  ///< c_obs: C(d) just outside r_infl
+  double obstacle_decay = 5.0;   ///< w2: decay rate of C(d) (1/m)
+  double inflated_radius = 0.3;  ///< r_infl: inflated robot radius; C = inf at or below (m)
+  double max_distance = 0.5;     ///< r_max: C = 0 at or beyond (m); must exceed r_infl
+  /// Weight of the relative-velocity cost; 0 turns it off (DGap), > 0 is DGap+Social.
+  double social_weight = 0.0;
+  /// Moving obstacle points farther than this from a pose do not count for it (m).
+  double social_radius = 1.0;
+  /// @brief Throws InvalidConfig naming the field and value.
+  void validate() const;
+};
+
+/// @brief C(d): inf for d <= r_infl, c_obs exp(-w2 (d - r_infl)) below r_max, 0 beyond.
+double obstacle_cost(double distance, const ScoringConfig& config);
+
+/// @brief eq. rel_vel_cost, as the paper writes it:
+///   (max(V_rel . P_rP_h, 0) + ||V_r||) / ||P_rP_h||,  V_rel = V_r - V_h,  P_rP_h = p_h - p_r.
+/// With the vector P_rP_h not normalised, the first term is the speed at which the robot
+/// closes on the point (distance-independent) and the second ||V_r|| / distance. Velocities
+/// are world velocities in one frame (m/s), positions in m; 0 when the points coincide.
+double relative_velocity_cost(const Vec2& robot_position, const Vec2& robot_velocity,
+                              const Vec2& human_position, const Vec2& human_velocity);
+
+/// @brief d(p; L_k): distance from p to the nearest obstacle point of L_k, if below cutoff;
+///        +inf otherwise (nothing within cutoff, so C(d) = 0 needs no exact value).
+///
+/// Only beams that can hold a point within cutoff are visited: all beams when |p| <= cutoff,
+/// else the beams within asin(cutoff/|p|) (+1 beam for the off-axis landing of propagated
+/// points) of p's bearing. With r_max = 0.5 m that is a few percent of the scan per pose.
+double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff);
+
+/// @brief Per-trajectory cost breakdown; total = terminal + obstacle + social.
+struct TrajectoryCost {
+  double terminal = 0.0;  ///< w ||p[N] - p*||
+  double obstacle = 0.0;  ///< (1/N) sum_k C(d(p[k]; L[k])); inf on a collision
+  double social = 0.0;    ///< social_weight * (1/N) sum_k max_h rel_vel_cost; 0 when off
+  double total = 0.0;
+  long first_collision = -1;  ///< first pose k >= 1 with d <= r_infl, -1 if none
+  /// @brief Smallest d(p[k]; L[k]) over k >= 1 below r_max, +inf if none (m; diagnostics).
+  double min_distance = std::numeric_limits<double>::infinity();
+  bool safe() const {
+    return first_collision < 0 && total < std::numeric_limits<double>::infinity();
+  }
+};
+
+/// @brief What every candidate of one planning cycle is scored against.
+struct ScoringContext {
+  const PropagatedScans* scans = nullptr;  ///< L_0..L_K; must outlive the scoring
+  Vec2 waypoint = Vec2::Zero();           ///< p*, local waypoint, robot frame (m)
+};
+
+/// @brief A scorer (like a DWB critic): prepare once per cycle, then add its terms to the
+///        cost of each candidate.
+class Scorer {
+ public:
+  virtual ~Scorer() = default;
+  virtual std::string name() const = 0;
+  /// @brief Takes what is shared by all candidates of this cycle (stored by pointer).
+  virtual void prepare(const ScoringContext& context) { context_ = context; }
+  /// @brief Adds this scorer's terms to cost (does not update cost.total).
+  virtual void score(const Trajectory& trajectory, TrajectoryCost& cost) const = 0;
+
+ protected:
+  ScoringContext context_;
+};
+
+/// @brief eq. traj_cost: terminal term and pose-wise obstacle term.
+///
+/// Pose k (k = 1..N, p[0] being the robot now, as in the paper's sum) is scored against
+/// the propagated scan nearest in time to the pose's time (scans beyond the horizon: the
+/// last one). N = 0 (a single point) has no obstacle term.
+class PoseWiseScorer : public Scorer {
+ public:
+  explicit PoseWiseScorer(const ScoringConfig& config = {});
+  std::string name() const override { return "pose_wise"; }
+  void score(const Trajectory& trajectory, TrajectoryCost& cost) const override;
+
+ private:
+  ScoringConfig config_;
+};
+
+/// @brief DGap+Social: mean over poses k = 1..N of the largest rel_vel_cost between the
+///        robot (p[k], v[k]) and the moving obstacle points of L[k] within social_radius.
+///
+/// The paper scores against humans; the planner has no person detector, so every scan
+/// point with a velocity model (a moving obstacle) stands in for one. The largest, not the
+/// sum, so that an agent's cost does not grow with the number of beams it covers.
+class SocialScorer : public Scorer {
+ public:
+  explicit SocialScorer(const ScoringConfig& config = {});
+  std::string name() const override { return "social"; }
+  void score(const Trajectory& trajectory, TrajectoryCost& cost) const override;
+  /// @brief Unweighted cost of one pose: max_h rel_vel_cost against L[index_at(pose.time)].
+  double pose_cost(const TrajectoryPoint& pose) const;
+
+ private:
+  ScoringConfig config_;
+};
+
+/// @brief The scorers of a cycle, composed: pose-wise always, social when its weight > 0.
+class TrajectoryScorer {
+ public:
+  explicit TrajectoryScorer(const ScoringConfig& config = {});
+  /// @brief scans must outlive the calls to score().
+  void prepare(const PropagatedScans& scans, const Vec2& waypoint);
+  TrajectoryCost score(const Trajectory& trajectory) const;
+  std::vector<TrajectoryCost> score(const std::vector<Trajectory>& trajectories) const;
+  /// @brief Index of the lowest finite total (first on ties), -1 when none is finite.
+  static long best(const std::vector<TrajectoryCost>& costs);
+  const ScoringConfig& config() const { return config_; }
+
+ private:
+  ScoringConfig config_;
+  PoseWiseScorer pose_wise_;
+  SocialScorer social_;
+  bool prepared_ = false;
+};
+
+}  // namespace dynamic_gap

@@ -1,0 +1,65 @@
+/// @file switching.hpp
+/// @brief Event-based trajectory switching [paper: Gap Trajectory Comparison]: keep the
+///        trajectory being tracked unless an event says it must be replaced.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "dynamic_gap/geometry.hpp"
+#include "dynamic_gap/trajectory.hpp"
+
+namespace dynamic_gap {
+
+struct SwitchingConfig {
+  /// The current trajectory is finished when the time since it was planned reaches its
+  /// duration minus this margin (s).
+  double finish_time_margin = 0.0;
+  /// ... or when the robot is within this distance of its last point (m).
+  double finish_distance = 0.1;
+  /// @brief Throws InvalidConfig naming the field and value.
+  void validate() const;
+};
+
+/// @brief Why a decision was taken. The first that applies, in this order.
+enum class SwitchReason {
+  NoCurrent,        ///< nothing is being tracked (or it is empty): take the incoming one
+  FinishedTime,     ///< the current trajectory's time is up
+  FinishedDistance, ///< the robot reached the current trajectory's end
+  CollisionCourse,  ///< re-scored under the current propagated scans, its cost is not finite
+  Infeasible,       ///< its gap tube / ungap is no longer feasible (pursuit guidance)
+  Keep,             ///< none of the above: keep tracking it
+};
+
+/// @brief Name of a reason, e.g. "collision_course".
+std::string switch_reason_name(SwitchReason reason);
+
+/// @brief The trajectory being tracked, as the planner re-evaluated it this cycle.
+struct CurrentTrajectory {
+  Trajectory trajectory;  ///< as planned (its own frame and times)
+  double elapsed = 0.0;   ///< s since it was planned
+  /// Robot position now, in the trajectory's frame (m).
+  Vec2 robot_position = Vec2::Zero();
+  /// Its cost re-scored against this cycle's propagated scans (the remaining part, in the
+  /// current robot frame); +inf or NaN is a collision course.
+  double cost = 0.0;
+  /// Its gap tube (or ungap) still passes the feasibility analysis now.
+  bool feasible = true;
+};
+
+struct SwitchDecision {
+  bool switch_trajectory = true;  ///< true: track the incoming best trajectory
+  SwitchReason reason = SwitchReason::NoCurrent;
+  std::string detail;             ///< human-readable: the reason with its numbers
+};
+
+/// @brief Switch to the incoming best trajectory iff there is no current one, it is
+///        finished (time or proximity to its end), on a collision course, or infeasible.
+///
+/// The incoming trajectory itself does not enter the decision: the paper switches on events
+/// only, not because a candidate scores better, which keeps the robot from dithering
+/// between near-equal candidates. Whether the incoming one is safe is the planner's call.
+SwitchDecision decide_switch(const std::optional<CurrentTrajectory>& current,
+                             const SwitchingConfig& config);
+
+}  // namespace dynamic_gap

@@ -1,0 +1,139 @@
+#include "dynamic_gap/feasibility.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "dynamic_gap/errors.hpp"
+
+namespace dynamic_gap {
+
+void FeasibilityConfig::validate() const {
+  require_config(std::isfinite(lifespan_margin) && lifespan_margin >= 0.0,
+                 "feasibility.lifespan_margin", "finite and >= 0", lifespan_margin);
+}
+
+const char* to_string(Infeasibility reason) {
+  switch (reason) {
+    case Infeasibility::None: return "none";
+    case Infeasibility::NoAvailableSegment: return "no_available_segment";
+    case Infeasibility::NotConvex: return "not_convex";
+    case Infeasibility::Kinematic: return "kinematic";
+    case Infeasibility::ClosesFirst: return "closes_first";
+    case Infeasibility::PassesOutside: return "passes_outside";
+  }
+  return "unknown";
+}
+
+namespace {
+
+FeasibilityResult attempt(const GapTube& tube, std::size_t k, const Vec2& robot, double robot_speed,
+                          std::optional<Vec2> waypoint, const FeasibilityConfig& config) {
+  const TubeSegment& seg = tube.segments[k];
+  FeasibilityResult r;
+  r.segment = static_cast<long>(k);
+  r.start_time = seg.start;
+  r.start_position = robot;
+  std::ostringstream why;
+  why << "segment " << k << " (from t=" << seg.start << " s): ";
+  const double span = seg.gap.angular_span();
+  // goals.hpp needs a convex gap; manipulated gaps are, propagated ones may have widened.
+  if (!(span > 0.0 && span < kPi)) {
+    r.failure = Infeasibility::NotConvex;
+    why << "gap span " << span << " rad is not in (0, pi)";
+    r.reason = why.str();
+    return r;
+  }
+  r.goal = place_gap_goal(seg.gap, waypoint);
+  // PN from the robot's position: the geometry relative to the robot, translated back after.
+  r.interception = parallel_navigation(r.goal.position - robot, r.goal.velocity, robot_speed);
+  r.interception.point += robot;
+  if (!r.interception.feasible) {
+    r.failure = Infeasibility::Kinematic;
+    why << r.interception.reason;
+    r.reason = why.str();
+    return r;
+  }
+  const bool last = k + 1 == tube.segments.size();
+  const bool open_ended = last && !tube.truncated && !config.reject_beyond_horizon;
+  if (!open_ended && r.interception.time > seg.lifespan - config.lifespan_margin) {
+    r.failure = Infeasibility::ClosesFirst;
+    const char* what = last ? (tube.truncated ? "changes" : "reaches the horizon")
+                            : (tube.segments[k + 1].available ? "is interrupted" : "closes");
+    why << "the gap " << what << " at t=" << seg.start + seg.lifespan
+        << " s, before the robot intercepts its goal at t=" << r.arrival_time() << " s";
+    r.reason = why.str();
+    return r;
+  }
+  const GapPoint& pr = seg.gap.right();
+  const GapPoint& pl = seg.gap.left();
+  if (config.require_passing &&
+      !passes_between(r.goal.position - robot, pr.position - robot, pr.velocity,
+                      pl.position - robot, pl.velocity, r.interception.time)) {
+    r.failure = Infeasibility::PassesOutside;
+    why << "the PN course crosses the gap's line outside the gap before the goal";
+    r.reason = why.str();
+    return r;
+  }
+  r.feasible = true;
+  r.failure = Infeasibility::None;
+  return r;
+}
+
+}  // namespace
+
+FeasibilityResult evaluate_tube(const GapTube& tube, double robot_speed,
+                                std::optional<Vec2> waypoint, const FeasibilityConfig& config) {
+  config.validate();
+  require_input(std::isfinite(robot_speed) && robot_speed > 0.0, "robot_speed", "finite and > 0",
+                robot_speed);
+  std::optional<FeasibilityResult> first_failure;
+  std::size_t failures = 0;
+  Vec2 robot = Vec2::Zero();  // held while a segment is closed
+  for (std::size_t k = 0; k < tube.segments.size(); ++k) {
+    const TubeSegment& seg = tube.segments[k];
+    if (!seg.available) continue;
+    FeasibilityResult r = attempt(tube, k, robot, robot_speed, waypoint, config);
+    if (r.feasible) return r;
+    if (r.failure != Infeasibility::ClosesFirst) {
+      if (first_failure) r.reason += " (after: " + first_failure->reason + ")";
+      return r;
+    }
+    // The segment ended before the intercept: the robot flew the PN heading all along it.
+    robot += polar_point(robot_speed * seg.lifespan, r.interception.heading);
+    ++failures;
+    if (!first_failure) first_failure = std::move(r);
+  }
+  if (!first_failure) {
+    FeasibilityResult r;
+    r.failure = Infeasibility::NoAvailableSegment;
+    r.reason = "the gap is closed over the whole horizon";
+    return r;
+  }
+  if (failures > 1) {
+    first_failure->reason +=
+        " (and " + std::to_string(failures - 1) + " later available segment(s) end first too)";
+  }
+  return *first_failure;
+}
+
+std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,
+                                              double robot_speed, std::optional<Vec2> waypoint,
+                                              const FeasibilityConfig& config) {
+  std::vector<FeasibilityResult> out;
+  out.reserve(tubes.size());
+  for (const GapTube& t : tubes) out.push_back(evaluate_tube(t, robot_speed, waypoint, config));
+  return out;
+}
+
+std::vector<FeasibleTube> prune_infeasible(const std::vector<GapTube>& tubes,
+                                           const std::vector<FeasibilityResult>& results) {
+  require_input(tubes.size() == results.size(), "results", "one per tube (tubes: " +
+                std::to_string(tubes.size()) + ")", results.size());
+  std::vector<FeasibleTube> out;
+  for (std::size_t i = 0; i < tubes.size(); ++i) {
+    if (results[i].feasible) out.push_back({tubes[i], results[i]});
+  }
+  return out;
+}
+
+}  // namespace dynamic_gap

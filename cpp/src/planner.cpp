@@ -1,0 +1,332 @@
+#include "dynamic_gap/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/goals.hpp"
+
+namespace dynamic_gap {
+namespace {
+
+/// Milliseconds since a start point; diagnostics only.
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+void require_positive(double v, const char* field) {
+  require_config(std::isfinite(v) && v > 0.0, field, "finite and > 0", v);
+}
+
+/// p*: the first path point at least `distance` away, else the goal (the last point).
+Vec2 local_waypoint(const std::vector<Vec2>& path, double distance) {
+  for (const Vec2& p : path) {
+    if (p.norm() >= distance) return p;
+  }
+  return path.back();
+}
+
+/// Points of every beam that sees something (robot frame): what the safety filter avoids.
+std::vector<Vec2> obstacle_points(const PolarScan& scan) {
+  std::vector<Vec2> pts;
+  pts.reserve(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!scan.is_free(i)) pts.push_back(scan.point(i));
+  }
+  return pts;
+}
+
+/// The gaps with every velocity set to zero: the static-world planner's view.
+std::vector<Gap> frozen(std::vector<Gap> gaps) {
+  for (Gap& g : gaps) {
+    for (Side s : kSides) {
+      g.point(s).velocity.setZero();
+      g.point(s).relative_velocity.setZero();
+    }
+  }
+  return gaps;
+}
+
+PlannerOutput stopped(PlannerOutput out, Status status, std::string reason) {
+  out.status = status;
+  out.reason = std::move(reason);
+  out.command = Command{};
+  return out;
+}
+
+}  // namespace
+
+std::string mode_name(PlannerMode mode) {
+  switch (mode) {
+    case PlannerMode::DynamicGapPlus: return "dgap+";
+    case PlannerMode::DynamicGap: return "dgap";
+    case PlannerMode::StaticGap: return "static-gap";
+  }
+  return "unknown";
+}
+
+void RobotConfig::validate() const {
+  require_positive(radius, "robot.radius");
+  require_config(std::isfinite(inflation_ratio) && inflation_ratio >= 1.0, "robot.inflation_ratio",
+                 "finite and >= 1", inflation_ratio);
+  require_positive(max_linear_velocity, "robot.max_linear_velocity");
+  require_positive(max_angular_velocity, "robot.max_angular_velocity");
+}
+
+void HorizonConfig::validate() const {
+  require_positive(horizon, "horizon.horizon");
+  require_positive(step, "horizon.step");
+  require_config(step <= horizon, "horizon.step", "<= horizon.horizon", step);
+}
+
+void GoalConfig::validate() const {
+  require_positive(waypoint_distance, "goal.waypoint_distance");
+  require_positive(xy_tolerance, "goal.xy_tolerance");
+}
+
+PlannerConfig PlannerConfig::resolved() const {
+  PlannerConfig c = *this;
+  c.manipulation.robot_radius = robot.radius;
+  c.manipulation.inflation_ratio = robot.inflation_ratio;
+  c.scoring.inflated_radius = robot.radius * robot.inflation_ratio;
+  c.rollout.model = c.control.model = robot.model;
+  c.rollout.max_speed = c.control.max_linear_velocity = robot.max_linear_velocity;
+  c.rollout.max_angular_velocity = c.control.max_angular_velocity = robot.max_angular_velocity;
+  c.rollout.horizon = c.propagation.horizon = c.scan_propagation.horizon = horizon.horizon;
+  c.rollout.step = c.scan_propagation.step = horizon.step;
+  // Propagation samples events finer than the trajectory (it bisects each change); it must
+  // not be coarser than the trajectory step.
+  c.propagation.step = std::min(c.propagation.step, horizon.step);
+  c.propagation.truncate_at_first_change = mode == PlannerMode::DynamicGap;
+  return c;
+}
+
+void PlannerConfig::validate() const {
+  robot.validate();
+  horizon.validate();
+  goal.validate();
+  const PlannerConfig c = resolved();
+  c.perception.validate();
+  c.manipulation.validate();
+  c.propagation.validate();
+  c.feasibility.validate();
+  c.rollout.validate();
+  c.scan_propagation.validate();
+  c.scoring.validate();
+  c.switching.validate();
+  c.control.validate();
+  c.projection.validate();
+}
+
+Planner::Planner(const PlannerConfig& config)
+    : config_((config.validate(), config.resolved())),
+      perception_(config_.perception),
+      scorer_(config_.scoring) {}
+
+void Planner::reset() {
+  perception_.reset();
+  current_.reset();
+}
+
+std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceived,
+                                                 PlannerOutput& out, const Vec2& waypoint,
+                                                 std::vector<std::array<long, 2>>& ids) {
+  Stopwatch watch;
+  const bool dynamic = config_.mode != PlannerMode::StaticGap;
+  const bool with_ungaps = config_.mode == PlannerMode::DynamicGapPlus;
+  const std::vector<Gap> gaps = dynamic ? perceived.gaps : frozen(perceived.gaps);
+  const std::vector<Ungap> no_ungaps;
+  const std::vector<Ungap>& ungaps = with_ungaps ? perceived.ungaps : no_ungaps;
+
+  const ManipulationResult manip =
+      manipulate_gaps(gaps, ungaps, config_.manipulation, &*perceived.scan, waypoint);
+  out.manipulated = manip.gaps;
+  std::vector<Gap> manipulated;
+  for (const ManipulatedGap& m : manip.gaps) manipulated.push_back(m.gap);
+  out.timings.manipulation = watch.lap();
+
+  out.tubes = propagate_gaps(manipulated, perceived.full_circle, config_.propagation);
+  out.timings.propagation = watch.lap();
+
+  out.feasibility = evaluate_tubes(out.tubes, config_.robot.max_linear_velocity, waypoint,
+                                   config_.feasibility);
+  out.timings.feasibility = watch.lap();
+
+  std::vector<Trajectory> candidates;
+  for (std::size_t i = 0; i < out.tubes.size(); ++i) {
+    if (!out.feasibility[i].feasible) continue;
+    Trajectory t = rollout_tube(out.tubes[i], config_.rollout, waypoint);
+    t.source = TrajectorySource::GapTube;
+    t.index = static_cast<long>(i);
+    candidates.push_back(std::move(t));
+    const Gap& g = out.tubes[i].segments.front().gap;
+    ids.push_back({g.right().track_id, g.left().track_id});
+  }
+  // Receding ungaps: trail the obstacle that makes them [paper: Ungap Detection].
+  for (std::size_t u = 0; u < ungaps.size(); ++u) {
+    if (!ungaps[u].receding) continue;
+    const GapPointRef& r = ungaps[u].point(Side::Right);
+    const GapPointRef& l = ungaps[u].point(Side::Left);
+    const GapPoint& right_end = gaps[r.gap].point(r.side);
+    const GapPoint& left_end = gaps[l.gap].point(l.side);
+    const std::optional<GapGoal> goal = place_ungap_goal(
+        right_end, left_end, config_.manipulation.inflated_radius(), waypoint);
+    if (!goal) continue;
+    Trajectory t = rollout_ungap(*goal, config_.rollout);
+    t.source = TrajectorySource::Ungap;
+    t.index = static_cast<long>(u);
+    candidates.push_back(std::move(t));
+    ids.push_back({right_end.track_id, left_end.track_id});
+  }
+  out.timings.rollout = watch.lap();
+  return candidates;
+}
+
+Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double time) const {
+  // Current robot pose in the planning frame of the tracked trajectory.
+  const Mat2 to_planning = rotation(-t.origin.yaw);
+  const Vec2 position = to_planning * (now.position - t.origin.position);
+  const double yaw = wrap_angle(now.yaw - t.origin.yaw);
+  const Mat2 to_now = rotation(-yaw);
+  const double elapsed = time - t.planned_at;
+  Trajectory out;
+  out.source = t.trajectory.source;
+  out.index = t.trajectory.index;
+  out.points.push_back({0.0, Vec2::Zero(), 0.0, Vec2::Zero()});
+  for (const TrajectoryPoint& p : t.trajectory.points) {
+    if (p.time <= elapsed) continue;
+    out.points.push_back({p.time - elapsed, to_now * (p.position - position),
+                          wrap_angle(p.heading - yaw), to_now * p.velocity});
+  }
+  if (out.points.size() > 1) out.points.front().velocity = out.points[1].velocity;
+  return out;
+}
+
+bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
+  // The tracked trajectory's gap is identified by the tracks of its two points; it is still
+  // feasible when a feasible tube (or receding ungap) of this cycle has both of them.
+  for (std::size_t i = 0; i < out.tubes.size(); ++i) {
+    if (!out.feasibility[i].feasible) continue;
+    const Gap& g = out.tubes[i].segments.front().gap;
+    if (g.right().track_id == t.track_ids[0] && g.left().track_id == t.track_ids[1]) return true;
+  }
+  for (const Ungap& u : out.ungaps) {
+    if (!u.receding) continue;
+    const GapPointRef& r = u.point(Side::Right);
+    const GapPointRef& l = u.point(Side::Left);
+    if (out.gaps[r.gap].point(r.side).track_id == t.track_ids[0] &&
+        out.gaps[l.gap].point(l.side).track_id == t.track_ids[1]) {
+      return true;
+    }
+  }
+  return false;
+}
+
+PlannerOutput Planner::update(const PlannerInput& in) {
+  Stopwatch total, watch;
+  PlannerOutput out;
+  const PerceptionOutput perceived = perception_.update({in.scan, in.ego, in.time});
+  out.timings.perception = watch.lap();
+  if (perceived.status != Status::Ok) {
+    current_.reset();
+    return stopped(std::move(out), perceived.status, perceived.reason);
+  }
+  out.gaps = perceived.gaps;
+  out.ungaps = perceived.ungaps;
+  if (!in.odom_pose.position.allFinite() || !std::isfinite(in.odom_pose.yaw)) {
+    current_.reset();
+    return stopped(std::move(out), Status::InvalidEgoMotion,
+                   detail::describe("odom_pose", "finite", in.odom_pose.position.transpose()));
+  }
+  if (in.path.empty()) return stopped(std::move(out), Status::NoPath, "no global path or goal");
+  for (const Vec2& p : in.path) {
+    if (!p.allFinite()) {
+      return stopped(std::move(out), Status::NoPath,
+                     detail::describe("path point", "finite", p.transpose()));
+    }
+  }
+  if (in.path.back().norm() <= config_.goal.xy_tolerance) {
+    current_.reset();
+    std::ostringstream os;
+    os << "goal " << in.path.back().norm() << " m away, within goal.xy_tolerance = "
+       << config_.goal.xy_tolerance << " m";
+    return stopped(std::move(out), Status::GoalReached, os.str());
+  }
+  out.waypoint = local_waypoint(in.path, config_.goal.waypoint_distance);
+
+  std::vector<std::array<long, 2>> ids;
+  out.candidates = make_candidates(perceived, out, out.waypoint, ids);
+  watch.lap();
+
+  std::vector<GapPoint> points;
+  for (const Gap& g : config_.mode == PlannerMode::StaticGap ? frozen(out.gaps) : out.gaps) {
+    for (Side s : kSides) points.push_back(g.point(s));
+  }
+  const PropagatedScans scans = propagate_scan(*perceived.scan, points, config_.scan_propagation);
+  out.timings.scan_propagation = watch.lap();
+
+  scorer_.prepare(scans, out.waypoint);
+  out.costs = scorer_.score(out.candidates);
+  const long best = TrajectoryScorer::best(out.costs);
+  const bool best_safe = best >= 0 && out.costs[static_cast<std::size_t>(best)].safe();
+
+  // Event-based switching [paper: Gap Trajectory Comparison]: the tracked trajectory is
+  // re-scored against this cycle's propagated scans and re-checked for feasibility.
+  std::optional<CurrentTrajectory> current;
+  Trajectory current_now;
+  if (current_) {
+    current_now = in_current_frame(*current_, in.odom_pose, in.time);
+    CurrentTrajectory c;
+    c.trajectory = current_->trajectory;
+    c.elapsed = in.time - current_->planned_at;
+    const Mat2 to_planning = rotation(-current_->origin.yaw);
+    c.robot_position = to_planning * (in.odom_pose.position - current_->origin.position);
+    c.cost = current_now.points.size() > 1 ? scorer_.score(current_now).total
+                                           : std::numeric_limits<double>::infinity();
+    c.feasible = still_feasible(*current_, out);
+    current = c;
+  }
+  out.switch_decision = decide_switch(current, config_.switching);
+  out.timings.scoring = watch.lap();
+
+  if (out.switch_decision.switch_trajectory) {
+    if (!best_safe) {
+      current_.reset();
+      std::ostringstream os;
+      os << out.candidates.size() << " candidate trajectories, none without collision ("
+         << out.tubes.size() << " gap tubes, " << out.ungaps.size() << " ungaps); "
+         << out.switch_decision.detail;
+      return stopped(std::move(out), Status::NoSafeTrajectory, os.str());
+    }
+    const std::size_t b = static_cast<std::size_t>(best);
+    current_ = Tracked{out.candidates[b], in.odom_pose, in.time, ids[b]};
+    current_now = in_current_frame(*current_, in.odom_pose, in.time);
+    out.switched = true;
+  }
+  out.chosen = current_now;
+
+  RobotState state;
+  state.velocity = in.ego.linear_velocity;
+  state.angular_velocity = in.ego.angular_velocity;
+  const Command raw = track(out.chosen, 0.0, state, config_.control);
+  const ProjectionResult safe =
+      project_command(raw, obstacle_points(*perceived.scan), config_.robot.model, config_.projection);
+  out.command = safe.command;
+  out.projection_active = safe.active;
+  out.timings.control = watch.lap();
+  out.timings.total = total.lap();
+  return out;
+}
+
+}  // namespace dynamic_gap

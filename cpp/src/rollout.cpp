@@ -1,0 +1,269 @@
+#include "dynamic_gap/rollout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/pursuit_guidance.hpp"
+
+namespace dynamic_gap {
+
+void RolloutConfig::validate() const {
+  require_config(std::isfinite(step) && step > 0.0, "rollout.step", "> 0", step);
+  require_config(std::isfinite(horizon) && horizon > 0.0, "rollout.horizon", "> 0", horizon);
+  require_config(std::isfinite(max_speed) && max_speed > 0.0, "rollout.max_speed", "> 0",
+                 max_speed);
+  require_config(std::isfinite(max_angular_velocity) && max_angular_velocity > 0.0,
+                 "rollout.max_angular_velocity", "> 0", max_angular_velocity);
+  require_config(std::isfinite(heading_gain) && heading_gain > 0.0, "rollout.heading_gain", "> 0",
+                 heading_gain);
+  require_config(std::isfinite(integration_step) && integration_step > 0.0,
+                 "rollout.integration_step", "> 0", integration_step);
+  require_config(std::isfinite(pass_distance) && pass_distance >= 0.0, "rollout.pass_distance",
+                 ">= 0", pass_distance);
+  require_config(std::isfinite(trail_gain) && trail_gain >= 0.0, "rollout.trail_gain", ">= 0",
+                 trail_gain);
+}
+
+namespace {
+
+constexpr double kTimeEps = 1e-9;
+constexpr double kSpeedEps = 1e-9;
+
+Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
+
+/// The goal's position at time t when it was at `position` at time t0.
+Vec2 goal_at(const GapGoal& g, double t0, double t) { return g.position + g.velocity * (t - t0); }
+
+/// One control decision for a tick: the velocity at its start and the yaw rate over it.
+struct Tick {
+  Vec2 velocity = Vec2::Zero();  ///< world velocity (robot frame at planning time), m/s
+  double speed = 0.0;            ///< |velocity|, m/s
+  double yaw_rate = 0.0;         ///< unicycle only, rad/s
+  double heading_error = 0.0;    ///< unicycle: desired direction minus body yaw, rad
+};
+
+/// Integrates the robot through the phases of a rollout (approach, hold, pass, trail) and
+/// records trajectory points on the sample grid and at the start of every phase.
+class Roller {
+ public:
+  explicit Roller(const RolloutConfig& c) : c_(c) { c_.validate(); }
+
+  double time() const { return t_; }
+  bool at_horizon() const { return t_ >= c_.horizon - kTimeEps; }
+
+  /// PN toward `goal` (at goal.position at time t0) until it is met or t_end.
+  /// @return whether the goal was met.
+  bool approach(const GapGoal& goal, double t0, double t_end) {
+    new_phase();
+    t_end = std::min(t_end, c_.horizon);
+    pass_heading_ = yaw_;
+    while (t_ < t_end - kTimeEps) {
+      const Vec2 rel = goal_at(goal, t0, t_) - p_;
+      if (rel.norm() < 1e-9) return true;
+      const Interception pn = parallel_navigation(rel, goal.velocity, c_.max_speed);
+      // Where PN has no solution: re-aim at the goal's current position (pure pursuit).
+      const double aim = pn.feasible ? pn.heading : bearing_of(rel);
+      pass_heading_ = aim;
+      const Tick cmd = command(c_.max_speed * unit(aim), std::nullopt);
+      double dt = tick_length(t_end);
+      bool met = false;
+      if (pn.feasible && pn.time <= dt + kTimeEps) {
+        // The intercept falls within this tick. Exact for the holonomic model; for the
+        // unicycle only once it is (nearly) aligned with the PN heading.
+        if (c_.model == RobotModel::Holonomic || std::abs(cmd.heading_error) < kPi / 4) {
+          dt = pn.time;
+          met = true;
+        }
+      }
+      if (!met && c_.model == RobotModel::DifferentialDrive &&
+          rel.norm() <= 0.5 * c_.max_speed * c_.integration_step) {
+        return true;  // within half a tick's travel: met
+      }
+      advance(cmd, dt);
+      if (met) return true;
+    }
+    return false;
+  }
+
+  /// Stands still until t_end; the unicycle turns in place toward `face` meanwhile.
+  void hold(double t_end, std::optional<Vec2> face) {
+    new_phase();
+    t_end = std::min(t_end, c_.horizon);
+    while (t_ < t_end - kTimeEps) {
+      std::optional<double> face_bearing;
+      if (face && (*face - p_).norm() > 1e-9) face_bearing = bearing_of(*face - p_);
+      advance(command(Vec2::Zero(), face_bearing), tick_length(t_end));
+    }
+  }
+
+  /// Continues along the last approach heading for pass_distance (or until the horizon).
+  void pass() {
+    new_phase();
+    double travelled = 0.0;
+    while (!at_horizon() && travelled < c_.pass_distance - 1e-12) {
+      const Tick cmd = command(c_.max_speed * unit(pass_heading_), std::nullopt);
+      double dt = tick_length(c_.horizon);
+      if (cmd.speed > kSpeedEps) dt = std::min(dt, (c_.pass_distance - travelled) / cmd.speed);
+      advance(cmd, dt);
+      travelled += cmd.speed * dt;
+    }
+  }
+
+  /// Shadows the goal: velocity v_g + trail_gain (goal - robot), at most max_speed.
+  void trail(const GapGoal& goal, double t0) {
+    new_phase();
+    while (!at_horizon()) {
+      const Vec2 desired = goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_);
+      advance(command(desired, std::nullopt), tick_length(c_.horizon));
+    }
+  }
+
+  Trajectory finish(TrajectorySource source) {
+    // The unicycle's velocity is along its (new) yaw.
+    if (c_.model == RobotModel::DifferentialDrive) last_velocity_ = last_velocity_.norm() * unit(yaw_);
+    record(last_velocity_, true);
+    traj_.source = source;
+    return std::move(traj_);
+  }
+
+ private:
+  void new_phase() { phase_start_ = true; }
+
+  /// The next tick ends at the next sample time, t_end, or one integration step.
+  double tick_length(double t_end) const {
+    double next = (std::floor(t_ / c_.step + kTimeEps) + 1.0) * c_.step;
+    if (next - t_ < kTimeEps) next += c_.step;
+    return std::min({c_.integration_step, next - t_, t_end - t_});
+  }
+
+  /// The control for one tick toward the desired world velocity.
+  Tick command(const Vec2& desired, std::optional<double> face_bearing) const {
+    Tick cmd;
+    const double want = std::min(desired.norm(), c_.max_speed);
+    if (c_.model == RobotModel::Holonomic) {
+      if (want > kSpeedEps) cmd.velocity = desired.normalized() * want;
+      cmd.speed = cmd.velocity.norm();
+      return cmd;
+    }
+    // Unicycle: turn toward the desired direction at a rate-limited yaw rate, and slow down
+    // while turning, v = v_want max(0, cos(error)): no forward motion beyond 90 degrees of
+    // error (turn in place), full speed once aligned. The yaw rate never overshoots the
+    // error within one tick.
+    double error = 0.0;
+    if (want > kSpeedEps) {
+      error = wrap_angle(bearing_of(desired) - yaw_);
+    } else if (face_bearing) {
+      error = wrap_angle(*face_bearing - yaw_);
+    }
+    const double dt = c_.integration_step;
+    const double limit = std::min(c_.max_angular_velocity, std::abs(error) / dt);
+    cmd.yaw_rate = std::clamp(c_.heading_gain * error, -limit, limit);
+    cmd.heading_error = error;
+    cmd.speed = want > kSpeedEps ? want * std::max(0.0, std::cos(error)) : 0.0;
+    cmd.velocity = cmd.speed * unit(yaw_);
+    return cmd;
+  }
+
+  void advance(const Tick& cmd, double dt) {
+    // The heading of a holonomic point is its direction of travel (kept while standing).
+    if (c_.model == RobotModel::Holonomic && cmd.speed > kSpeedEps)
+      yaw_ = bearing_of(cmd.velocity);
+    record(cmd.velocity, phase_start_);
+    phase_start_ = false;
+    if (c_.model == RobotModel::Holonomic || std::abs(cmd.yaw_rate) < 1e-12) {
+      p_ += cmd.speed * dt * unit(yaw_);
+    } else {  // exact arc of a constant (v, omega)
+      const double w = cmd.yaw_rate, y1 = yaw_ + w * dt;
+      p_ += (cmd.speed / w) * Vec2(std::sin(y1) - std::sin(yaw_), std::cos(yaw_) - std::cos(y1));
+      yaw_ = wrap_angle(y1);
+    }
+    t_ += dt;
+    const double k = std::round(t_ / c_.step);
+    if (std::abs(t_ - k * c_.step) < kTimeEps) t_ = k * c_.step;  // land exactly on samples
+    if (std::abs(t_ - c_.horizon) < kTimeEps) t_ = c_.horizon;
+    last_velocity_ = cmd.velocity;
+  }
+
+  /// Appends the current state with the velocity from now on, on the sample grid or when
+  /// forced; a second record at the same time replaces the first (right-continuous).
+  void record(const Vec2& velocity, bool force) {
+    const double k = std::round(t_ / c_.step);
+    const bool on_grid = std::abs(t_ - k * c_.step) < kTimeEps;
+    if (!on_grid && !force) return;
+    TrajectoryPoint pt{t_, p_, yaw_, velocity};
+    if (!traj_.points.empty() && std::abs(traj_.points.back().time - t_) < kTimeEps) {
+      traj_.points.back() = pt;
+    } else {
+      traj_.points.push_back(pt);
+    }
+  }
+
+  RolloutConfig c_;
+  double t_ = 0.0;
+  Vec2 p_ = Vec2::Zero();
+  double yaw_ = 0.0;  ///< body yaw (unicycle) or last direction of travel (holonomic)
+  double pass_heading_ = 0.0;
+  Vec2 last_velocity_ = Vec2::Zero();
+  bool phase_start_ = true;
+  Trajectory traj_;
+};
+
+}  // namespace
+
+Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config) {
+  Roller r(config);
+  if (r.approach(goal, 0.0, config.horizon)) r.pass();
+  return r.finish(TrajectorySource::GapTube);
+}
+
+Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
+                        const RolloutConfig& config) {
+  require_input(goals.size() == tube.segments.size(), "goals.size()",
+                "the number of tube segments (" + std::to_string(tube.segments.size()) + ")",
+                goals.size());
+  Roller r(config);
+  const std::size_t n = tube.segments.size();
+  for (std::size_t i = 0; i < n && !r.at_horizon(); ++i) {
+    const TubeSegment& seg = tube.segments[i];
+    const double end = seg.start + seg.lifespan;
+    if (end <= r.time() + kTimeEps) continue;
+    // The goal the robot turns toward while waiting: the next available segment's.
+    std::optional<Vec2> next_goal;
+    for (std::size_t j = i; j < n && !next_goal; ++j)
+      if (tube.segments[j].available) next_goal = goals[j].position;
+    if (r.time() < seg.start - kTimeEps) r.hold(seg.start, next_goal);  // a hole in the tube
+    if (!seg.available) {
+      r.hold(end, next_goal);
+      continue;
+    }
+    if (r.approach(goals[i], seg.start, end)) {
+      r.pass();
+      break;
+    }
+  }
+  return r.finish(TrajectorySource::GapTube);
+}
+
+Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
+                        std::optional<Vec2> waypoint) {
+  std::vector<GapGoal> goals(tube.segments.size());
+  for (std::size_t i = 0; i < goals.size(); ++i)
+    if (tube.segments[i].available) goals[i] = place_gap_goal(tube.segments[i].gap, waypoint);
+  return rollout_tube(tube, goals, config);
+}
+
+Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config) {
+  Roller r(config);
+  if (r.approach(ungap_goal, 0.0, config.horizon)) r.trail(ungap_goal, 0.0);
+  return r.finish(TrajectorySource::Ungap);
+}
+
+Trajectory idle_trajectory(const RolloutConfig& config) {
+  Roller r(config);
+  r.hold(config.horizon, std::nullopt);
+  return r.finish(TrajectorySource::Idle);
+}
+
+}  // namespace dynamic_gap

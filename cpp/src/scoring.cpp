@@ -1,0 +1,187 @@
+#include "dynamic_gap/scoring.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dynamic_gap/errors.hpp"
+
+namespace dynamic_gap {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool finite_nonneg(double x) { return std::isfinite(x) && x >= 0.0; }
+
+/// Calls f(beam) for every beam of the scans that can hold a point within radius of p.
+template <typename F>
+void for_each_beam_near(const PropagatedScans& scans, const Vec2& p, double radius, F&& f) {
+  const long n = static_cast<long>(scans.beams());
+  const double rp = p.norm();
+  if (rp <= radius) {
+    for (long b = 0; b < n; ++b) f(static_cast<std::size_t>(b));
+    return;
+  }
+  const double inc = scans.angle_increment();
+  const double half = std::asin(radius / rp);
+  // +1 beam: a propagated point lies up to half a beam off its beam's axis.
+  const long m = static_cast<long>(std::ceil(half / inc)) + 1;
+  // Beams per turn: the index arithmetic wraps at a full turn even on a partial scan, so a
+  // bearing just clockwise of angle_min reaches beam 0 from the top of the turn.
+  const long turn = std::max(n, std::lround(kTwoPi / inc));
+  if (2 * m + 1 >= turn) {
+    for (long b = 0; b < n; ++b) f(static_cast<std::size_t>(b));
+    return;
+  }
+  const double offset = wrap_angle(bearing_of(p) - scans.angle_min() - kPi) + kPi;
+  const long c = std::lround(offset / inc);
+  for (long s = c - m; s <= c + m; ++s) {
+    const long b = ((s % turn) + turn) % turn;
+    if (b < n) f(static_cast<std::size_t>(b));
+  }
+}
+
+bool is_moving(const PropagatedScans& scans, std::size_t k, std::size_t beam) {
+  const long src = scans.source(k, beam);
+  return src >= 0 && scans.dynamics()[static_cast<std::size_t>(src)].dynamic;
+}
+}  // namespace
+
+void ScoringConfig::validate() const {
+  require_config(finite_nonneg(terminal_weight), "scoring.terminal_weight", "finite and >= 0",
+                 terminal_weight);
+  require_config(finite_nonneg(obstacle_weight), "scoring.obstacle_weight", "finite and >= 0",
+                 obstacle_weight);
+  require_config(finite_nonneg(obstacle_decay), "scoring.obstacle_decay", "finite and >= 0",
+                 obstacle_decay);
+  require_config(std::isfinite(inflated_radius) && inflated_radius > 0.0,
+                 "scoring.inflated_radius", "finite and > 0", inflated_radius);
+  require_config(std::isfinite(max_distance) && max_distance > inflated_radius,
+                 "scoring.max_distance", "finite and > scoring.inflated_radius", max_distance);
+  require_config(finite_nonneg(social_weight), "scoring.social_weight", "finite and >= 0",
+                 social_weight);
+  require_config(std::isfinite(social_radius) && social_radius > 0.0, "scoring.social_radius",
+                 "finite and > 0", social_radius);
+}
+
+double obstacle_cost(double d, const ScoringConfig& config) {
+  if (d <= config.inflated_radius) return kInf;
+  if (d >= config.max_distance) return 0.0;
+  return config.obstacle_weight * std::exp(-config.obstacle_decay * (d - config.inflated_radius));
+}
+
+double relative_velocity_cost(const Vec2& robot_position, const Vec2& robot_velocity,
+                              const Vec2& human_position, const Vec2& human_velocity) {
+  const Vec2 to_human = human_position - robot_position;  // P_r P_h
+  const double dist = to_human.norm();
+  if (!(dist > 0.0)) return 0.0;
+  const Vec2 v_rel = robot_velocity - human_velocity;
+  return (std::max(v_rel.dot(to_human), 0.0) + robot_velocity.norm()) / dist;
+}
+
+double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff) {
+  double best2 = cutoff * cutoff;
+  bool found = false;
+  for_each_beam_near(scans, p, cutoff, [&](std::size_t b) {
+    if (!scans.occupied(k, b)) return;
+    const double d2 = (scans.point(k, b) - p).squaredNorm();
+    if (d2 < best2) {
+      best2 = d2;
+      found = true;
+    }
+  });
+  return found ? std::sqrt(best2) : kInf;
+}
+
+PoseWiseScorer::PoseWiseScorer(const ScoringConfig& config) : config_(config) {
+  config_.validate();
+}
+
+void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) const {
+  if (trajectory.empty()) return;
+  const auto& pts = trajectory.points;
+  cost.terminal = config_.terminal_weight * (pts.back().position - context_.waypoint).norm();
+  const std::size_t n = pts.size() - 1;
+  if (n == 0 || context_.scans == nullptr) return;
+  const PropagatedScans& scans = *context_.scans;
+  double sum = 0.0;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const double d = scan_distance(scans, scans.index_at(pts[k].time), pts[k].position,
+                                   config_.max_distance);
+    cost.min_distance = std::min(cost.min_distance, d);
+    const double c = obstacle_cost(d, config_);
+    if (c == kInf) {
+      cost.first_collision = static_cast<long>(k);
+      cost.obstacle = kInf;
+      return;
+    }
+    sum += c;
+  }
+  cost.obstacle = sum / static_cast<double>(n);
+}
+
+SocialScorer::SocialScorer(const ScoringConfig& config) : config_(config) { config_.validate(); }
+
+double SocialScorer::pose_cost(const TrajectoryPoint& pose) const {
+  if (context_.scans == nullptr) return 0.0;
+  const PropagatedScans& scans = *context_.scans;
+  const std::size_t k = scans.index_at(pose.time);
+  const double r2 = config_.social_radius * config_.social_radius;
+  double worst = 0.0;
+  for_each_beam_near(scans, pose.position, config_.social_radius, [&](std::size_t b) {
+    if (!scans.occupied(k, b) || !is_moving(scans, k, b)) return;
+    const Vec2& q = scans.point(k, b);
+    if ((q - pose.position).squaredNorm() > r2) return;
+    worst = std::max(worst, relative_velocity_cost(pose.position, pose.velocity, q,
+                                                   scans.velocity(k, b)));
+  });
+  return worst;
+}
+
+void SocialScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) const {
+  const auto& pts = trajectory.points;
+  if (pts.size() < 2 || config_.social_weight == 0.0) return;
+  double sum = 0.0;
+  for (std::size_t k = 1; k < pts.size(); ++k) sum += pose_cost(pts[k]);
+  cost.social = config_.social_weight * sum / static_cast<double>(pts.size() - 1);
+}
+
+TrajectoryScorer::TrajectoryScorer(const ScoringConfig& config)
+    : config_(config), pose_wise_(config), social_(config) {}
+
+void TrajectoryScorer::prepare(const PropagatedScans& scans, const Vec2& waypoint) {
+  const ScoringContext context{&scans, waypoint};
+  pose_wise_.prepare(context);
+  social_.prepare(context);
+  prepared_ = true;
+}
+
+TrajectoryCost TrajectoryScorer::score(const Trajectory& trajectory) const {
+  require_input(prepared_, "TrajectoryScorer", "prepared with the propagated scans before score()",
+                "not prepared");
+  TrajectoryCost cost;
+  pose_wise_.score(trajectory, cost);
+  if (config_.social_weight > 0.0) social_.score(trajectory, cost);
+  cost.total = cost.terminal + cost.obstacle + cost.social;
+  return cost;
+}
+
+std::vector<TrajectoryCost> TrajectoryScorer::score(
+    const std::vector<Trajectory>& trajectories) const {
+  std::vector<TrajectoryCost> out;
+  out.reserve(trajectories.size());
+  for (const Trajectory& t : trajectories) out.push_back(score(t));
+  return out;
+}
+
+long TrajectoryScorer::best(const std::vector<TrajectoryCost>& costs) {
+  long best = -1;
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    if (!std::isfinite(costs[i].total)) continue;
+    if (best < 0 || costs[i].total < costs[static_cast<std::size_t>(best)].total) {
+      best = static_cast<long>(i);
+    }
+  }
+  return best;
+}
+
+}  // namespace dynamic_gap

@@ -1,0 +1,225 @@
+// Gap tube feasibility [paper: Pursuit Guidance Analysis] on tubes from propagate_gaps, with
+// hand-derived intercept times and lifespans (see test_propagation.cpp for the scenes).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/feasibility.hpp"
+#include "dynamic_gap/propagation.hpp"
+
+using namespace dynamic_gap;
+
+namespace {
+const Vec2 kStill = Vec2::Zero();
+GapPoint pt(const Vec2& p, const Vec2& v, long track = -1, long ungap = -1) {
+  GapPoint q;
+  q.position = p;
+  q.range = p.norm();
+  q.bearing = bearing_of(p);
+  q.velocity = v;
+  q.track_id = track;
+  q.ungap_id = ungap;
+  return q;
+}
+Gap gap(const GapPoint& right, const GapPoint& left) {
+  Gap g;
+  g.kind = GapKind::Swept;
+  g.right() = right;
+  g.left() = left;
+  return g;
+}
+GapTube tube_of(const Gap& g, double lifespan, bool available = true) {
+  GapTube t;
+  t.segments.push_back({g, 0.0, lifespan, available});
+  return t;
+}
+PropagationConfig fine() {
+  PropagationConfig c;
+  c.event_tolerance = 1e-7;
+  return c;
+}
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST(FeasibilityConfig, InvalidMarginNamesFieldAndValue) {
+  EXPECT_NO_THROW(FeasibilityConfig{}.validate());
+  FeasibilityConfig c;
+  c.lifespan_margin = -0.5;
+  try {
+    c.validate();
+    FAIL();
+  } catch (const InvalidConfig& e) {
+    EXPECT_STREQ(e.what(), "feasibility.lifespan_margin must be finite and >= 0 (got -0.5)");
+  }
+  const GapTube t = tube_of(gap(pt(polar_point(2, -0.3), kStill), pt(polar_point(2, 0.3), kStill)), 5.0);
+  EXPECT_THROW(evaluate_tube(t, 0.5, std::nullopt, c), InvalidConfig);
+  EXPECT_THROW(evaluate_tube(t, 0.0), InvalidInput);
+}
+
+TEST(Feasibility, StaticGapInFrontIsFeasible) {
+  // Goal at the middle of the chord, (2 cos 0.3, 0): t = 2 cos(0.3) / 0.5 = 3.8213 s < 5 s.
+  const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), kStill), pt(polar_point(2, 0.3), kStill))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, true);
+  const FeasibilityResult r = evaluate_tube(tubes[0], 0.5);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(r.failure, Infeasibility::None);
+  EXPECT_TRUE(r.reason.empty());
+  EXPECT_EQ(r.segment, 0);
+  EXPECT_EQ(r.start_time, 0.0);
+  EXPECT_NEAR(r.interception.heading, 0.0, 1e-12);
+  EXPECT_NEAR(r.interception.time, 2 * std::cos(0.3) / 0.5, 1e-12);
+  EXPECT_NEAR(r.arrival_time(), 3.8213, 1e-4);
+  EXPECT_NEAR((r.goal.position - Vec2(2 * std::cos(0.3), 0.0)).norm(), 0.0, 1e-12);
+}
+
+TEST(Feasibility, GapClosingBeforeTheRobotArrivesIsInfeasible) {
+  // The crossing pair of test_propagation: closes at t_c = 4 sin(0.3) = 1.182 s; its goal
+  // (2 cos 0.3, 0) is static, so PN needs 3.82 s at 0.5 m/s.
+  const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), {0.0, 0.5}), pt(polar_point(2, 0.3), {0.0, -0.5}))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, false, fine());
+  ASSERT_EQ(tubes[0].segments.size(), 2u);
+  const FeasibilityResult r = evaluate_tube(tubes[0], 0.5);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.failure, Infeasibility::ClosesFirst);
+  EXPECT_STREQ(to_string(r.failure), "closes_first");
+  EXPECT_EQ(r.segment, 0);
+  EXPECT_TRUE(has(r.reason, "closes at t=1.18")) << r.reason;
+  EXPECT_TRUE(has(r.reason, "intercepts its goal at t=3.82")) << r.reason;
+  // A robot fast enough gets through first: 2 cos(0.3) / 2 = 0.955 s < 1.182 s.
+  EXPECT_TRUE(evaluate_tube(tubes[0], 2.0).feasible);
+  // ... unless the margin asks for more than the 0.227 s to spare.
+  FeasibilityConfig c;
+  c.lifespan_margin = 0.3;
+  EXPECT_EQ(evaluate_tube(tubes[0], 2.0, std::nullopt, c).failure, Infeasibility::ClosesFirst);
+}
+
+TEST(Feasibility, GapRecedingTooFastIsInfeasible) {
+  const Vec2 v(1.0, 0.0);  // the whole gap moves away at 1 m/s, the robot drives 0.5 m/s
+  const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), v), pt(polar_point(2, 0.3), v))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, true);
+  ASSERT_EQ(tubes[0].segments.size(), 1u);  // it keeps its shape: one segment
+  const FeasibilityResult r = evaluate_tube(tubes[0], 0.5);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.failure, Infeasibility::Kinematic);
+  EXPECT_TRUE(has(r.reason, "recedes")) << r.reason;
+}
+
+TEST(Feasibility, ClosedThenReopenedGapIsReachedAfterWaiting) {
+  // The passing agents of test_propagation: A is open until 5/3 s and reopens at 7/3 s between
+  // agent 2's top (3, 1.7 - 0.75 t) and agent 1's bottom (2, -1.2 + 0.5 t).
+  const Vec2 v1(0.0, 0.5), v2(0.0, -0.75);
+  const std::vector<Gap> g = {
+      gap(pt(polar_point(4.0, -1.5), kStill, 0), pt({2.0, -1.2}, v1, 1, 0)),
+      gap(pt({2.0, -0.8}, v1, 2, 0), pt({3.0, 1.3}, v2, 3, 1)),
+      gap(pt({3.0, 1.7}, v2, 4, 1), pt(polar_point(4.0, 1.5), kStill, 5))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, false, fine());
+  const GapTube& a = tubes[1];
+  ASSERT_EQ(a.segments.size(), 4u);
+  FeasibilityConfig strict;
+  strict.reject_beyond_horizon = true;  // make the reopened segment's end (5 s) count
+  // At 1 m/s segment 0 fails: goal (2.5, 0.25) moving (0, -0.125) needs ~2.5 s > 5/3 s, so
+  // the robot flies that PN heading for 5/3 s, holds while A is closed, and at 7/3 s aims from
+  // there at the reopened goal: the middle of (3, -0.05) and (2, -1/30), moving (0, -0.125).
+  const Interception first = parallel_navigation({2.5, 0.25}, {0.0, -0.125}, 1.0);
+  ASSERT_TRUE(first.feasible);
+  EXPECT_GT(first.time, 5.0 / 3);
+  const Vec2 held = polar_point(5.0 / 3, first.heading);
+  const Vec2 goal(2.5, 0.5 * (-0.05 - 1.0 / 30));
+  const Interception expected = parallel_navigation(goal - held, {0.0, -0.125}, 1.0);
+  ASSERT_TRUE(expected.feasible);
+  const FeasibilityResult r = evaluate_tube(a, 1.0, std::nullopt, strict);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(r.segment, 3);
+  EXPECT_NEAR(r.start_time, 7.0 / 3, 1e-6);
+  EXPECT_NEAR((r.start_position - held).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((r.goal.position - goal).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(r.interception.time, expected.time, 1e-5);
+  EXPECT_NEAR(r.interception.heading, expected.heading, 1e-5);
+  EXPECT_NEAR((r.interception.point - (goal + Vec2(0.0, -0.125) * expected.time)).norm(), 0.0, 1e-5);
+  EXPECT_LE(r.arrival_time(), 5.0);
+  // At 0.4 m/s: held at 0.67 m, the reopened goal ~1.8 m away needs more than the 2.67 s left.
+  const FeasibilityResult slow = evaluate_tube(a, 0.4, std::nullopt, strict);
+  EXPECT_FALSE(slow.feasible);
+  EXPECT_EQ(slow.failure, Infeasibility::ClosesFirst);
+  EXPECT_EQ(slow.segment, 0);
+  EXPECT_TRUE(has(slow.reason, "and 1 later available segment")) << slow.reason;
+  // Without the strict horizon the reopened segment is the last one and open-ended.
+  EXPECT_TRUE(evaluate_tube(a, 0.4).feasible);
+}
+
+TEST(Feasibility, HorizonIsNotTheGapsDeath) {
+  // Static goal 3 m ahead: 7.5 s at 0.4 m/s, beyond the 5 s horizon, but the gap never ends.
+  const Gap g = gap(pt(polar_point(3 / std::cos(0.3), -0.3), kStill), pt(polar_point(3 / std::cos(0.3), 0.3), kStill));
+  const std::vector<GapTube> tubes = propagate_gaps({g}, false);
+  const FeasibilityResult r = evaluate_tube(tubes[0], 0.4);
+  EXPECT_TRUE(r.feasible) << r.reason;
+  EXPECT_NEAR(r.interception.time, 7.5, 1e-12);
+  FeasibilityConfig strict;
+  strict.reject_beyond_horizon = true;
+  const FeasibilityResult s = evaluate_tube(tubes[0], 0.4, std::nullopt, strict);
+  EXPECT_EQ(s.failure, Infeasibility::ClosesFirst);
+  EXPECT_TRUE(has(s.reason, "reaches the horizon")) << s.reason;
+}
+
+TEST(Feasibility, TruncatedTubeRejectsLateIntercept) {
+  // Earlier-version mode: the crossing gap's only segment ends at its first change, 1.18 s,
+  // which is a real end even though it is the last segment.
+  const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), {0.0, 0.5}), pt(polar_point(2, 0.3), {0.0, -0.5}))};
+  PropagationConfig c = fine();
+  c.truncate_at_first_change = true;
+  const std::vector<GapTube> tubes = propagate_gaps(g, false, c);
+  ASSERT_TRUE(tubes[0].truncated);
+  const FeasibilityResult r = evaluate_tube(tubes[0], 0.5);
+  EXPECT_EQ(r.failure, Infeasibility::ClosesFirst);
+  EXPECT_TRUE(has(r.reason, "changes at t=1.18")) << r.reason;
+}
+
+TEST(Feasibility, ClosedTubeAndNonConvexGap) {
+  const Gap g = gap(pt(polar_point(2, -0.3), kStill), pt(polar_point(2, 0.3), kStill));
+  const FeasibilityResult closed = evaluate_tube(tube_of(g, 5.0, false), 1.0);
+  EXPECT_EQ(closed.failure, Infeasibility::NoAvailableSegment);
+  EXPECT_EQ(closed.segment, -1);
+  EXPECT_FALSE(closed.reason.empty());
+  EXPECT_EQ(evaluate_tube(GapTube{}, 1.0).failure, Infeasibility::NoAvailableSegment);
+  const Gap wide = gap(pt(polar_point(2, -2.0), kStill), pt(polar_point(2, 2.0), kStill));
+  const FeasibilityResult r = evaluate_tube(tube_of(wide, 5.0), 1.0);
+  EXPECT_EQ(r.failure, Infeasibility::NotConvex);
+  EXPECT_TRUE(has(r.reason, "not in (0, pi)")) << r.reason;
+}
+
+TEST(Feasibility, CourseCrossingTheGapLineOutsideIsRejected) {
+  // pursuit_guidance's passes_between example: the left point sweeps down past the goal's
+  // line of sight before the intercept.
+  const Gap g = gap(pt({2.0, -0.5}, kStill), pt({2.0, 0.5}, {0.0, -1.0}));
+  const GapTube t = tube_of(g, 5.0);
+  const FeasibilityResult r = evaluate_tube(t, 1.0);
+  EXPECT_EQ(r.failure, Infeasibility::PassesOutside);
+  FeasibilityConfig c;
+  c.require_passing = false;
+  EXPECT_TRUE(evaluate_tube(t, 1.0, std::nullopt, c).feasible);
+}
+
+TEST(Feasibility, WaypointBiasesTheGoal) {
+  const Gap g = gap(pt(polar_point(2, -0.3), kStill), pt(polar_point(2, 0.3), kStill));
+  const FeasibilityResult r = evaluate_tube(tube_of(g, 5.0), 1.0, Vec2(5.0, 5.0));
+  ASSERT_TRUE(r.feasible);
+  EXPECT_NEAR((r.goal.position - g.left().position).norm(), 0.0, 1e-12);  // waypoint left of the gap
+}
+
+TEST(Feasibility, PruneKeepsFeasibleTubesInOrder) {
+  const Gap near = gap(pt(polar_point(2, -0.3), kStill), pt(polar_point(2, 0.3), kStill));
+  const Vec2 away(1.0, 0.0);
+  const Gap fleeing = gap(pt(polar_point(2, 1.0), away), pt(polar_point(2, 1.5), away));
+  const std::vector<GapTube> tubes = {tube_of(near, 5.0), tube_of(fleeing, 5.0), tube_of(near, 5.0)};
+  const std::vector<FeasibilityResult> res = evaluate_tubes(tubes, 0.5);
+  ASSERT_EQ(res.size(), 3u);
+  EXPECT_TRUE(res[0].feasible);
+  EXPECT_FALSE(res[1].feasible);
+  const std::vector<FeasibleTube> kept = prune_infeasible(tubes, res);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_TRUE(kept[0].result.feasible && kept[1].result.feasible);
+  EXPECT_THROW(prune_infeasible(tubes, {res[0]}), InvalidInput);
+}

@@ -1,0 +1,291 @@
+// Gap trajectory rollout [paper: Gap Trajectory Rollout]: PN lines, tube chaining, ungap
+// trailing, and the unicycle-feasible variant.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/pursuit_guidance.hpp"
+#include "dynamic_gap/rollout.hpp"
+
+using namespace dynamic_gap;
+
+namespace {
+
+GapGoal goal_at(const Vec2& p, const Vec2& v = Vec2::Zero()) {
+  GapGoal g;
+  g.position = p;
+  g.velocity = v;
+  return g;
+}
+
+RolloutConfig config_for(RobotModel m) {
+  RolloutConfig c;  // step 0.5 s, horizon 5 s, 0.4 m/s, 0.8 rad/s
+  c.model = m;
+  return c;
+}
+
+const TrajectoryPoint* point_at(const Trajectory& t, double time) {
+  for (const TrajectoryPoint& p : t.points)
+    if (std::abs(p.time - time) < 1e-9) return &p;
+  return nullptr;
+}
+
+void expect_times_increase(const Trajectory& t) {
+  ASSERT_FALSE(t.empty());
+  EXPECT_EQ(t.points.front().time, 0.0);
+  EXPECT_EQ(t.points.front().position, Vec2::Zero());
+  for (std::size_t k = 1; k < t.points.size(); ++k)
+    EXPECT_GT(t.points[k].time, t.points[k - 1].time + 1e-9) << "point " << k;
+}
+
+std::string model_name(const testing::TestParamInfo<RobotModel>& info) {
+  return info.param == RobotModel::Holonomic ? "Holonomic" : "DifferentialDrive";
+}
+
+}  // namespace
+
+TEST(Rollout, StaticGoalIsAStraightLineReachedAtRangeOverSpeed) {
+  // r = 1.2 m at bearing 0.7 rad, v = 0.4 m/s: met at t = 3 s; then 0.5 m more (1.25 s).
+  const RolloutConfig c = config_for(RobotModel::Holonomic);
+  const Vec2 u(std::cos(0.7), std::sin(0.7));
+  const Trajectory t = rollout_goal(goal_at(1.2 * u), c);
+  expect_times_increase(t);
+  EXPECT_EQ(t.source, TrajectorySource::GapTube);
+  ASSERT_EQ(t.points.size(), 10u);  // 0, 0.5, ..., 4.0, and 4.25
+  for (const TrajectoryPoint& p : t.points) {
+    EXPECT_NEAR((p.position - 0.4 * p.time * u).norm(), 0.0, 1e-12) << "t=" << p.time;
+    EXPECT_NEAR(p.heading, 0.7, 1e-12);
+    EXPECT_NEAR((p.velocity - 0.4 * u).norm(), 0.0, 1e-12);
+  }
+  const TrajectoryPoint* met = point_at(t, 3.0);
+  ASSERT_NE(met, nullptr);
+  EXPECT_NEAR((met->position - 1.2 * u).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(t.duration(), 4.25, 1e-12);
+  EXPECT_NEAR((t.points.back().position - 1.7 * u).norm(), 0.0, 1e-12);
+}
+
+TEST(Rollout, CrossingGoalIsMetAtTheInterceptTime) {
+  // Goal at (1.2, 0) moving (0, 0.24), v_e = 0.4: sin(theta_e) = 0.24 / 0.4 = 0.6, so
+  // cos(theta_e) = 0.8 and t = 1.2 / (0.4 * 0.8) = 3.75 s; the goal is then at (1.2, 0.9),
+  // and the robot flew 0.4 * 3.75 = 1.5 m along (0.8, 0.6): the same point.
+  const Trajectory t = rollout_goal(goal_at({1.2, 0.0}, {0.0, 0.24}), config_for(RobotModel::Holonomic));
+  expect_times_increase(t);
+  const TrajectoryPoint* met = point_at(t, 3.75);
+  ASSERT_NE(met, nullptr) << "the intercept time is a trajectory point";
+  EXPECT_NEAR((met->position - Vec2(1.2, 0.9)).norm(), 0.0, 1e-9);
+  for (const TrajectoryPoint& p : t.points)
+    EXPECT_NEAR((p.position - 0.4 * p.time * Vec2(0.8, 0.6)).norm(), 0.0, 1e-9) << p.time;
+  // Past the intercept, along the same heading, until the horizon (3.75 + 1.25 = 5).
+  EXPECT_NEAR(t.duration(), 5.0, 1e-12);
+}
+
+TEST(Rollout, FarGoalIsCutAtTheHorizon) {
+  const Trajectory t = rollout_goal(goal_at({3.0, 0.0}), config_for(RobotModel::Holonomic));
+  EXPECT_NEAR(t.duration(), 5.0, 1e-12);
+  EXPECT_NEAR((t.points.back().position - Vec2(2.0, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(t.points.size(), 11u);
+}
+
+TEST(Rollout, ClosedThenReopenedTubeIdlesDuringTheClosure) {
+  // Segment 0 [0, 1): static goal at (2, 0), not reached: the robot is at (0.4, 0) at t = 1.
+  // Segment 1 [1, 2): closed: hold at (0.4, 0).
+  // Segment 2 [2, 5): goal at (1.0, 0.8): 1 m away along (0.6, 0.8), met at 2 + 2.5 = 4.5 s,
+  // then 0.5 s more on the same heading: (1.12, 0.96) at the horizon.
+  GapTube tube;
+  tube.segments.resize(3);
+  tube.segments[0].start = 0.0, tube.segments[0].lifespan = 1.0;
+  tube.segments[1].start = 1.0, tube.segments[1].lifespan = 1.0, tube.segments[1].available = false;
+  tube.segments[2].start = 2.0, tube.segments[2].lifespan = 3.0;
+  const std::vector<GapGoal> goals{goal_at({2.0, 0.0}), goal_at({9.0, 9.0}), goal_at({1.0, 0.8})};
+  const Trajectory t = rollout_tube(tube, goals, config_for(RobotModel::Holonomic));
+  expect_times_increase(t);
+  for (double time : {1.0, 1.5, 2.0}) {
+    const TrajectoryPoint* p = point_at(t, time);
+    ASSERT_NE(p, nullptr) << time;
+    EXPECT_NEAR((p->position - Vec2(0.4, 0.0)).norm(), 0.0, 1e-12) << time;
+    if (time < 2.0) EXPECT_EQ(p->velocity, Vec2::Zero()) << time;
+  }
+  // Leaving at t = 2 toward the reopened gap's goal.
+  EXPECT_NEAR((point_at(t, 2.0)->velocity - 0.4 * Vec2(0.6, 0.8)).norm(), 0.0, 1e-12);
+  const TrajectoryPoint* met = point_at(t, 4.5);
+  ASSERT_NE(met, nullptr);
+  EXPECT_NEAR((met->position - Vec2(1.0, 0.8)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(t.duration(), 5.0, 1e-12);
+  EXPECT_NEAR((t.points.back().position - Vec2(1.12, 0.96)).norm(), 0.0, 1e-9);
+}
+
+TEST(Rollout, ReopenedMovingGoalIsPursuedFromWhereTheRobotIs) {
+  // As above, but segment 2's goal moves: PN from (0.4, 0) at t = 2 with the goal's state at
+  // its start, so the intercept is 2 + t_pn at the goal's position then.
+  GapTube tube;
+  tube.segments.resize(3);
+  tube.segments[0].lifespan = 1.0;
+  tube.segments[1].start = 1.0, tube.segments[1].lifespan = 1.0, tube.segments[1].available = false;
+  tube.segments[2].start = 2.0, tube.segments[2].lifespan = 3.0;
+  const GapGoal g2 = goal_at({1.2, 0.3}, {0.0, -0.1});
+  const Trajectory t =
+      rollout_tube(tube, {goal_at({2.0, 0.0}), GapGoal{}, g2}, config_for(RobotModel::Holonomic));
+  const Interception pn = parallel_navigation(g2.position - Vec2(0.4, 0.0), g2.velocity, 0.4);
+  ASSERT_TRUE(pn.feasible);
+  const TrajectoryPoint* met = point_at(t, 2.0 + pn.time);
+  ASSERT_NE(met, nullptr);
+  EXPECT_NEAR((met->position - (g2.position + g2.velocity * pn.time)).norm(), 0.0, 1e-9);
+}
+
+TEST(Rollout, TubeGoalsArePlacedAtTheGapCentreWithoutAWaypoint) {
+  GapTube tube;
+  tube.segments.resize(1);
+  tube.segments[0].lifespan = 5.0;
+  Gap& g = tube.segments[0].gap;
+  g.right().position = {1.0, -0.5};
+  g.left().position = {1.0, 0.5};
+  for (Side s : kSides) {
+    g.point(s).range = g.point(s).position.norm();
+    g.point(s).bearing = bearing_of(g.point(s).position);
+  }
+  const Trajectory t = rollout_tube(tube, config_for(RobotModel::Holonomic));
+  const TrajectoryPoint* met = point_at(t, 2.5);  // (1, 0) at 0.4 m/s
+  ASSERT_NE(met, nullptr);
+  EXPECT_NEAR((met->position - Vec2(1.0, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_THROW(rollout_tube(tube, std::vector<GapGoal>{}, RolloutConfig{}), InvalidInput);
+}
+
+TEST(Rollout, UngapTrajectoryTrailsTheRecedingObstacle) {
+  // Goal (0.6, 0) receding at (0.2, 0): closing speed 0.4 - 0.2, met at t = 3 s at (1.2, 0),
+  // then shadowing it with (0.2, 0): (1.6, 0) at the horizon.
+  const Trajectory t = rollout_ungap(goal_at({0.6, 0.0}, {0.2, 0.0}), config_for(RobotModel::Holonomic));
+  expect_times_increase(t);
+  EXPECT_EQ(t.source, TrajectorySource::Ungap);
+  EXPECT_NEAR((point_at(t, 3.0)->position - Vec2(1.2, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((point_at(t, 4.0)->velocity - Vec2(0.2, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(t.duration(), 5.0, 1e-12);
+  EXPECT_NEAR((t.points.back().position - Vec2(1.6, 0.0)).norm(), 0.0, 1e-9);
+}
+
+TEST(Rollout, IdleStandsStill) {
+  const Trajectory t = idle_trajectory(RolloutConfig{});
+  EXPECT_EQ(t.source, TrajectorySource::Idle);
+  EXPECT_EQ(t.points.size(), 11u);
+  for (const TrajectoryPoint& p : t.points) EXPECT_EQ(p.position, Vec2::Zero());
+}
+
+TEST(Rollout, ValidateNamesTheField) {
+  RolloutConfig c;
+  c.step = 0.0;
+  try {
+    c.validate();
+    FAIL() << "expected InvalidConfig";
+  } catch (const InvalidConfig& e) {
+    EXPECT_NE(std::string(e.what()).find("rollout.step must be > 0 (got 0)"), std::string::npos);
+  }
+  c = RolloutConfig{};
+  c.max_angular_velocity = -1.0;
+  EXPECT_THROW(rollout_goal(goal_at({1.0, 0.0}), c), InvalidConfig);
+}
+
+TEST(RolloutUnicycle, NeverExceedsTheTurnRateAndOnlyDrivesForward) {
+  const RolloutConfig c = config_for(RobotModel::DifferentialDrive);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-1.5, 1.5), vel(-0.2, 0.2);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Trajectory t = rollout_goal(goal_at({pos(rng), pos(rng)}, {vel(rng), vel(rng)}), c);
+    expect_times_increase(t);
+    EXPECT_EQ(t.points.front().heading, 0.0);  // starts facing +x
+    for (std::size_t k = 1; k < t.points.size(); ++k) {
+      const TrajectoryPoint &a = t.points[k - 1], &b = t.points[k];
+      const double dt = b.time - a.time;
+      EXPECT_LE(std::abs(wrap_angle(b.heading - a.heading)), c.max_angular_velocity * dt + 1e-9);
+      // 1e-8: sample times are snapped to the grid within 1e-9 s.
+      EXPECT_LE((b.position - a.position).norm(), c.max_speed * dt + 1e-8);
+    }
+    for (const TrajectoryPoint& p : t.points) {  // velocity along the body axis, forward
+      const Vec2 axis(std::cos(p.heading), std::sin(p.heading));
+      EXPECT_NEAR(cross(axis, p.velocity), 0.0, 1e-12);
+      EXPECT_GE(axis.dot(p.velocity), -1e-12);
+    }
+  }
+}
+
+TEST(RolloutUnicycle, TurnsInPlaceThenReachesAGoalToTheSide) {
+  // Goal at (0, 1): 90 degrees off the nose. Speed is max(0, cos(error)) * v_max, so the
+  // robot first turns in place; it reaches the goal later than the holonomic line (2.5 s).
+  const RolloutConfig c = config_for(RobotModel::DifferentialDrive);
+  const Trajectory t = rollout_goal(goal_at({0.0, 1.0}), c);
+  EXPECT_NEAR(t.points[1].position.norm(), 0.0, 0.05);  // barely moved in the first 0.5 s
+  EXPECT_GT(t.points[1].heading, 0.3);
+  double closest = 1e9, when = 0.0;
+  for (const TrajectoryPoint& p : t.points) {
+    const double d = (p.position - Vec2(0.0, 1.0)).norm();
+    if (d < closest) closest = d, when = p.time;
+  }
+  EXPECT_LT(closest, 0.02);
+  EXPECT_GT(when, 2.5);
+  EXPECT_LT(when, 5.0);
+}
+
+TEST(RolloutUnicycle, ClosedSegmentTurnsTowardTheReopeningGap) {
+  GapTube tube;
+  tube.segments.resize(2);
+  tube.segments[0].lifespan = 2.0, tube.segments[0].available = false;
+  tube.segments[1].start = 2.0, tube.segments[1].lifespan = 3.0;
+  const Trajectory t = rollout_tube(tube, {GapGoal{}, goal_at({0.0, 1.0})},
+                                    config_for(RobotModel::DifferentialDrive));
+  const TrajectoryPoint* p = point_at(t, 2.0);
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->position, Vec2::Zero());            // idled...
+  // ...but turned toward the goal, in 40 ticks of 0.05 s: 0.04 rad per tick while
+  // 4 * error >= 0.8 (35 ticks: error pi/2 - 1.4 = 0.1708), then error *= 1 - 4 * 0.05
+  // per tick (5 ticks): 0.1708 * 0.8^5 = 0.0560 rad left.
+  EXPECT_NEAR(p->heading, kPi / 2 - 0.0560, 1e-3);
+}
+
+class RolloutModels : public testing::TestWithParam<RobotModel> {};
+
+TEST_P(RolloutModels, GoalStraightAheadIsTheSameLineForBothModels) {
+  const Trajectory t = rollout_goal(goal_at({1.2, 0.0}), config_for(GetParam()));
+  const TrajectoryPoint* met = point_at(t, 3.0);
+  ASSERT_NE(met, nullptr);
+  EXPECT_NEAR((met->position - Vec2(1.2, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(t.duration(), 4.25, 1e-9);
+  for (const TrajectoryPoint& p : t.points) EXPECT_NEAR(p.position.y(), 0.0, 1e-12);
+}
+
+TEST_P(RolloutModels, MirroredGoalGivesTheMirroredTrajectory) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-1.5, 1.5), vel(-0.3, 0.3);
+  const RolloutConfig c = config_for(GetParam());
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vec2 p(pos(rng), pos(rng)), v(vel(rng), vel(rng));
+    const Trajectory a = rollout_goal(goal_at(p, v), c);
+    const Trajectory b = rollout_goal(goal_at({p.x(), -p.y()}, {v.x(), -v.y()}), c);
+    // Closed-loop PN near the intercept divides by a vanishing range, so rounding differences
+    // between the two runs grow to ~1e-8; a sign error would show at the metre scale.
+    ASSERT_EQ(a.points.size(), b.points.size());
+    for (std::size_t k = 0; k < a.points.size(); ++k) {
+      EXPECT_NEAR(a.points[k].time, b.points[k].time, 1e-6);
+      EXPECT_NEAR(a.points[k].position.x(), b.points[k].position.x(), 1e-6);
+      EXPECT_NEAR(a.points[k].position.y(), -b.points[k].position.y(), 1e-6);
+    }
+  }
+}
+
+TEST_P(RolloutModels, TubeIdlesWhileClosed) {
+  GapTube tube;
+  tube.segments.resize(2);
+  tube.segments[0].lifespan = 2.0, tube.segments[0].available = false;
+  tube.segments[1].start = 2.0, tube.segments[1].lifespan = 3.0;
+  const Trajectory t = rollout_tube(tube, {GapGoal{}, goal_at({0.8, 0.0})}, config_for(GetParam()));
+  for (const TrajectoryPoint& p : t.points) {
+    if (p.time <= 2.0 + 1e-9) EXPECT_EQ(p.position, Vec2::Zero()) << p.time;
+  }
+  const TrajectoryPoint* met = point_at(t, 4.0);  // 0.8 m at 0.4 m/s after t = 2
+  ASSERT_NE(met, nullptr);
+  EXPECT_NEAR((met->position - Vec2(0.8, 0.0)).norm(), 0.0, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, RolloutModels,
+                         testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
+                         model_name);

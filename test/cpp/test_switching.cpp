@@ -1,0 +1,125 @@
+// Event-based trajectory switching [paper: Gap Trajectory Comparison]: one case per trigger.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/switching.hpp"
+
+using namespace dynamic_gap;
+
+namespace {
+/// Straight 4 s trajectory from the origin to (2, 0) at 0.5 m/s, poses every 0.5 s.
+CurrentTrajectory tracking(double elapsed) {
+  CurrentTrajectory c;
+  for (int k = 0; k <= 8; ++k) {
+    TrajectoryPoint p;
+    p.time = 0.5 * k;
+    p.position = {0.25 * k, 0.0};
+    p.velocity = {0.5, 0.0};
+    c.trajectory.points.push_back(p);
+  }
+  c.elapsed = elapsed;
+  c.robot_position = {0.5 * elapsed, 0.0};  // on schedule
+  c.cost = 1.2;
+  c.feasible = true;
+  return c;
+}
+}  // namespace
+
+TEST(SwitchingConfig, InvalidFieldsNameFieldAndValue) {
+  EXPECT_NO_THROW(SwitchingConfig{}.validate());
+  SwitchingConfig c;
+  c.finish_distance = -0.1;
+  try {
+    c.validate();
+    FAIL() << "no throw";
+  } catch (const InvalidConfig& e) {
+    EXPECT_STREQ(e.what(), "switching.finish_distance must be finite and >= 0 (got -0.1)");
+  }
+  c = SwitchingConfig{};
+  c.finish_time_margin = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(c.validate(), InvalidConfig);
+}
+
+TEST(Switching, KeepsAHealthyTrajectory) {
+  const SwitchDecision d = decide_switch(tracking(1.0), {});
+  EXPECT_FALSE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::Keep);
+  EXPECT_EQ(d.detail, "keep");
+}
+
+TEST(Switching, NoCurrentTrajectory) {
+  const SwitchDecision d = decide_switch(std::nullopt, {});
+  EXPECT_TRUE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::NoCurrent);
+  CurrentTrajectory empty;  // an empty trajectory is nothing to track either
+  EXPECT_EQ(decide_switch(empty, {}).reason, SwitchReason::NoCurrent);
+}
+
+TEST(Switching, FinishedByTime) {
+  // Duration 4 s: at 4 s it is over; 3.9 s with a 0.2 s margin too; 3.9 s without is not.
+  CurrentTrajectory c = tracking(4.0);
+  c.robot_position = {1.0, 0.0};  // behind schedule, 1 m from the end: only time says done
+  SwitchDecision d = decide_switch(c, {});
+  EXPECT_TRUE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::FinishedTime);
+  c.elapsed = 3.9;
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Keep);
+  SwitchingConfig margin;
+  margin.finish_time_margin = 0.2;
+  EXPECT_EQ(decide_switch(c, margin).reason, SwitchReason::FinishedTime);
+}
+
+TEST(Switching, FinishedByProximityToTheEnd) {
+  // At 2 s but already 0.05 m from the end (2, 0): within finish_distance 0.1 m.
+  CurrentTrajectory c = tracking(2.0);
+  c.robot_position = {1.95, 0.0};
+  const SwitchDecision d = decide_switch(c, {});
+  EXPECT_TRUE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::FinishedDistance);
+  c.robot_position = {1.85, 0.0};  // 0.15 m: not yet
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Keep);
+}
+
+TEST(Switching, CollisionCourse) {
+  CurrentTrajectory c = tracking(1.0);
+  c.cost = std::numeric_limits<double>::infinity();
+  SwitchDecision d = decide_switch(c, {});
+  EXPECT_TRUE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::CollisionCourse);
+  EXPECT_EQ(d.detail, "collision_course: re-scored cost inf");
+  c.cost = std::nan("");
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::CollisionCourse);
+  c.cost = 1e6;  // high but finite: not a collision, keep (no cost comparison)
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Keep);
+}
+
+TEST(Switching, InfeasibleGap) {
+  CurrentTrajectory c = tracking(1.0);
+  c.feasible = false;
+  const SwitchDecision d = decide_switch(c, {});
+  EXPECT_TRUE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::Infeasible);
+}
+
+TEST(Switching, FirstApplicableReasonWins) {
+  CurrentTrajectory c = tracking(4.5);
+  c.cost = std::numeric_limits<double>::infinity();
+  c.feasible = false;
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::FinishedTime);
+  c.elapsed = 1.0;
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::CollisionCourse);
+}
+
+TEST(Switching, ReasonNames) {
+  EXPECT_EQ(switch_reason_name(SwitchReason::NoCurrent), "no_current");
+  EXPECT_EQ(switch_reason_name(SwitchReason::FinishedTime), "finished_time");
+  EXPECT_EQ(switch_reason_name(SwitchReason::FinishedDistance), "finished_distance");
+  EXPECT_EQ(switch_reason_name(SwitchReason::CollisionCourse), "collision_course");
+  EXPECT_EQ(switch_reason_name(SwitchReason::Infeasible), "infeasible");
+  EXPECT_EQ(switch_reason_name(SwitchReason::Keep), "keep");
+}
