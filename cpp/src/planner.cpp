@@ -1,5 +1,6 @@
 #include "dynamic_gap/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -10,6 +11,9 @@
 
 namespace dynamic_gap {
 namespace {
+
+/// Track id pair that marks a trajectory straight to the waypoint (no gap behind it).
+constexpr long kWaypointTrack = -2;
 
 /// Milliseconds since a start point; diagnostics only.
 class Stopwatch {
@@ -45,6 +49,19 @@ std::vector<Vec2> obstacle_points(const PolarScan& scan) {
     if (!scan.is_free(i)) pts.push_back(scan.point(i));
   }
   return pts;
+}
+
+/// True when every return of the scan is more than `clearance` from the segment between the
+/// robot and p: the corridor to p is free now.
+bool corridor_clear(const PolarScan& scan, const Vec2& p, double clearance) {
+  const double len2 = p.squaredNorm();
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (scan.is_free(i)) continue;
+    const Vec2 q = scan.point(i);
+    const double s = len2 > 0.0 ? std::clamp(q.dot(p) / len2, 0.0, 1.0) : 0.0;
+    if ((q - s * p).norm() <= clearance) return false;
+  }
+  return true;
 }
 
 /// The gaps with every velocity set to zero: the static-world planner's view.
@@ -166,7 +183,14 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   std::vector<Trajectory> candidates;
   for (std::size_t i = 0; i < out.tubes.size(); ++i) {
     if (!out.feasibility[i].feasible) continue;
-    Trajectory t = rollout_tube(out.tubes[i], config_.rollout, waypoint);
+    Trajectory t;
+    try {
+      t = rollout_tube(out.tubes[i], config_.rollout, waypoint);
+    } catch (const InvalidInput&) {
+      // A later segment of the tube is not convex (span >= pi), so it has no goal on its
+      // chord: the tube cannot be rolled out and is no candidate.
+      continue;
+    }
     t.source = TrajectorySource::GapTube;
     t.index = static_cast<long>(i);
     candidates.push_back(std::move(t));
@@ -188,6 +212,18 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
     t.index = static_cast<long>(u);
     candidates.push_back(std::move(t));
     ids.push_back({right_end.track_id, left_end.track_id});
+  }
+  // The waypoint itself when nothing stands between it and the robot. A gap exists only at
+  // an obstacle edge or at range_max, so a robot in a room whose walls are all in range has
+  // no gap toward a goal inside the room; the authors' code hid this by counting the
+  // farthest return of each scan as "free". Scoring still checks this candidate against the
+  // propagated scans, so moving obstacles are accounted for.
+  if (corridor_clear(*perceived.scan, waypoint, config_.manipulation.inflated_radius())) {
+    Trajectory t = rollout_goal(GapGoal{waypoint, Vec2::Zero(), 0.5}, config_.rollout);
+    t.source = TrajectorySource::Waypoint;
+    t.index = -1;
+    candidates.push_back(std::move(t));
+    ids.push_back({kWaypointTrack, kWaypointTrack});
   }
   out.timings.rollout = watch.lap();
   return candidates;
@@ -214,6 +250,11 @@ Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double 
 }
 
 bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
+  if (t.track_ids[0] == kWaypointTrack) {
+    return std::any_of(out.candidates.begin(), out.candidates.end(), [](const Trajectory& c) {
+      return c.source == TrajectorySource::Waypoint;
+    });
+  }
   // The tracked trajectory's gap is identified by the tracks of its two points; it is still
   // feasible when a feasible tube (or receding ungap) of this cycle has both of them.
   for (std::size_t i = 0; i < out.tubes.size(); ++i) {

@@ -16,7 +16,10 @@ void bind_errors(py::module_& m) {
       .value("OK", Status::Ok)
       .value("INVALID_SCAN", Status::InvalidScan)
       .value("INVALID_EGO_MOTION", Status::InvalidEgoMotion)
-      .value("INVALID_TIME", Status::InvalidTime);
+      .value("INVALID_TIME", Status::InvalidTime)
+      .value("NO_PATH", Status::NoPath)
+      .value("GOAL_REACHED", Status::GoalReached)
+      .value("NO_SAFE_TRAJECTORY", Status::NoSafeTrajectory);
   m.def("status_name", &to_string, py::arg("status"), "Lower-case name used in logs.");
 }
 

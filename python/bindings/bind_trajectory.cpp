@@ -28,6 +28,7 @@ void bind_trajectory(py::module_& m) {
   py::enum_<TrajectorySource>(m, "TrajectorySource")
       .value("GAP_TUBE", TrajectorySource::GapTube)
       .value("UNGAP", TrajectorySource::Ungap)
+      .value("WAYPOINT", TrajectorySource::Waypoint)
       .value("IDLE", TrajectorySource::Idle);
 
   py::class_<Trajectory>(m, "Trajectory", "A candidate or chosen trajectory.")

@@ -27,4 +27,5 @@ void bind_switching(pybind11::module_& m);
 void bind_rollout(pybind11::module_& m);
 void bind_control(pybind11::module_& m);
 void bind_projection(pybind11::module_& m);
+void bind_planner(pybind11::module_& m);
 }  // namespace dynamic_gap::python

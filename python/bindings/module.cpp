@@ -27,4 +27,5 @@ PYBIND11_MODULE(_core, m) {
   bind_rollout(m);
   bind_control(m);
   bind_projection(m);
+  bind_planner(m);
 }

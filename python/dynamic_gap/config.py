@@ -35,6 +35,15 @@ def flatten(config: Any, prefix: str = "") -> Iterator[tuple[str, Any]]:
 def _coerce(name: str, current: Any, value: Any) -> Any:
     """The value in the type of the parameter's default; a bool must be a bool (YAML's
     yes/no included), an int must be integral."""
+    members = getattr(type(current), "__members__", None)
+    if members is not None:  # a bound enum: YAML gives its name, any case
+        if isinstance(value, type(current)):
+            return value
+        key = str(value).upper()
+        if key not in members:
+            names = ", ".join(n.lower() for n in members)
+            raise InvalidConfig(f"{name} must be one of {names} (got {value!r})")
+        return members[key]
     if isinstance(current, bool):
         if not isinstance(value, bool):
             raise InvalidConfig(f"{name} must be true or false (got {value!r})")

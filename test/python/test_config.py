@@ -52,3 +52,10 @@ def test_yaml_round_trip(tmp_path):
     with pytest.raises(dg.InvalidConfig, match="detection.min_gap_width must be finite"):
         cfg.load_yaml(path, dg.PerceptionConfig())
     assert math.isfinite(dg.PerceptionConfig().detection.min_gap_width)
+
+
+def test_enum_parameters_take_their_names():
+    c = cfg.apply(dg.PlannerConfig(), {"robot.model": "differential_drive", "mode": "static_gap"})
+    assert c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE and c.mode == dg.PlannerMode.STATIC_GAP
+    with pytest.raises(dg.InvalidConfig, match=r"robot.model must be one of holonomic, differential_drive \(got 'tank'\)"):
+        cfg.apply(dg.PlannerConfig(), {"robot.model": "tank"})

@@ -20,6 +20,7 @@ struct TrajectoryPoint {
 enum class TrajectorySource {
   GapTube,  ///< through a gap tube
   Ungap,    ///< trailing a receding obstacle inside an ungap
+  Waypoint, ///< straight to the local waypoint, when the corridor to it is clear in the scan
   Idle,     ///< standing still (no feasible candidate)
 };
 

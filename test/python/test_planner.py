@@ -1,0 +1,79 @@
+"""The Planner through the bindings: configuration from YAML, bad input, and closed-loop
+runs in synthetic rooms for both robot models (a stand-in until the simulator lands)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import dynamic_gap as dg
+from dynamic_gap import closed_loop
+from dynamic_gap import config as cfg
+from dynamic_gap.scene import Disc, Pose, Scene, Wall, box
+
+MODELS = [dg.RobotModel.HOLONOMIC, dg.RobotModel.DIFFERENTIAL_DRIVE]
+
+
+def planner_config(model):
+    c = dg.PlannerConfig()
+    return cfg.apply(c, {"robot": {"model": model}})
+
+
+def test_config_from_yaml_names_bad_fields(tmp_path):
+    path = tmp_path / "planner.yaml"
+    path.write_text("robot:\n  radius: 0.15\n  inflation_ratio: 1.25\nhorizon:\n  horizon: 4.0\n")
+    c = cfg.load_yaml(path, dg.PlannerConfig())
+    assert c.robot.radius == 0.15 and c.resolved().scoring.inflated_radius == pytest.approx(0.1875)
+    path.write_text("robot:\n  radius: -0.1\n")
+    with pytest.raises(dg.InvalidConfig, match=r"robot.radius must be finite and > 0 \(got -0.1\)"):
+        cfg.load_yaml(path, dg.PlannerConfig())
+
+
+def test_bad_input_gives_a_status_and_a_zero_command():
+    p = dg.Planner()
+    scan = dg.LaserScan(-math.pi, 2 * math.pi / 360, 0.05, 5.0, [math.nan] * 360)
+    out = p.update(dg.PlannerInput(scan, path=[np.array([2.0, 0.0])], time=0.0))
+    assert out.status == dg.Status.NO_SAFE_TRAJECTORY  # all NaN: unknown space everywhere
+    assert np.allclose(out.command.linear_velocity, 0.0) and out.command.angular_velocity == 0.0
+    empty = dg.LaserScan(-math.pi, 0.1, 0.05, 5.0, [])
+    out = p.update(dg.PlannerInput(empty, path=[np.array([2.0, 0.0])], time=1.0))
+    assert out.status == dg.Status.INVALID_SCAN and "scan.ranges.size()" in out.reason
+
+
+ROOM = box(-1.5, -2.5, 6.0, 2.5)
+DOORWAY = ROOM + (Wall((2.0, -2.5), (2.0, -0.5)), Wall((2.0, 0.5), (2.0, 2.5)))
+CROSSING = (Disc((2.5, -2.0), 0.25, (0.0, 0.5)),)
+
+
+@pytest.mark.parametrize("model", MODELS, ids=["holonomic", "diffdrive"])
+@pytest.mark.parametrize(
+    "walls, discs, start",
+    [
+        (ROOM, (), Pose(0.0, 0.0, 0.0)),
+        (ROOM, CROSSING, Pose(0.0, 0.0, 0.0)),
+        (DOORWAY, (), Pose(0.0, 0.0, 0.0)),
+        (DOORWAY, (Disc((3.5, -2.0), 0.25, (0.0, 0.4)),), Pose(0.0, -1.5, 0.5)),
+    ],
+    ids=["room", "room-crossing-agent", "doorway", "doorway-offset-agent"],
+)
+def test_reaches_the_goal_without_contact(model, walls, discs, start):
+    scene = Scene(walls=walls, discs=discs, start=start)
+    result = closed_loop.run(scene, (4.5, 0.0), planner_config(model), rate=10.0, timeout=40.0)
+    assert result.collisions == 0
+    assert result.min_clearance > 0.05
+    assert result.reached, f"stopped at {result.path[-1]} after {result.time} s"
+    # A 4.5 m trip at 0.4 m/s takes at least 11 s; more than 3x that would be a crawl.
+    assert 4.5 / 0.4 - 1.0 < result.time < 35.0
+
+
+def test_crossing_agent_makes_the_robot_wait_or_swerve():
+    """With the agent crossing the straight line to the goal, the robot must not meet it:
+    the smallest robot-agent distance stays above the inflated radius."""
+    scene = Scene(walls=ROOM, discs=CROSSING, start=Pose(0.0, 0.0, 0.0))
+    c = planner_config(dg.RobotModel.HOLONOMIC)
+    result = closed_loop.run(scene, (4.5, 0.0), c, rate=10.0, timeout=40.0)
+    gaps = []
+    for k, (x, y, _) in enumerate(result.path):
+        center = CROSSING[0].center_at(k / 10.0)
+        gaps.append(math.hypot(x - center[0], y - center[1]) - CROSSING[0].radius - c.robot.radius)
+    assert min(gaps) > 0.05, f"closest approach to the agent {min(gaps):.3f} m"
