@@ -73,6 +73,23 @@ def run_bench_command(args: argparse.Namespace) -> int:
     return importlib.import_module(BENCHMARKS[args.benchmark][1]).run(args)
 
 
+def add_params_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--yaml", type=Path, help="show the values this YAML file gives instead of the defaults")
+
+
+def run_params_command(args: argparse.Namespace) -> int:
+    """Prints every planner parameter by its dotted name, with its value."""
+    from dynamic_gap import PlannerConfig
+    from dynamic_gap import config as cfg
+
+    c = PlannerConfig()
+    if args.yaml:
+        c = cfg.load_yaml(args.yaml, c)
+    for name, value in cfg.flatten(c):
+        print(f"{name} = {value}")
+    return 0
+
+
 COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
     "perception": (
         "run the scan half (gaps, tracking, ungaps) over synthetic scans of moving discs and walls",
@@ -80,6 +97,7 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
         run_perception_command,
     ),
     "bench": ("run a benchmark and save its numbers", add_bench_arguments, run_bench_command),
+    "params": ("list every planner parameter (dotted name = value)", add_params_arguments, run_params_command),
 }
 
 

@@ -77,3 +77,41 @@ def test_crossing_agent_makes_the_robot_wait_or_swerve():
         center = CROSSING[0].center_at(k / 10.0)
         gaps.append(math.hypot(x - center[0], y - center[1]) - CROSSING[0].radius - c.robot.radius)
     assert min(gaps) > 0.05, f"closest approach to the agent {min(gaps):.3f} m"
+
+
+def test_benchmark_names_select_modes_and_social_cost():
+    from dynamic_gap.modes import planner_config as named
+
+    assert named("dgap+").mode == dg.PlannerMode.DYNAMIC_GAP_PLUS and named("dgap+").scoring.social_weight == 0
+    assert named("dgap+social").scoring.social_weight > 0
+    assert named("dgap").mode == dg.PlannerMode.DYNAMIC_GAP
+    assert named("static-gap", "diffdrive").robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
+    with pytest.raises(ValueError, match="planner must be one of"):
+        named("teb")
+
+
+def _moving_disc_outputs(mode):
+    """Five scans of a disc crossing ahead at 0.5 m/s, through a planner in `mode`."""
+    from dynamic_gap.modes import planner_config as named
+    from dynamic_gap.scene import ScanGeometry
+
+    scene = Scene(walls=ROOM, discs=(Disc((2.0, -1.0), 0.3, (0.0, 0.5)),), start=Pose())
+    p = dg.Planner(named(mode))
+    geometry = ScanGeometry.full_circle(512)
+    out = None
+    for k in range(6):
+        t = 0.1 * k
+        out = p.update(dg.PlannerInput(scene.scan(Pose(), t, geometry), path=[np.array([4.5, 0.0])], time=t))
+    return out
+
+
+def test_static_gap_mode_plans_with_zero_velocities():
+    dynamic = _moving_disc_outputs("dgap+")
+    static = _moving_disc_outputs("static-gap")
+    moving = [np.linalg.norm(p.velocity) for g in dynamic.gaps for p in (g.right, g.left)]
+    assert max(moving) > 0.3, "the disc's edges are tracked as moving"
+    for tube in static.tubes:
+        for seg in tube.segments:
+            assert np.allclose(seg.gap.right.velocity, 0) and np.allclose(seg.gap.left.velocity, 0)
+    assert any(np.linalg.norm(s.gap.left.velocity) > 0.3 or np.linalg.norm(s.gap.right.velocity) > 0.3
+               for t in dynamic.tubes for s in t.segments)
