@@ -73,6 +73,31 @@ def run_bench_command(args: argparse.Namespace) -> int:
     return importlib.import_module(BENCHMARKS[args.benchmark][1]).run(args)
 
 
+def add_drive_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--robot", choices=["holonomic", "diffdrive"], default="holonomic")
+    p.add_argument("--planner", choices=["dgap+", "dgap+social", "dgap", "static-gap"], default="dgap+")
+    p.add_argument("--rate", type=float, default=10.0, help="planning and scan rate (Hz)")
+    p.add_argument("--timeout", type=float, default=40.0, help="give up after this long (s)")
+    p.add_argument("--png", type=Path, default=Path("out/drive.png"), help="figure of the run")
+
+
+def run_drive_command(args: argparse.Namespace) -> int:
+    """Drives the Planner through a doorway with an agent crossing behind it."""
+    from dynamic_gap import closed_loop
+    from dynamic_gap.modes import planner_config
+    from dynamic_gap.plot_drive import plot_drive
+    from dynamic_gap.scene import Disc, Pose, Scene, Wall, box
+
+    walls = box(-1.5, -2.5, 6.0, 2.5) + (Wall((2.0, -2.5), (2.0, -0.5)), Wall((2.0, 0.5), (2.0, 2.5)))
+    scene = Scene(walls=walls, discs=(Disc((3.5, -2.2), 0.25, (0.0, 0.25)),), start=Pose(0.0, -1.5, 0.5))
+    goal = (4.5, 0.0)
+    result = closed_loop.run(scene, goal, planner_config(args.planner, args.robot), args.rate, args.timeout)
+    print(f"{args.planner} on {args.robot}: {'reached' if result.reached else 'did not reach'} the goal "
+          f"in {result.time:.1f} s, {result.collisions} contacts, min clearance {result.min_clearance:.2f} m")
+    print(f"saved {plot_drive(scene, result, goal, args.png, args.rate)}")
+    return 0 if result.reached and result.collisions == 0 else 1
+
+
 def add_params_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--yaml", type=Path, help="show the values this YAML file gives instead of the defaults")
 
@@ -97,6 +122,8 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
         run_perception_command,
     ),
     "bench": ("run a benchmark and save its numbers", add_bench_arguments, run_bench_command),
+    "drive": ("drive the planner through a doorway with a moving agent (closed loop)", add_drive_arguments,
+              run_drive_command),
     "params": ("list every planner parameter (dotted name = value)", add_params_arguments, run_params_command),
 }
 

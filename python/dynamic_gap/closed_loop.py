@@ -23,6 +23,8 @@ class LoopResult:
     min_clearance: float = math.inf  # smallest robot-surface distance minus the radius (m)
     path: list = field(default_factory=list)  # world (x, y, yaw) per cycle
     statuses: list = field(default_factory=list)
+    chosen: list = field(default_factory=list)      # per cycle: chosen trajectory, world (N x 2)
+    candidates: list = field(default_factory=list)  # per cycle: list of candidates, world (N x 2)
 
 
 def clearance(scene: Scene, position: np.ndarray, t: float) -> float:
@@ -36,6 +38,13 @@ def clearance(scene: Scene, position: np.ndarray, t: float) -> float:
     for disc in scene.discs:
         best = min(best, float(np.linalg.norm(position - disc.center_at(t))) - disc.radius)
     return best
+
+
+def to_world(pose: Pose, trajectory) -> np.ndarray:
+    """Positions of a trajectory given in the robot frame at `pose`, in the world (N x 2)."""
+    pts = np.array([p.position for p in trajectory.points], dtype=float).reshape(-1, 2)
+    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+    return pts @ np.array([[c, s], [-s, c]]) + pose.position
 
 
 def run(scene: Scene, goal, config: PlannerConfig | None = None, rate: float = 10.0,
@@ -57,6 +66,8 @@ def run(scene: Scene, goal, config: PlannerConfig | None = None, rate: float = 1
         out = planner.update(PlannerInput(scene.scan(pose, t, geometry), ego,
                                           Pose2(pose.position, pose.yaw), [goal_body], t))
         result.statuses.append(out.status)
+        result.chosen.append(to_world(pose, out.chosen))
+        result.candidates.append([to_world(pose, c) for c in out.candidates])
         result.path.append((pose.x, pose.y, pose.yaw))
         gap = clearance(scene, pose.position, t) - radius
         result.min_clearance = min(result.min_clearance, gap)
@@ -75,4 +86,4 @@ def run(scene: Scene, goal, config: PlannerConfig | None = None, rate: float = 1
     return result
 
 
-__all__ = ["LoopResult", "Pose", "run", "clearance"]
+__all__ = ["LoopResult", "Pose", "run", "clearance", "to_world"]

@@ -58,3 +58,18 @@ def test_bench_montecarlo_writes_the_split(tmp_path):
     assert split["passed"] + split["infeasible"] + split["closed"] + split["collisions"] == 200
     assert split["collisions"] == 0
     assert re.search(r"^passed +\d+ +\d+$", result.stdout, re.M)
+
+
+def test_drive_reaches_the_goal_and_saves_a_figure(tmp_path):
+    png = tmp_path / "drive.png"
+    result = run_cli("drive", "--robot", "diffdrive", "--png", str(png))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert re.search(r"reached the goal in [0-9.]+ s, 0 contacts", result.stdout), result.stdout
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_params_lists_dotted_names():
+    result = run_cli("params")
+    assert result.returncode == 0, result.stderr
+    assert re.search(r"^robot\.radius = 0\.2$", result.stdout, re.M)
+    assert re.search(r"^perception\.estimation\.process_noise = 0\.1$", result.stdout, re.M)
