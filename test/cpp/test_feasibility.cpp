@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gap_factories.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/feasibility.hpp"
 #include "dynamic_gap/propagation.hpp"
@@ -15,21 +16,10 @@ using namespace dynamic_gap;
 namespace {
 const Vec2 kStill = Vec2::Zero();
 GapPoint pt(const Vec2& p, const Vec2& v, long track = -1, long ungap = -1) {
-  GapPoint q;
-  q.position = p;
-  q.range = p.norm();
-  q.bearing = bearing_of(p);
-  q.velocity = v;
-  q.track_id = track;
-  q.ungap_id = ungap;
-  return q;
+  return dynamic_gap::testing::gap_point_at(p, v, track, ungap);
 }
 Gap gap(const GapPoint& right, const GapPoint& left) {
-  Gap g;
-  g.kind = GapKind::Swept;
-  g.right() = right;
-  g.left() = left;
-  return g;
+  return dynamic_gap::testing::make_gap(right, left, GapKind::Swept);
 }
 GapTube tube_of(const Gap& g, double lifespan, bool available = true) {
   GapTube t;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gap_factories.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/goals.hpp"
 
@@ -11,18 +12,10 @@ using namespace dynamic_gap;
 
 namespace {
 GapPoint pt(double range, double bearing, Vec2 velocity = Vec2::Zero()) {
-  GapPoint p;
-  p.range = range;
-  p.bearing = bearing;
-  p.position = polar_point(range, bearing);
-  p.velocity = velocity;
-  return p;
+  return dynamic_gap::testing::polar_gap_point(range, bearing, velocity);
 }
 Gap gap(const GapPoint& right, const GapPoint& left) {
-  Gap g;
-  g.right() = right;
-  g.left() = left;
-  return g;
+  return dynamic_gap::testing::make_gap(right, left, GapKind::Radial);
 }
 Vec2 mirror(const Vec2& v) { return {v.x(), -v.y()}; }
 GapPoint mirror(const GapPoint& p) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gap_factories.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/manipulation.hpp"
 
@@ -13,12 +14,7 @@ using namespace dynamic_gap;
 
 namespace {
 GapPoint pt(double range, double bearing, Vec2 velocity = Vec2::Zero()) {
-  GapPoint p;
-  p.range = range;
-  p.bearing = bearing;
-  p.position = polar_point(range, bearing);
-  p.velocity = velocity;
-  return p;
+  return dynamic_gap::testing::polar_gap_point(range, bearing, velocity);
 }
 
 Gap gap(const GapPoint& right, const GapPoint& left, GapKind kind = GapKind::Swept) {

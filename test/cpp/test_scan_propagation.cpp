@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gap_factories.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
@@ -23,28 +24,10 @@ using dynamic_gap::testing::Segment;
 namespace {
 constexpr double kDeg = kPi / 180.0;
 
-GapPoint at_beam(const PolarScan& scan, std::size_t beam, const Vec2& velocity) {
-  GapPoint p;
-  p.beam = beam;
-  p.range = scan.range(beam);
-  p.bearing = scan.bearing(beam);
-  p.position = scan.point(beam);
-  p.velocity = velocity;
-  return p;
-}
 
 /// The first and last beam of every run of obstacle beams, all with one velocity.
-std::vector<GapPoint> run_edges(const PolarScan& scan, const Vec2& velocity) {
-  std::vector<GapPoint> out;
-  const std::size_t n = scan.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (scan.is_free(i)) continue;
-    const bool prev_free = i == 0 ? (!scan.full_circle() || scan.is_free(n - 1)) : scan.is_free(i - 1);
-    const bool next_free = i + 1 == n ? (!scan.full_circle() || scan.is_free(0)) : scan.is_free(i + 1);
-    if (prev_free || next_free) out.push_back(at_beam(scan, i, velocity));
-  }
-  return out;
-}
+using dynamic_gap::testing::at_beam;
+using dynamic_gap::testing::run_edges;
 
 /// Compares L_k with the ray-cast of the disc moved by v t_k: every propagated point lies on
 /// the moved disc (1 cm), ranges agree to 1 cm on beams both hit except at the two edge beams

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gap_factories.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
@@ -37,26 +38,9 @@ Trajectory straight(const Vec2& v, double dt = 0.5, double duration = 4.0) {
   return t;
 }
 
-GapPoint at_beam(const PolarScan& scan, std::size_t beam, const Vec2& velocity) {
-  GapPoint p;
-  p.beam = beam;
-  p.range = scan.range(beam);
-  p.bearing = scan.bearing(beam);
-  p.position = scan.point(beam);
-  p.velocity = velocity;
-  return p;
-}
 
-/// Edge beams of each run of returns, with one velocity (see test_scan_propagation.cpp).
-std::vector<GapPoint> run_edges(const PolarScan& scan, const Vec2& velocity) {
-  std::vector<GapPoint> out;
-  const std::size_t n = scan.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (scan.is_free(i)) continue;
-    if (scan.is_free((i + n - 1) % n) || scan.is_free((i + 1) % n)) out.push_back(at_beam(scan, i, velocity));
-  }
-  return out;
-}
+using dynamic_gap::testing::at_beam;
+using dynamic_gap::testing::run_edges;
 
 PropagatedScans static_scans(const Scene& scene, int beams = 1440) {
   const PolarScan scan(scene.full_scan(beams));

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gap_factories.hpp"
 #include "dynamic_gap/detection.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan.hpp"
@@ -19,19 +20,11 @@ using namespace dynamic_gap;
 
 namespace {
 GapPoint pt(double range, double bearing, Vec2 velocity = Vec2::Zero()) {
-  GapPoint p;
-  p.range = range;
-  p.bearing = bearing;
-  p.position = polar_point(range, bearing);
-  p.velocity = velocity;
-  return p;
+  return dynamic_gap::testing::polar_gap_point(range, bearing, velocity);
 }
 
 Gap gap(const GapPoint& right, const GapPoint& left) {
-  Gap g;
-  g.right() = right;
-  g.left() = left;
-  return g;
+  return dynamic_gap::testing::make_gap(right, left, GapKind::Radial);
 }
 
 /// Two gaps, [-0.6, -0.2] and [0.2, 0.6] rad at 2 m; the ungap candidate is the pair

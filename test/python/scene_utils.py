@@ -67,3 +67,20 @@ def full(ranges) -> dg.LaserScan:
 def keys(gaps) -> list[tuple[str, int, int]]:
     """(kind, right beam, left beam) of each gap, in order."""
     return [("R" if g.kind == dg.GapKind.RADIAL else "S", g.right.beam, g.left.beam) for g in gaps]
+
+
+def at_beam(scan, beam, velocity):
+    """The gap point of a scan beam, with a velocity."""
+    p = dg.GapPoint()
+    p.beam, p.range, p.bearing = beam, scan.range(beam), scan.bearing(beam)
+    p.position = scan.point(beam)
+    p.velocity = list(velocity)
+    return p
+
+
+def run_edges(scan, velocity):
+    """First and last beam of every run of returns (full scans), all with one velocity."""
+    n = len(scan)
+    free = [scan.is_free(i) for i in range(n)]
+    return [at_beam(scan, i, velocity) for i in range(n)
+            if not free[i] and (free[i - 1] or free[(i + 1) % n])]

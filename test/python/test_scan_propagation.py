@@ -7,24 +7,9 @@ import pytest
 from scene_utils import Scene, make_scan
 
 import dynamic_gap as dg
+from scene_utils import at_beam, run_edges
 
 DEG = math.pi / 180
-
-
-def at_beam(scan, beam, velocity):
-    p = dg.GapPoint()
-    p.beam, p.range, p.bearing = beam, scan.range(beam), scan.bearing(beam)
-    p.position = scan.point(beam)
-    p.velocity = list(velocity)
-    return p
-
-
-def run_edges(scan, velocity):
-    """First and last beam of every run of returns (full scans), one velocity."""
-    n = len(scan)
-    free = [scan.is_free(i) for i in range(n)]
-    return [at_beam(scan, i, velocity) for i in range(n)
-            if not free[i] and (free[i - 1] or free[(i + 1) % n])]
 
 
 @pytest.mark.parametrize(

@@ -7,27 +7,13 @@ import pytest
 from scene_utils import Scene
 
 import dynamic_gap as dg
+from scene_utils import at_beam, run_edges
 
 
 def straight(v, dt=0.5, duration=4.0):
     n = round(duration / dt)
     return dg.Trajectory([dg.TrajectoryPoint(k * dt, [v[0] * k * dt, v[1] * k * dt],
                                              math.atan2(v[1], v[0]), list(v)) for k in range(n + 1)])
-
-
-def at_beam(scan, beam, velocity):
-    p = dg.GapPoint()
-    p.beam, p.range, p.bearing = beam, scan.range(beam), scan.bearing(beam)
-    p.position = scan.point(beam)
-    p.velocity = list(velocity)
-    return p
-
-
-def run_edges(scan, velocity):
-    n = len(scan)
-    free = [scan.is_free(i) for i in range(n)]
-    return [at_beam(scan, i, velocity) for i in range(n)
-            if not free[i] and (free[i - 1] or free[(i + 1) % n])]
 
 
 def static_scans(scene, beams=1440):
