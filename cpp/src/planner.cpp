@@ -275,6 +275,18 @@ bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
 }
 
 PlannerOutput Planner::update(const PlannerInput& in) {
+  try {
+    return plan(in);
+  } catch (const InvalidInput& e) {
+    // A stage refused data that passed the checks above (degenerate geometry): stop rather
+    // than act on it, and say which check fired.
+    current_.reset();
+    return stopped(PlannerOutput{}, Status::NoSafeTrajectory,
+                   std::string("a planning stage rejected its input: ") + e.what());
+  }
+}
+
+PlannerOutput Planner::plan(const PlannerInput& in) {
   Stopwatch total, watch;
   PlannerOutput out;
   const PerceptionOutput perceived = perception_.update({in.scan, in.ego, in.time});

@@ -148,6 +148,7 @@ class Planner {
     std::array<long, 2> track_ids{-1, -1};  ///< gap (or ungap) point tracks it was built for
   };
 
+  PlannerOutput plan(const PlannerInput& input);
   std::vector<Trajectory> make_candidates(const PerceptionOutput& perceived,
                                           PlannerOutput& out, const Vec2& waypoint,
                                           std::vector<std::array<long, 2>>& ids);
