@@ -275,8 +275,11 @@ bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
 }
 
 PlannerOutput Planner::update(const PlannerInput& in) {
+  Stopwatch total;
   try {
-    return plan(in);
+    PlannerOutput out = plan(in);
+    out.timings.total = total.lap();
+    return out;
   } catch (const InvalidInput& e) {
     // A stage refused data that passed the checks above (degenerate geometry): stop rather
     // than act on it, and say which check fired.
@@ -287,7 +290,7 @@ PlannerOutput Planner::update(const PlannerInput& in) {
 }
 
 PlannerOutput Planner::plan(const PlannerInput& in) {
-  Stopwatch total, watch;
+  Stopwatch watch;
   PlannerOutput out;
   const PerceptionOutput perceived = perception_.update({in.scan, in.ego, in.time});
   out.timings.perception = watch.lap();
@@ -378,7 +381,6 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
   out.command = safe.command;
   out.projection_active = safe.active;
   out.timings.control = watch.lap();
-  out.timings.total = total.lap();
   return out;
 }
 
