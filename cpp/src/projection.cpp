@@ -92,7 +92,7 @@ ProjectionResult project_command(const Command& command, const std::vector<Vec2>
     const double c = v.dot(n);
     if (c > 0.0) v -= lambda * c * n;
   } else {
-    if (v.x() * n.x() > 0.0) v.x() *= 1.0 - lambda;
+    if (v.x() * n.x() > 0.0) v.x() *= 1.0 - lambda * n.x() * n.x();
   }
 
   // 2. Over check_time, no closer than min(d_min, r_u).

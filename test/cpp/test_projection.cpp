@@ -88,14 +88,13 @@ TEST(Projection, HolonomicSoftZoneKeepsTheTangentialPart) {
 }
 
 TEST(Projection, DifferentialDriveSoftZoneScalesTheForwardSpeed) {
-  // Nearest point 45 degrees to the left at 0.5 m: the approach rate v n_x is scaled by
-  // (1 - lambda) through v itself.
+  // Nearest point 45 degrees to the left at 0.5 m: v <- v (1 - lambda n_x^2), n_x^2 = 1/2.
   const Vec2 n(std::sqrt(0.5), std::sqrt(0.5));
   const auto pts = wall(0.5 * n + Vec2(1.0, -1.0), 0.5 * n + Vec2(-1.0, 1.0));
   const ProjectionResult r =
       project_command(cmd(0.4, 0.0), pts, RobotModel::DifferentialDrive, {});
   EXPECT_NEAR(r.nearest_distance, 0.5, 1e-12);
-  EXPECT_NEAR(r.command.linear_velocity.x(), 0.4 * (1.0 - 0.35 / 0.65), 1e-12);
+  EXPECT_NEAR(r.command.linear_velocity.x(), 0.4 * (1.0 - 0.5 * 0.35 / 0.65), 1e-12);
   EXPECT_EQ(r.command.linear_velocity.y(), 0.0);
 }
 

@@ -115,3 +115,30 @@ def test_static_gap_mode_plans_with_zero_velocities():
             assert np.allclose(seg.gap.right.velocity, 0) and np.allclose(seg.gap.left.velocity, 0)
     assert any(np.linalg.norm(s.gap.left.velocity) > 0.3 or np.linalg.norm(s.gap.right.velocity) > 0.3
                for t in dynamic.tubes for s in t.segments)
+
+
+OFFSET_DOOR = ROOM + (Wall((2.0, -2.5), (2.0, -0.7)), Wall((2.0, 0.3), (2.0, 2.5)))
+
+
+@pytest.mark.parametrize("model", MODELS, ids=["holonomic", "diffdrive"])
+def test_closed_loop_is_mirror_symmetric(model):
+    """The scene reflected about the x axis gives the reflected run: (x, -y, -yaw) at every
+    cycle. The door is off-centre and the agent moves obliquely, so nothing is symmetric
+    by itself."""
+    scene = Scene(walls=OFFSET_DOOR, discs=(Disc((3.5, -2.2), 0.25, (0.1, 0.3)),), start=Pose(0.0, -1.0, 0.3))
+    a = closed_loop.run(scene, (4.5, 0.5), planner_config(model), rate=10.0, timeout=30.0)
+    b = closed_loop.run(scene.mirrored(), (4.5, -0.5), planner_config(model), rate=10.0, timeout=30.0)
+    assert a.reached and b.reached and a.collisions == 0
+    pa, pb = np.array(a.path), np.array(b.path)
+    assert pa.shape == pb.shape
+    np.testing.assert_allclose(pb * [1, -1, -1], pa, atol=1e-6)
+
+
+def test_diffdrive_passes_an_edge_beside_its_path():
+    """The doorway edge 0.35 m away but beside the path must not stop a differential-drive
+    robot: the safety filter slows only the approach component it can drive (regression:
+    scaling the whole forward speed deadlocked it at the door)."""
+    scene = Scene(walls=DOORWAY, start=Pose(0.0, 1.5, 0.0))
+    result = closed_loop.run(scene, (4.5, 0.0), planner_config(dg.RobotModel.DIFFERENTIAL_DRIVE),
+                             rate=10.0, timeout=40.0)
+    assert result.reached and result.collisions == 0

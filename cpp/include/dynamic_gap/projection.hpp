@@ -19,10 +19,12 @@
 ///  1. holonomic: if c = <v, n> > 0, v <- v - lambda c n. The approach rate is multiplied by
 ///     (1 - lambda); the tangential part is kept (moving parallel to a wall is unaffected).
 ///     Differential drive: the only translational input is the forward speed v
-///     (dx/dt = v e_x), so the same operator applied in input space is: if c = v n_x > 0,
-///     v <- (1 - lambda) v. The approach rate is again multiplied by (1 - lambda) but, unlike
-///     the holonomic robot, the unicycle cannot keep a tangential part: an oblique approach
-///     is slowed as a whole. omega is never changed (a round robot's rotation does not
+///     (dx/dt = v e_x). The holonomic result v e_x - lambda c n is not drivable; its
+///     projection onto e_x is: if c = v n_x > 0, v <- v (1 - lambda n_x^2). Head-on
+///     (n_x = 1) this is the holonomic law; for an edge beside the path (n_x small) it
+///     barely slows. (Scaling v by (1 - lambda) for any n_x > 0 stopped a TurtleBot-sized
+///     robot dead in a 1 m doorway whose edge was 0.35 m away at 70 degrees: planner and
+///     filter deadlocked.) omega is never changed (a round robot's rotation does not
 ///     change its distances), so the tracker can still turn the robot away.
 ///  2. lambda = 1 (d_min <= r_u) removes any approach to the nearest point, to first order.
 ///     The paper stops there; but a command that leaves the nearest point can approach a
