@@ -15,9 +15,8 @@ import math
 import os
 from dataclasses import replace
 
-import numpy as np
-
 import dynamic_gap as dg
+import numpy as np
 from dynamic_gap.perception_demo import disc_of_point, run_perception
 from dynamic_gap.scene import ScanGeometry, demo_scene
 

@@ -8,8 +8,9 @@ checked by the C++ ``validate()`` of the config, whose message names the field a
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from pathlib import Path
-from typing import Any, Iterator, Mapping
+from typing import Any
 
 from dynamic_gap._core import InvalidConfig
 

@@ -67,10 +67,10 @@ def sample_gap(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.nda
     return p_r, v_r, p_l, v_l
 
 
-def make_gap(p_r: np.ndarray, v_r: np.ndarray, p_l: np.ndarray, v_l: np.ndarray) -> "dg.Gap":
+def make_gap(p_r: np.ndarray, v_r: np.ndarray, p_l: np.ndarray, v_l: np.ndarray) -> dg.Gap:
     """A swept gap (no radial conversion) with the given world-velocity points."""
 
-    def gap_point(p: np.ndarray, v: np.ndarray) -> "dg.GapPoint":
+    def gap_point(p: np.ndarray, v: np.ndarray) -> dg.GapPoint:
         q = dg.GapPoint()
         q.position = p
         q.range = float(np.hypot(*p))
@@ -104,7 +104,7 @@ def _min_distance(p0: np.ndarray, v: np.ndarray, t_end: float) -> float:
     return float(np.hypot(*(p0 + v * t)))
 
 
-def run_trial(p_r, v_r, p_l, v_l, config: "dg.ManipulationConfig", robot_speed: float = 1.0,
+def run_trial(p_r, v_r, p_l, v_l, config: dg.ManipulationConfig, robot_speed: float = 1.0,
               dt: float = 0.01, safety_check: bool = False) -> tuple[str, str]:
     """Classifies one gap. Returns (outcome, reason).
 

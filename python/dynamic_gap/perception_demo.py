@@ -7,13 +7,13 @@ inspect numbers instead of parsing text.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Iterable, Optional
 
 import numpy as np
 
 from dynamic_gap._core import GapKind, GapPerception, PerceptionConfig, PerceptionInput, PerceptionOutput
-from dynamic_gap.scene import Frame, Scene, ScanGeometry
+from dynamic_gap.scene import Frame, ScanGeometry, Scene
 
 
 @dataclass
@@ -49,7 +49,7 @@ def run_perception(
     rate: float = 25.0,
     noise_std: float = 0.0,
     seed: int = 0,
-    config: Optional[PerceptionConfig] = None,
+    config: PerceptionConfig | None = None,
 ) -> Run:
     """Simulates the scene and feeds every scan to one GapPerception, in order."""
     perception = GapPerception(config if config is not None else PerceptionConfig())
@@ -97,7 +97,8 @@ def _summarise(disc: int, pairs: list[tuple[np.ndarray, np.ndarray]]) -> EdgeErr
     est = np.array([e for e, _ in pairs])
     true = np.array([t for _, t in pairs])
     err = np.linalg.norm(est - true, axis=1)
-    return EdgeError(disc, len(pairs), true.mean(axis=0), est.mean(axis=0), float(err.mean()), float(np.sqrt(np.mean(err**2))))
+    rms = float(np.sqrt(np.mean(err**2)))
+    return EdgeError(disc, len(pairs), true.mean(axis=0), est.mean(axis=0), float(err.mean()), rms)
 
 
 def _vec(v: Iterable[float]) -> str:

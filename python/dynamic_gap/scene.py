@@ -10,8 +10,9 @@ a tracker should recover (disc velocities, the robot's twist) is returned with e
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import Callable, Optional, Sequence
+from typing import Callable
 
 import numpy as np
 
@@ -100,12 +101,12 @@ class ScanGeometry:
     range_max: float = 5.0
 
     @classmethod
-    def full_circle(cls, beams: int = 512, range_max: float = 5.0) -> "ScanGeometry":
+    def full_circle(cls, beams: int = 512, range_max: float = 5.0) -> ScanGeometry:
         """360 degrees starting at -pi, like the paper's TurtleBot laser."""
         return cls(beams, -math.pi, 2.0 * math.pi / beams, 0.05, range_max)
 
     @classmethod
-    def symmetric(cls, beams: int, fov: float, range_max: float = 5.0) -> "ScanGeometry":
+    def symmetric(cls, beams: int, fov: float, range_max: float = 5.0) -> ScanGeometry:
         """A partial field of view whose beams are symmetric about bearing 0 (beam i
         mirrors beam beams-1-i), as a mirror test needs."""
         inc = fov / (beams - 1)
@@ -190,7 +191,7 @@ class Scene:
         t: float,
         geometry: ScanGeometry,
         noise_std: float = 0.0,
-        rng: Optional[np.random.Generator] = None,
+        rng: np.random.Generator | None = None,
     ) -> LaserScan:
         """A LaserScan as a driver would publish it: Gaussian range noise on hits when
         asked (seeded through rng), and +inf for beams whose surface lies beyond
@@ -240,7 +241,7 @@ class Scene:
             pose = integrate_pose(pose, self.twist_at(t + 0.5 * dt), dt)
         return frames
 
-    def mirrored(self) -> "Scene":
+    def mirrored(self) -> Scene:
         """Reflection about the world x axis (the robot's x axis when it starts at the
         origin facing +x): walls, discs, velocities, pose and twist all mirrored."""
 

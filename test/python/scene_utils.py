@@ -7,9 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
 import dynamic_gap as dg
+import numpy as np
 
 
 @dataclass

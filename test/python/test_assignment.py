@@ -3,11 +3,10 @@ linear_sum_assignment on seeded random matrices (square, wide, tall), errors, em
 
 import itertools
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
 from scipy.optimize import linear_sum_assignment
-
-import dynamic_gap as dg
 
 
 def check_valid(cost, a):

@@ -3,10 +3,9 @@ permutations, and a robot that moved too much between scans for raw matching."""
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 
 
 def pose_after(v, w, dt, steps=20000):

@@ -2,9 +2,8 @@
 
 import math
 
-import pytest
-
 import dynamic_gap as dg
+import pytest
 from dynamic_gap import config as cfg
 
 
@@ -57,5 +56,6 @@ def test_yaml_round_trip(tmp_path):
 def test_enum_parameters_take_their_names():
     c = cfg.apply(dg.PlannerConfig(), {"robot.model": "differential_drive", "mode": "static_gap"})
     assert c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE and c.mode == dg.PlannerMode.STATIC_GAP
-    with pytest.raises(dg.InvalidConfig, match=r"robot.model must be one of holonomic, differential_drive \(got 'tank'\)"):
+    message = r"robot.model must be one of holonomic, differential_drive \(got 'tank'\)"
+    with pytest.raises(dg.InvalidConfig, match=message):
         cfg.apply(dg.PlannerConfig(), {"robot.model": "tank"})

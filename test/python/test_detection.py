@@ -5,11 +5,10 @@ Expected values are derived here from the scan or scene geometry.
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
 from scene_utils import Scene, full, keys, make_scan
-
-import dynamic_gap as dg
 
 INF = math.inf
 

@@ -3,10 +3,9 @@ inertial (centripetal) acceleration derived from successive twists."""
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 from numeric import rk4
 
 

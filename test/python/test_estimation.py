@@ -4,10 +4,9 @@ health, and error reporting."""
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 from numeric import rk4
 
 

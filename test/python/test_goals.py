@@ -2,10 +2,9 @@
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 from test_manipulation import gap, pt
 
 

@@ -13,11 +13,10 @@ from __future__ import annotations
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
-from dynamic_gap.scene import Disc, Pose, Scene, ScanGeometry, Twist, Wall
+from dynamic_gap.scene import Disc, Pose, ScanGeometry, Scene, Twist, Wall
 
 RATE = 25.0
 FULL = ScanGeometry.full_circle(720)

@@ -3,10 +3,9 @@ runs in synthetic rooms for both robot models (a stand-in until the simulator la
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 from dynamic_gap import closed_loop
 from dynamic_gap import config as cfg
 from dynamic_gap.scene import Disc, Pose, Scene, Wall, box

@@ -3,10 +3,9 @@ status, never raises, and commands only finite velocities within the configured 
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 
 SPECIALS = [math.nan, math.inf, -math.inf, -1.0, 0.0, 1e9, 1e-9]
 

@@ -2,10 +2,9 @@
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 
 
 def pt(p, v=(0.0, 0.0), track=-1, ungap=-1):

@@ -3,10 +3,9 @@ special ranges (REP 117)."""
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
 
 INF, NAN = math.inf, math.nan
 

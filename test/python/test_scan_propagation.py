@@ -2,12 +2,10 @@
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-from scene_utils import Scene, make_scan
-
-import dynamic_gap as dg
-from scene_utils import at_beam, run_edges
+from scene_utils import Scene, at_beam, make_scan, run_edges
 
 DEG = math.pi / 180
 

@@ -2,12 +2,10 @@
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-from scene_utils import Scene
-
-import dynamic_gap as dg
-from scene_utils import at_beam, run_edges
+from scene_utils import Scene, run_edges
 
 
 def straight(v, dt=0.5, duration=4.0):

@@ -2,9 +2,8 @@
 
 import math
 
-import pytest
-
 import dynamic_gap as dg
+import pytest
 
 R = dg.SwitchReason
 

@@ -2,11 +2,10 @@
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
 from scene_utils import full
-
-import dynamic_gap as dg
 
 LEFT, RIGHT = dg.Side.LEFT, dg.Side.RIGHT
 
