@@ -55,6 +55,10 @@ def run_perception_command(args: argparse.Namespace) -> int:
 
 BENCHMARKS = {
     "montecarlo": ("Experiment One: single random gaps through pursuit guidance", "dynamic_gap.montecarlo"),
+    "sim": ("simulator throughput: steps/s with 15 agents, 512 beams, a factory hall", "dynamic_gap.sim.throughput"),
+    "scenarios": ("Experiment Two: the canonical scenarios, every planner mode and robot", "dynamic_gap.bench_scenarios"),
+    "envs": ("Experiment Three: Empty, Factory, Hospital with 0 and 15 agents, every planner mode and robot",
+             "dynamic_gap.bench_envs"),
 }
 
 

@@ -1,0 +1,230 @@
+"""Experiment Three [paper: Simulation Benchmarking]: the planner modes in the Empty,
+Factory and Hospital environments, with and without agents, in the embedded simulator.
+
+Each trial pairs one of an environment's five starts with one of its five goals (25 trials),
+drives the robot with one planner mode and robot model for at most the time limit (180 s),
+and classifies the outcome as success, timeout, failed (reached the goal but collided) or
+failed_timeout (see :mod:`dynamic_gap.metrics`). The trial seed depends on the environment's
+start and goal and ``--seed`` only, so every planner and robot meets the same agents and the
+same scan noise. With no options this is the whole protocol: 3 environments x {0, 15}
+agents x 4 planners x 2 robots x 25 trials = 1,200 trials, on every core.
+
+Writes JSON ``{"results": [{"env", "agents", "planner", "robot", "trials", "success",
+"timeout", "failed", "failed_timeout", "collisions", "mean_time_to_goal",
+"time_in_personal_space", ...}], "trials": [...]}`` (counts are trials except
+``collisions``, the number of collision events over all trials; times in seconds, means
+over successful trials) and PNG plots next to it.
+
+Usage::
+
+    python3 -m dynamic_gap bench envs                       # the whole protocol
+    python3 -m dynamic_gap bench envs --envs factory --agents 15 --planners dgap+ --robots holonomic
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing
+import os
+import sys
+import time
+from pathlib import Path
+
+from dynamic_gap.metrics import OUTCOMES, summarize
+from dynamic_gap.modes import PLANNERS, ROBOTS
+from dynamic_gap.scenarios import ENVIRONMENTS, load_scenario
+from dynamic_gap.trial import TrialSpec, run_spec
+
+
+def add_common_arguments(p: argparse.ArgumentParser, default_json: str, default_trials: int | None) -> None:
+    """Options shared by ``bench envs`` and ``bench scenarios``."""
+    p.add_argument("--planners", nargs="+", choices=PLANNERS, default=list(PLANNERS), help="planner modes")
+    p.add_argument("--robots", "--robot", nargs="+", choices=list(ROBOTS), default=list(ROBOTS), help="robot models")
+    p.add_argument("--trials", type=int, default=default_trials,
+                   help="trials per environment (the first N start/goal pairs; default all)")
+    p.add_argument("--seed", type=int, default=0, help="base seed of agents' speed noise and scan noise")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel processes (default every core)")
+    p.add_argument("--time-limit", type=float, default=None, help="seconds per trial (default the scenario's)")
+    p.add_argument("--rate", type=float, default=10.0, help="planning rate (Hz)")
+    p.add_argument("--json", type=Path, default=Path(default_json), help="result file; plots are saved next to it")
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--envs", nargs="+", choices=ENVIRONMENTS, default=list(ENVIRONMENTS), help="environments")
+    p.add_argument("--agents", nargs="+", type=int, default=[0, 15], help="agent counts (first N of the scenario's)")
+    add_common_arguments(p, "out/bench_envs.json", None)
+
+
+def trial_seed(base: int, start: int, goal: int) -> int:
+    """The same for every planner and robot on a given start and goal."""
+    return base * 10007 + 100 * start + goal
+
+
+def make_specs(scenarios: list[str], agent_counts: list[int | None], args) -> list[TrialSpec]:
+    specs = []
+    for name in scenarios:
+        for agents in agent_counts:
+            scenario = load_scenario(name, agents)
+            pairs = scenario.trials()[: args.trials] if args.trials is not None else scenario.trials()
+            for planner in args.planners:
+                for robot in args.robots:
+                    for s, g in pairs:
+                        specs.append(TrialSpec(name, agents, s, g, planner, robot, trial_seed(args.seed, s, g),
+                                               args.time_limit, args.rate))
+    return specs
+
+
+class Progress:
+    """A plain-text progress bar on stderr (redrawn in place on a terminal, a line per
+    tenth otherwise)."""
+
+    def __init__(self, total: int, title: str, enabled: bool = True, width: int = 30):
+        self.total, self.title, self.enabled, self.width = total, title, enabled, width
+        self.done, self.start = 0, time.monotonic()
+        self.tty = sys.stderr.isatty()
+        self._last_tenth = -1
+        self.draw()
+
+    def draw(self) -> None:
+        if not self.enabled:
+            return
+        frac = self.done / self.total if self.total else 1.0
+        elapsed = time.monotonic() - self.start
+        eta = elapsed / self.done * (self.total - self.done) if self.done else 0.0
+        bar = "#" * int(round(frac * self.width))
+        line = (f"{self.title} [{bar:<{self.width}}] {self.done}/{self.total} trials, "
+                f"{_clock(elapsed)} elapsed, {_clock(eta)} left")
+        if self.tty:
+            sys.stderr.write("\r" + line)
+            sys.stderr.flush()
+        elif int(frac * 10) != self._last_tenth:
+            self._last_tenth = int(frac * 10)
+            sys.stderr.write(line + "\n")
+
+    def step(self) -> None:
+        self.done += 1
+        self.draw()
+
+    def close(self) -> None:
+        if self.enabled and self.tty:
+            sys.stderr.write("\n")
+
+
+def _clock(seconds: float) -> str:
+    m, s = divmod(int(seconds), 60)
+    h, m = divmod(m, 60)
+    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
+
+
+def _preload(specs: list[TrialSpec]) -> None:
+    """Loads every scenario and plans every global path in this process, so forked workers
+    inherit them instead of each re-running A*."""
+    for spec in {(s.scenario, s.agents, s.start, s.goal) for s in specs}:
+        load_scenario(spec[0], spec[1]).global_path(spec[2], spec[3])
+
+
+def run_specs(specs: list[TrialSpec], workers: int, title: str, progress: bool = True) -> list:
+    """Runs the trials (in `workers` processes when > 1); returns (spec, metrics) in spec order."""
+    _preload(specs)
+    bar = Progress(len(specs), title, progress)
+    results = {}
+    try:
+        if workers <= 1 or len(specs) <= 1:
+            for i, spec in enumerate(specs):
+                results[i] = run_spec(spec)
+                bar.step()
+        else:
+            methods = multiprocessing.get_all_start_methods()
+            ctx = multiprocessing.get_context("fork" if "fork" in methods else None)
+            with ctx.Pool(min(workers, len(specs))) as pool:
+                for i, result in pool.imap_unordered(_indexed, list(enumerate(specs))):
+                    results[i] = result
+                    bar.step()
+    finally:
+        bar.close()
+    return [results[i] for i in range(len(specs))]
+
+
+def _indexed(item):
+    i, spec = item
+    return i, run_spec(spec)
+
+
+def aggregate(results: list, env_label=lambda s: s.scenario) -> list[dict]:
+    """One row per (env, agents, planner, robot), in first-seen order."""
+    groups: dict = {}
+    for spec, metrics in results:
+        key = (env_label(spec), spec.agents, spec.planner, spec.robot)
+        groups.setdefault(key, []).append(metrics)
+    rows = []
+    for (env, agents, planner, robot), trials in groups.items():
+        agents_count = agents if agents is not None else _agent_count(env)
+        rows.append({"env": env, "agents": agents_count, "planner": planner, "robot": robot, **summarize(trials)})
+    return rows
+
+
+def _agent_count(name: str) -> int:
+    return len(load_scenario(name).agents)
+
+
+def format_table(rows: list[dict]) -> str:
+    head = (f"{'env':<22}{'agents':>6}  {'planner':<12}{'robot':<10}{'trials':>6}"
+            f"{'succ':>6}{'tout':>6}{'fail':>6}{'f+to':>6}{'coll':>6}{'t_goal':>8}{'t_ps':>7}{'plan ms':>8}")
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        tg = f"{r['mean_time_to_goal']:.1f}" if r["mean_time_to_goal"] is not None else "-"
+        ps = f"{r['time_in_personal_space']:.1f}" if r["time_in_personal_space"] is not None else "-"
+        pm = f"{1e3 * r['mean_planner_time']:.1f}" if r["mean_planner_time"] is not None else "-"
+        lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
+                     + "".join(f"{r[k]:>6}" for k in OUTCOMES) + f"{r['collisions']:>6}{tg:>8}{ps:>7}{pm:>8}")
+    lines.append("succ/tout/fail/f+to: trials succeeded / timed out / reached with collisions / "
+                 "timed out with collisions; coll: collision events; t_goal, t_ps: means over successes (s)")
+    return "\n".join(lines)
+
+
+def write_outputs(rows: list[dict], results: list, args, protocol: dict) -> None:
+    trials = [{"env": s.scenario, "agents": s.agents, "planner": s.planner, "robot": s.robot, "start": s.start,
+               "goal": s.goal, "seed": s.seed, **m.to_dict()} for s, m in results]
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    with open(args.json, "w") as f:
+        json.dump({"protocol": protocol, "results": rows, "trials": trials}, f, indent=1)
+    print(f"saved {args.json}")
+    if not args.no_plots and rows:
+        from dynamic_gap.bench_plots import save_plots
+
+        for path in save_plots(rows, args.json.with_suffix("")):
+            print(f"saved {path}")
+
+
+def validate_common(args) -> str | None:
+    if args.trials is not None and args.trials < 1:
+        return f"--trials must be >= 1 (got {args.trials})"
+    if args.workers < 1:
+        return f"--workers must be >= 1 (got {args.workers})"
+    if args.time_limit is not None and args.time_limit <= 0:
+        return f"--time-limit must be > 0 (got {args.time_limit})"
+    if args.rate <= 0:
+        return f"--rate must be > 0 (got {args.rate})"
+    return None
+
+
+def run(args: argparse.Namespace) -> int:
+    error = validate_common(args)
+    if error is None and any(a < 0 for a in args.agents):
+        error = f"--agents must be >= 0 (got {args.agents})"
+    if error:
+        print(error, file=sys.stderr)
+        return 2
+    specs = make_specs(args.envs, args.agents, args)
+    t0 = time.monotonic()
+    results = run_specs(specs, args.workers, "bench envs", not args.quiet)
+    rows = aggregate(results)
+    print(format_table(rows))
+    protocol = {"envs": args.envs, "agents": args.agents, "planners": args.planners, "robots": args.robots,
+                "trials": args.trials, "seed": args.seed, "time_limit": args.time_limit, "rate": args.rate,
+                "workers": args.workers, "wall_time": time.monotonic() - t0}
+    write_outputs(rows, results, args, protocol)
+    return 0

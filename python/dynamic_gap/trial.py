@@ -1,0 +1,111 @@
+"""One benchmark trial: a scenario's start and goal, a planner mode and a robot, closed loop
+in the embedded simulator, scored by :mod:`dynamic_gap.metrics`.
+
+Each cycle (``rate`` Hz, 10 by default) the simulator's scan and odometry and the remaining
+part of the global path, in the robot frame, go to ``Planner.update``; its command is held
+for one cycle. The trial ends when the planner reports GOAL_REACHED or at the time limit;
+collisions do not end it.
+"""
+
+from __future__ import annotations
+
+import math
+import time as wallclock
+from dataclasses import dataclass
+
+import numpy as np
+
+from dynamic_gap._core import Planner, PlannerInput, Status
+from dynamic_gap.metrics import TrialMetrics, TrialRecorder
+from dynamic_gap.modes import planner_config
+from dynamic_gap.scenarios import Scenario
+from dynamic_gap.scenarios.global_path import PathFollower
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """Everything that identifies one trial (picklable, for worker processes)."""
+
+    scenario: str          # name or path of the scenario file
+    agents: int | None     # first N agents of the scenario (None: all)
+    start: int
+    goal: int
+    planner: str
+    robot: str
+    seed: int
+    time_limit: float | None = None  # s; None: the scenario's
+    rate: float = 10.0               # Hz
+
+
+def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int):
+    """The simulator for a trial: the scenario's walls and agents, the robot at `start`."""
+    from dynamic_gap.sim import Lidar, Robot, Simulator, SocialForceAgent, WaypointAgent, World
+
+    world = World([((s[0], s[1]), (s[2], s[3])) for s in scenario.segments])
+    agents = []
+    for a in scenario.agents:
+        if a.type == "social_force":
+            agents.append(SocialForceAgent([tuple(p) for p in a.path], a.speed, radius=a.radius))
+        else:
+            agents.append(WaypointAgent([tuple(p) for p in a.path], a.speed, radius=a.radius,
+                                        speed_noise=a.speed_noise, loop=a.loop, offset=a.offset))
+    r = scenario.robot
+    bot = Robot(robot, radius=r.radius, max_linear_velocity=r.max_linear_velocity,
+                max_angular_velocity=r.max_angular_velocity,
+                max_linear_acceleration=config.control.max_linear_acceleration,
+                max_angular_acceleration=config.control.max_angular_acceleration,
+                pose=tuple(float(v) for v in scenario.starts[start]))
+    return Simulator(world, agents, bot, Lidar(), seed=seed)
+
+
+def trial_config(scenario: Scenario, planner: str, robot: str):
+    """The planner's configuration for a scenario: the mode, the robot model, the scenario's
+    robot radius and velocity limits."""
+    config = planner_config(planner, robot)
+    rc = config.robot
+    rc.radius = scenario.robot.radius
+    rc.max_linear_velocity = scenario.robot.max_linear_velocity
+    rc.max_angular_velocity = scenario.robot.max_angular_velocity
+    config.robot = rc
+    config.validate()
+    return config
+
+
+def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,
+              time_limit: float | None = None, rate: float = 10.0, trace: list | None = None) -> TrialMetrics:
+    """Runs one trial; appends (time, x, y, yaw) per cycle to `trace` if given."""
+    config = trial_config(scenario, planner, robot)
+    sim = make_simulator(scenario, start, robot, config, seed)
+    follower = PathFollower(scenario.global_path(start, goal))
+    limit = scenario.time_limit if time_limit is None else time_limit
+    dt = 1.0 / rate
+    plan = Planner(config)
+    recorder = TrialRecorder(scenario.robot.radius, np.array([a.radius for a in scenario.agents]))
+    obs = sim.observe()
+    reached = False
+    steps = int(math.floor(limit * rate + 1e-9))
+    for _ in range(steps + 1):
+        x, y, yaw = obs.pose
+        path = follower.remaining(x, y, yaw)
+        t0 = wallclock.perf_counter()
+        out = plan.update(PlannerInput(obs.scan, obs.odom_twist, obs.odom_pose, path, obs.time))
+        elapsed = wallclock.perf_counter() - t0
+        recorder.record(obs.time, (x, y), obs.agent_positions, obs.static_contacts, obs.agent_contacts, elapsed)
+        if trace is not None:
+            trace.append((obs.time, x, y, yaw))
+        if out.status == Status.GOAL_REACHED:
+            reached = True
+            break
+        if obs.time >= limit - 1e-9:
+            break
+        obs = sim.step(out.command, dt)
+    return recorder.finish(reached, obs.time)
+
+
+def run_spec(spec: TrialSpec) -> tuple[TrialSpec, TrialMetrics]:
+    """Runs a TrialSpec (the worker function of the benchmarks)."""
+    from dynamic_gap.scenarios import load_scenario
+
+    scenario = load_scenario(spec.scenario, spec.agents)
+    return spec, run_trial(scenario, spec.start, spec.goal, spec.planner, spec.robot, spec.seed,
+                           spec.time_limit, spec.rate)

@@ -1,0 +1,65 @@
+"""Smoke runs of ``bench envs`` and ``bench scenarios``: the JSON has the required keys and
+its counts are consistent (the targets are measured by the full benchmark, not here)."""
+
+import json
+
+from dynamic_gap.__main__ import main
+from dynamic_gap.metrics import OUTCOMES
+
+REQUIRED = {"env", "agents", "planner", "robot", "trials", "success", "timeout", "failed", "failed_timeout",
+            "collisions", "mean_time_to_goal", "time_in_personal_space"}
+
+
+def _check(result, expected_rows, trials_per_row):
+    rows = result["results"]
+    assert len(rows) == expected_rows
+    for r in rows:
+        assert REQUIRED <= set(r)
+        assert r["trials"] == trials_per_row == sum(r[k] for k in OUTCOMES)
+        assert r["collisions"] == r["static_collisions"] + r["agent_collisions"] >= 0
+        collided = r["failed"] + r["failed_timeout"]
+        assert (r["collisions"] > 0) == (collided > 0)
+        if r["success"]:
+            assert 0.0 < r["mean_time_to_goal"] <= 10.0 + 1e-9
+            assert r["time_in_personal_space"] >= 0.0
+        else:
+            assert r["mean_time_to_goal"] is None
+    assert len(result["trials"]) == expected_rows * trials_per_row
+
+
+def test_bench_envs_smoke(tmp_path):
+    out = tmp_path / "envs.json"
+    rc = main(["bench", "envs", "--envs", "empty", "--agents", "15", "--planners", "dgap+", "--robots", "holonomic",
+               "--trials", "1", "--time-limit", "10", "--workers", "1", "--quiet", "--json", str(out)])
+    assert rc == 0
+    result = json.loads(out.read_text())
+    _check(result, 1, 1)
+    row = result["results"][0]
+    assert (row["env"], row["agents"], row["planner"], row["robot"]) == ("empty", 15, "dgap+", "holonomic")
+    for name in ("outcomes", "collisions", "time_to_goal", "personal_space"):
+        assert (tmp_path / f"envs_{name}.png").stat().st_size > 0
+
+
+def test_bench_envs_parallel_workers_match_serial(tmp_path):
+    args = ["bench", "envs", "--envs", "empty", "--agents", "0", "--planners", "static-gap", "--robots", "diffdrive",
+            "--trials", "2", "--time-limit", "5", "--quiet", "--no-plots"]
+    assert main(args + ["--workers", "1", "--json", str(tmp_path / "a.json")]) == 0
+    assert main(args + ["--workers", "2", "--json", str(tmp_path / "b.json")]) == 0
+    a, b = (json.loads((tmp_path / f).read_text()) for f in ("a.json", "b.json"))
+    _check(a, 1, 2)
+    def simulated(result):  # everything but the planner's wall-clock time
+        return [{k: v for k, v in t.items() if "planner_time" not in k} for t in result["trials"]]
+
+    assert simulated(a) == simulated(b)  # seeded: the same trials whatever the process layout
+
+
+def test_bench_scenarios_smoke(tmp_path):
+    out = tmp_path / "sc.json"
+    rc = main(["bench", "scenarios", "--scenarios", "corridor_receding", "--planners", "dgap+", "dgap",
+               "--robots", "holonomic", "--time-limit", "10", "--workers", "1", "--quiet", "--no-plots",
+               "--json", str(out)])
+    assert rc == 0
+    result = json.loads(out.read_text())
+    _check(result, 2, 1)
+    assert {r["planner"] for r in result["results"]} == {"dgap+", "dgap"}
+    assert all(r["agents"] == 1 for r in result["results"])
