@@ -3,9 +3,7 @@
 import math
 
 import numpy as np
-import pytest
-
-from dynamic_gap.sim import Lidar, Robot, SocialForceAgent, Simulator, WaypointAgent, World
+from dynamic_gap.sim import Lidar, Robot, Simulator, SocialForceAgent, WaypointAgent, World
 
 
 def test_waypoint_agent_follows_its_loop_at_its_speed():
@@ -59,7 +57,7 @@ def test_social_force_head_on_agents_deflect_and_do_not_overlap():
     sim, a, b = head_on()
     min_gap, max_dev = math.inf, 0.0
     for _ in range(150):
-        obs = sim.step((0.0, 0.0, 0.0), 0.1)
+        sim.step((0.0, 0.0, 0.0), 0.1)
         d = np.hypot(*(a.position - b.position))
         min_gap = min(min_gap, d - a.radius - b.radius)
         max_dev = max(max_dev, abs(a.position[1]), abs(b.position[1]))

@@ -4,7 +4,6 @@ import math
 
 import numpy as np
 import pytest
-
 from dynamic_gap.sim import Lidar, World
 
 

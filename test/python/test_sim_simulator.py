@@ -2,11 +2,10 @@
 
 import math
 
+import dynamic_gap as dg
 import numpy as np
 import pytest
-
-import dynamic_gap as dg
-from dynamic_gap.sim import Lidar, Observation, Robot, SocialForceAgent, Simulator, WaypointAgent, World
+from dynamic_gap.sim import Lidar, Observation, Robot, Simulator, SocialForceAgent, WaypointAgent, World
 
 
 def corridor():

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import bisect
 import math
-from typing import Optional, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -106,7 +106,7 @@ class WaypointAgent:
         k = self._dir / n if n > 0.0 else 0.0
         return (x, y, k * (x1 - x0), k * (y1 - y0))
 
-    def step(self, dt: float, rng: Optional[np.random.Generator] = None) -> None:
+    def step(self, dt: float, rng: np.random.Generator | None = None) -> None:
         v = self.speed
         if self.speed_noise > 0.0:
             rng = rng if rng is not None else np.random.default_rng(0)
@@ -142,7 +142,7 @@ class SocialForceAgent:
         goals: Sequence[Sequence[float]],
         speed: float,
         radius: float = 0.25,
-        start: Optional[Sequence[float]] = None,
+        start: Sequence[float] | None = None,
         goal_tolerance: float = 0.5,
         loop: bool = True,
         max_speed: float = MAX_SPEED,
@@ -180,7 +180,7 @@ class SocialForceAgent:
         self.robot_strength = float(robot_strength)
         self.body = float(body)
         self.wall_reach = float(wall_reach)
-        self._walls: Optional[LocalSegments] = None
+        self._walls: LocalSegments | None = None
         self.reset()
 
     def reset(self) -> None:
@@ -232,7 +232,7 @@ class SocialCrowd:
         self.tol = _params(a, "goal_tolerance")
         self._wall_key = None
 
-    def _walls(self, world: Optional[World]):
+    def _walls(self, world: World | None):
         k = len(self.agents)
         if world is None or not len(world):
             z = np.zeros(0)
@@ -330,7 +330,7 @@ def step_social_force(
     others_velocity: np.ndarray,
     others_radius: np.ndarray,
     others_is_robot: np.ndarray,
-    world: Optional[World] = None,
+    world: World | None = None,
     max_substep: float = 0.05,
 ) -> None:
     """Advances the social-force ``agents`` together by dt (s). ``others_*`` are the

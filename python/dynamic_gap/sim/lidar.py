@@ -10,7 +10,7 @@ for rounding), and only segments within reach of the sensor are considered.
 from __future__ import annotations
 
 import math
-from typing import Optional, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -63,8 +63,8 @@ class Lidar:
         self.bearings = self.angle_min + self.angle_increment * np.arange(self.beams)
         # True distances are needed a little beyond range_max: noise may bring them inside.
         self.reach = self.range_max + 6.0 * self.noise_std + 1e-6
-        self._local: Optional[LocalSegments] = None
-        self._local_world: Optional[World] = None
+        self._local: LocalSegments | None = None
+        self._local_world: World | None = None
 
     def sensor_pose(self, robot_pose: Sequence[float]) -> tuple[float, float, float]:
         """World pose of the sensor for a robot base at ``robot_pose`` (x, y, yaw)."""
@@ -104,9 +104,9 @@ class Lidar:
     def distances(
         self,
         robot_pose: Sequence[float],
-        world: Optional[World] = None,
-        centers: Optional[np.ndarray] = None,
-        radii: Optional[np.ndarray] = None,
+        world: World | None = None,
+        centers: np.ndarray | None = None,
+        radii: np.ndarray | None = None,
     ) -> np.ndarray:
         """Exact distance (m) along every beam to the first surface (segment or disc) for the
         robot base at ``robot_pose``; +inf when nothing lies within reach (range_max plus
@@ -116,7 +116,7 @@ class Lidar:
         angles = syaw + self.bearings
         ux, uy = np.cos(angles), np.sin(angles)
         # angular interval [start, start + width] of every segment and disc, sensor frame
-        starts, widths, kinds = [], [], []
+        starts, widths, _kinds = [], [], []
         p0 = p1 = None
         if world is not None and len(world):
             if self._local is None or self._local_world is not world:
@@ -184,10 +184,10 @@ class Lidar:
     def ranges(
         self,
         robot_pose: Sequence[float],
-        world: Optional[World] = None,
-        centers: Optional[np.ndarray] = None,
-        radii: Optional[np.ndarray] = None,
-        rng: Optional[np.random.Generator] = None,
+        world: World | None = None,
+        centers: np.ndarray | None = None,
+        radii: np.ndarray | None = None,
+        rng: np.random.Generator | None = None,
     ) -> np.ndarray:
         """Measured ranges (m): exact distances plus Gaussian noise (one draw per beam every
         scan, so the random stream does not depend on what is hit), +inf beyond range_max."""

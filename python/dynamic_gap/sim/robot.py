@@ -5,7 +5,7 @@ twist held over the step (no Euler drift)."""
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

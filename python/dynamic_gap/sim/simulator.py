@@ -9,8 +9,8 @@ and agents keep their commanded motion, as in a benchmark that scores collisions
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Optional, Sequence
 
 import numpy as np
 
@@ -68,8 +68,8 @@ class Simulator:
     noise) are independent children of ``seed``, so adding an agent does not change the
     noise of the others, and the same seed gives the same run."""
 
-    def __init__(self, world: Optional[World], agents: Sequence = (), robot: Optional[Robot] = None,
-                 lidar: Optional[Lidar] = None, seed: int = 0):
+    def __init__(self, world: World | None, agents: Sequence = (), robot: Robot | None = None,
+                 lidar: Lidar | None = None, seed: int = 0):
         self.world = world if world is not None else World()
         self.agents = list(agents)
         self.robot = robot if robot is not None else Robot()
@@ -83,7 +83,7 @@ class Simulator:
         self.reset(seed)
 
     # ------------------------------------------------------------------ state
-    def reset(self, seed: Optional[int] = None, robot_pose: Optional[Sequence[float]] = None) -> Observation:
+    def reset(self, seed: int | None = None, robot_pose: Sequence[float] | None = None) -> Observation:
         """Back to time 0: robot at rest at its initial pose (or ``robot_pose``), agents at
         their starts, counters zero, random streams re-seeded (with ``seed`` if given)."""
         if seed is not None:

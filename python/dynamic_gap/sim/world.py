@@ -9,8 +9,8 @@ this point" without touching every segment of a large map.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import Iterable, Sequence
 
 import numpy as np
 
@@ -50,7 +50,7 @@ class World:
         self._build_index()
 
     @classmethod
-    def from_polygons(cls, polygons: Iterable[Sequence[Sequence[float]]], closed: bool = True, **kw) -> "World":
+    def from_polygons(cls, polygons: Iterable[Sequence[Sequence[float]]], closed: bool = True, **kw) -> World:
         """Each polygon is a list of vertices; its edges (closing edge too when ``closed``)
         become segments. An open polyline (a single wall) is a polygon with closed=False."""
         segments = []
@@ -144,7 +144,7 @@ class LocalSegments:
         self.starts = np.zeros((0, 2))
         self.ends = np.zeros((0, 2))
 
-    def update(self, point: Sequence[float]) -> "LocalSegments":
+    def update(self, point: Sequence[float]) -> LocalSegments:
         x, y = float(point[0]), float(point[1])
         c = self._center
         if c is None or math.hypot(x - c[0], y - c[1]) > self.margin:
