@@ -7,6 +7,5 @@ setup(
         packages=find_packages(where="python", include=["dynamic_gap", "dynamic_gap.*"]),
         package_dir={"": "python"},
         package_data={"dynamic_gap": ["**/*.yaml", "**/*.pgm", "**/*.png"]},
-        include_package_data=True,
     )
 )
