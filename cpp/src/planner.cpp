@@ -14,6 +14,10 @@ namespace {
 
 /// Track id pair that marks a trajectory straight to the waypoint (no gap behind it).
 constexpr long kWaypointTrack = -2;
+/// Track id pair that marks an evasive straight trajectory.
+constexpr long kEvasiveTrack = -3;
+/// Directions tried for an evasive trajectory.
+constexpr int kEvasiveDirections = 16;
 
 /// Milliseconds since a start point; diagnostics only.
 class Stopwatch {
@@ -229,6 +233,32 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   return candidates;
 }
 
+long Planner::add_evasive_candidates(PlannerOutput& out, std::vector<std::array<long, 2>>& ids) {
+  // Only when staying put is itself unsafe: in a static scene stopping is the safe choice
+  // (and escaping to nowhere in particular made a robot wander at a doorway).
+  if (scorer_.score(idle_trajectory(config_.rollout)).safe()) return -1;
+  std::vector<Trajectory> evasive;
+  const double reach = config_.robot.max_linear_velocity * config_.horizon.horizon;
+  for (int k = 0; k < kEvasiveDirections; ++k) {
+    const double heading = kTwoPi * k / kEvasiveDirections;
+    Trajectory t = rollout_goal(GapGoal{polar_point(reach, heading), Vec2::Zero(), 0.5}, config_.rollout);
+    t.source = TrajectorySource::Evasive;
+    t.index = k;
+    evasive.push_back(std::move(t));
+  }
+  const std::vector<TrajectoryCost> costs = scorer_.score(evasive);
+  long best = -1;
+  for (std::size_t k = 0; k < evasive.size(); ++k) {
+    if (!costs[k].safe()) continue;
+    const long index = static_cast<long>(out.candidates.size());
+    out.candidates.push_back(evasive[k]);
+    out.costs.push_back(costs[k]);
+    ids.push_back({kEvasiveTrack, kEvasiveTrack});
+    if (best < 0 || costs[k].total < out.costs[static_cast<std::size_t>(best)].total) best = index;
+  }
+  return best;
+}
+
 Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double time) const {
   // Current robot pose in the planning frame of the tracked trajectory.
   const Mat2 to_planning = rotation(-t.origin.yaw);
@@ -250,6 +280,7 @@ Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double 
 }
 
 bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
+  if (t.track_ids[0] == kEvasiveTrack) return false;
   if (t.track_ids[0] == kWaypointTrack) {
     return std::any_of(out.candidates.begin(), out.candidates.end(), [](const Trajectory& c) {
       return c.source == TrajectorySource::Waypoint;
@@ -356,8 +387,17 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
   out.switch_decision = decide_switch(current, config_.switching);
   out.timings.scoring = watch.lap();
 
+  long chosen = best_safe ? best : -1;
+  if (out.switch_decision.switch_trajectory && !best_safe) {
+    // No gap, ungap or waypoint trajectory is safe. Standing still is not safe among moving
+    // people who do not give way (they walk into a stopped robot: many agent contacts of the
+    // first benchmark run happened that way), so when the propagated scans say standing
+    // still collides, straight escapes in every direction are scored as well and the best
+    // safe one is taken. They are re-planned every cycle (never "still feasible").
+    chosen = add_evasive_candidates(out, ids);
+  }
   if (out.switch_decision.switch_trajectory) {
-    if (!best_safe) {
+    if (chosen < 0) {
       current_.reset();
       std::ostringstream os;
       os << out.candidates.size() << " candidate trajectories, none without collision ("
@@ -365,7 +405,7 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
          << out.switch_decision.detail;
       return stopped(std::move(out), Status::NoSafeTrajectory, os.str());
     }
-    const std::size_t b = static_cast<std::size_t>(best);
+    const std::size_t b = static_cast<std::size_t>(chosen);
     current_ = Tracked{out.candidates[b], in.odom_pose, in.time, ids[b]};
     current_now = in_current_frame(*current_, in.odom_pose, in.time);
     out.switched = true;

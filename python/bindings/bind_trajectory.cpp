@@ -29,6 +29,7 @@ void bind_trajectory(py::module_& m) {
       .value("GAP_TUBE", TrajectorySource::GapTube)
       .value("UNGAP", TrajectorySource::Ungap)
       .value("WAYPOINT", TrajectorySource::Waypoint)
+      .value("EVASIVE", TrajectorySource::Evasive)
       .value("IDLE", TrajectorySource::Idle);
 
   py::class_<Trajectory>(m, "Trajectory", "A candidate or chosen trajectory.")

@@ -141,3 +141,32 @@ def test_diffdrive_passes_an_edge_beside_its_path():
     result = closed_loop.run(scene, (4.5, 0.0), planner_config(dg.RobotModel.DIFFERENTIAL_DRIVE),
                              rate=10.0, timeout=40.0)
     assert result.reached and result.collisions == 0
+
+
+def test_robot_backs_away_from_a_person_it_cannot_pass():
+    """A person walks at 0.3 m/s down a 1.4 m corridor toward the robot; with the inflated
+    robot (0.6 m) there is no way past. Standing still would be hit (the person does not
+    react), so the planner must escape: an evasive trajectory, and no contact for 8 s."""
+    from dynamic_gap.scene import ScanGeometry, Twist, integrate_pose
+
+    walls = (Wall((-6.0, -0.7), (8.0, -0.7)), Wall((-6.0, 0.7), (8.0, 0.7)))
+    person = Disc((3.0, 0.0), 0.25, (-0.3, 0.0))
+    scene = Scene(walls=walls, discs=(person,), start=Pose())
+    planner = dg.Planner(planner_config(dg.RobotModel.HOLONOMIC))
+    geometry = ScanGeometry.full_circle(512)
+    pose, twist, sources, closest = Pose(), Twist(), set(), math.inf
+    for k in range(80):
+        t = 0.1 * k
+        goal = pose.to_body(np.array([[7.0, 0.0]]))[0]
+        out = planner.update(dg.PlannerInput(scene.scan(pose, t, geometry),
+                                             dg.EgoMotion([twist.vx, twist.vy], twist.omega),
+                                             dg.Pose2(pose.position, pose.yaw), [goal], t))
+        if out.status == dg.Status.OK:
+            sources.add(out.chosen.source)
+        v = np.array(out.command.linear_velocity, dtype=float)
+        twist = Twist(float(v[0]), float(v[1]), float(out.command.angular_velocity))
+        pose = integrate_pose(pose, twist, 0.1)
+        gap = np.linalg.norm(pose.position - person.center_at(t + 0.1)) - person.radius - 0.2
+        closest = min(closest, gap)
+    assert dg.TrajectorySource.EVASIVE in sources
+    assert closest > 0.0, f"the person reached the robot (closest {closest:.3f} m)"

@@ -21,6 +21,7 @@ enum class TrajectorySource {
   GapTube,  ///< through a gap tube
   Ungap,    ///< trailing a receding obstacle inside an ungap
   Waypoint, ///< straight to the local waypoint, when the corridor to it is clear in the scan
+  Evasive,  ///< a straight escape, when no other candidate is safe (moving people would hit a stopped robot)
   Idle,     ///< standing still (no feasible candidate)
 };
 
