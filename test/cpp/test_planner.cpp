@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "config_testing.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/planner.hpp"
 #include "synthetic_scene.hpp"
@@ -14,12 +15,8 @@ using dynamic_gap::testing::Scene;
 namespace {
 
 std::string config_error(const PlannerConfig& c) {
-  try {
-    c.validate();
-  } catch (const InvalidConfig& e) {
-    return e.what();
-  }
-  return "";
+  const std::string e = dynamic_gap::testing::validation_error(c);
+  return e == "no throw" ? "" : e;
 }
 
 /// A room 8 x 5 m around the robot, its far wall beyond range_max ahead.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "config_testing.hpp"
 #include "gap_factories.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan.hpp"
@@ -64,16 +65,7 @@ void expect_matches_moved_disc(const PropagatedScans& s, const Disc& disc, const
 
 TEST(ScanPropagationConfig, InvalidFieldsNameFieldAndValue) {
   EXPECT_NO_THROW(ScanPropagationConfig{}.validate());
-  auto message = [](auto set) {
-    ScanPropagationConfig c;
-    set(c);
-    try {
-      c.validate();
-    } catch (const InvalidConfig& e) {
-      return std::string(e.what());
-    }
-    return std::string("no throw");
-  };
+  auto message = [](auto set) { return dynamic_gap::testing::validation_error_after<ScanPropagationConfig>(set); };
   EXPECT_EQ(message([](auto& c) { c.step = 0.0; }), "scan_propagation.step must be finite and > 0 (got 0)");
   EXPECT_EQ(message([](auto& c) { c.horizon = -1.0; }),
             "scan_propagation.horizon must be finite and >= 0 (got -1)");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "config_testing.hpp"
 #include "gap_factories.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan.hpp"
@@ -50,16 +51,7 @@ PropagatedScans static_scans(const Scene& scene, int beams = 1440) {
 
 TEST(ScoringConfig, InvalidFieldsNameFieldAndValue) {
   EXPECT_NO_THROW(ScoringConfig{}.validate());
-  auto message = [](auto set) {
-    ScoringConfig c;
-    set(c);
-    try {
-      c.validate();
-    } catch (const InvalidConfig& e) {
-      return std::string(e.what());
-    }
-    return std::string("no throw");
-  };
+  auto message = [](auto set) { return dynamic_gap::testing::validation_error_after<ScoringConfig>(set); };
   EXPECT_EQ(message([](auto& c) { c.terminal_weight = -1.0; }),
             "scoring.terminal_weight must be finite and >= 0 (got -1)");
   EXPECT_EQ(message([](auto& c) { c.inflated_radius = 0.0; }),
