@@ -119,12 +119,21 @@ def run_params_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _module(name: str):
+    import importlib
+
+    return importlib.import_module(name)
+
+
 COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
     "perception": (
         "run the scan half (gaps, tracking, ungaps) over synthetic scans of moving discs and walls",
         add_perception_arguments,
         run_perception_command,
     ),
+    "run": ("run one trial of a scenario in the simulator, print its metrics, optionally write a GIF",
+            lambda p: _module("dynamic_gap.run_scenario").add_arguments(p),
+            lambda a: _module("dynamic_gap.run_scenario").run(a)),
     "bench": ("run a benchmark and save its numbers", add_bench_arguments, run_bench_command),
     "drive": ("drive the planner through a doorway with a moving agent (closed loop)", add_drive_arguments,
               run_drive_command),

@@ -11,9 +11,9 @@ agents x 4 planners x 2 robots x 25 trials = 1,200 trials, on every core.
 
 Writes JSON ``{"results": [{"env", "agents", "planner", "robot", "trials", "success",
 "timeout", "failed", "failed_timeout", "collisions", "mean_time_to_goal",
-"time_in_personal_space", ...}], "trials": [...]}`` (counts are trials except
-``collisions``, the number of collision events over all trials; times in seconds, means
-over successful trials) and PNG plots next to it.
+"time_in_personal_space", ...}], "trials": [...]}`` (counts are trials, ``collisions``
+too: trials with at least one contact; ``collision_events`` counts the contacts; times in
+seconds, means over successful trials) and PNG plots next to it.
 
 Usage::
 
@@ -172,16 +172,16 @@ def _agent_count(name: str) -> int:
 
 def format_table(rows: list[dict]) -> str:
     head = (f"{'env':<22}{'agents':>6}  {'planner':<12}{'robot':<10}{'trials':>6}"
-            f"{'succ':>6}{'tout':>6}{'fail':>6}{'f+to':>6}{'coll':>6}{'t_goal':>8}{'t_ps':>7}{'plan ms':>8}")
+            f"{'succ':>6}{'tout':>6}{'fail':>6}{'f+to':>6}{'hits':>6}{'t_goal':>8}{'t_ps':>7}{'plan ms':>8}")
     lines = [head, "-" * len(head)]
     for r in rows:
         tg = f"{r['mean_time_to_goal']:.1f}" if r["mean_time_to_goal"] is not None else "-"
         ps = f"{r['time_in_personal_space']:.1f}" if r["time_in_personal_space"] is not None else "-"
         pm = f"{1e3 * r['mean_planner_time']:.1f}" if r["mean_planner_time"] is not None else "-"
         lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
-                     + "".join(f"{r[k]:>6}" for k in OUTCOMES) + f"{r['collisions']:>6}{tg:>8}{ps:>7}{pm:>8}")
+                     + "".join(f"{r[k]:>6}" for k in OUTCOMES) + f"{r['collision_events']:>6}{tg:>8}{ps:>7}{pm:>8}")
     lines.append("succ/tout/fail/f+to: trials succeeded / timed out / reached with collisions / "
-                 "timed out with collisions; coll: collision events; t_goal, t_ps: means over successes (s)")
+                 "timed out with collisions; hits: contact events over all trials; t_goal, t_ps: means over successes (s)")
     return "\n".join(lines)
 
 

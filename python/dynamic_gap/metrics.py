@@ -145,8 +145,9 @@ class TrialRecorder:
 
 
 def summarize(trials: list[TrialMetrics]) -> dict:
-    """The benchmark row of a group of trials: outcome counts (trials), collisions (events,
-    all trials), means over successful trials of time to goal and time in personal space."""
+    """The benchmark row of a group of trials: outcome and collision counts (trials; the
+    ``*_events`` keys count contact events over all trials), means over successful trials of
+    time to goal and time in personal space."""
     counts = {k: sum(t.outcome == k for t in trials) for k in OUTCOMES}
     ok = [t for t in trials if t.outcome == "success"]
 
@@ -157,9 +158,13 @@ def summarize(trials: list[TrialMetrics]) -> dict:
     return {
         "trials": len(trials),
         **counts,
-        "collisions": sum(t.collisions for t in trials),
-        "static_collisions": sum(t.static_collisions for t in trials),
-        "agent_collisions": sum(t.agent_collisions for t in trials),
+        # trials with at least one contact (the issue's "counts are trials"), then events
+        "collisions": sum(t.collisions > 0 for t in trials),
+        "static_collisions": sum(t.static_collisions > 0 for t in trials),
+        "agent_collisions": sum(t.agent_collisions > 0 for t in trials),
+        "collision_events": sum(t.collisions for t in trials),
+        "static_collision_events": sum(t.static_collisions for t in trials),
+        "agent_collision_events": sum(t.agent_collisions for t in trials),
         "mean_time_to_goal": mean(t.time_to_goal for t in ok),
         "time_in_personal_space": mean(t.time_in_personal_space for t in ok),
         "mean_path_length": mean(t.path_length for t in ok),

@@ -12,14 +12,18 @@ from __future__ import annotations
 import math
 import time as wallclock
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
-from dynamic_gap._core import Planner, PlannerInput, Status
+from dynamic_gap._core import Planner, PlannerInput, PlannerOutput, Status
 from dynamic_gap.metrics import TrialMetrics, TrialRecorder
 from dynamic_gap.modes import planner_config
 from dynamic_gap.scenarios import Scenario
 from dynamic_gap.scenarios.global_path import PathFollower
+
+if TYPE_CHECKING:
+    from dynamic_gap.sim import Observation
 
 
 @dataclass(frozen=True)
@@ -72,8 +76,10 @@ def trial_config(scenario: Scenario, planner: str, robot: str):
 
 
 def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,
-              time_limit: float | None = None, rate: float = 10.0, trace: list | None = None) -> TrialMetrics:
-    """Runs one trial; appends (time, x, y, yaw) per cycle to `trace` if given."""
+              time_limit: float | None = None, rate: float = 10.0,
+              observer: Callable[[Observation, PlannerOutput], None] | None = None) -> TrialMetrics:
+    """Runs one trial; calls ``observer(observation, planner_output)`` every cycle if given
+    (the ``run`` demo records its frames so)."""
     config = trial_config(scenario, planner, robot)
     sim = make_simulator(scenario, start, robot, config, seed)
     follower = PathFollower(scenario.global_path(start, goal))
@@ -91,8 +97,8 @@ def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: st
         out = plan.update(PlannerInput(obs.scan, obs.odom_twist, obs.odom_pose, path, obs.time))
         elapsed = wallclock.perf_counter() - t0
         recorder.record(obs.time, (x, y), obs.agent_positions, obs.static_contacts, obs.agent_contacts, elapsed)
-        if trace is not None:
-            trace.append((obs.time, x, y, yaw))
+        if observer is not None:
+            observer(obs, out)
         if out.status == Status.GOAL_REACHED:
             reached = True
             break

@@ -16,9 +16,12 @@ def _check(result, expected_rows, trials_per_row):
     for r in rows:
         assert REQUIRED <= set(r)
         assert r["trials"] == trials_per_row == sum(r[k] for k in OUTCOMES)
-        assert r["collisions"] == r["static_collisions"] + r["agent_collisions"] >= 0
-        collided = r["failed"] + r["failed_timeout"]
-        assert (r["collisions"] > 0) == (collided > 0)
+        # collisions count trials: exactly the failed ones, each with static or agent contact
+        assert r["collisions"] == r["failed"] + r["failed_timeout"] <= r["trials"]
+        assert max(r["static_collisions"], r["agent_collisions"]) <= r["collisions"]
+        assert r["collisions"] <= r["static_collisions"] + r["agent_collisions"]
+        assert r["collision_events"] == r["static_collision_events"] + r["agent_collision_events"]
+        assert r["collision_events"] >= r["collisions"]
         if r["success"]:
             assert 0.0 < r["mean_time_to_goal"] <= 10.0 + 1e-9
             assert r["time_in_personal_space"] >= 0.0

@@ -67,7 +67,8 @@ def test_summary_counts_trials_and_averages_successes():
     row = summarize([ok, timeout, failed])
     assert row["trials"] == 3 and sum(row[k] for k in OUTCOMES) == 3
     assert (row["success"], row["timeout"], row["failed"], row["failed_timeout"]) == (1, 1, 1, 0)
-    assert row["collisions"] == 3 and row["static_collisions"] == 3 and row["agent_collisions"] == 0
+    assert row["collisions"] == 1 and row["static_collisions"] == 1 and row["agent_collisions"] == 0  # trials
+    assert row["collision_events"] == 3 and row["static_collision_events"] == 3 and row["agent_collision_events"] == 0
     assert row["mean_time_to_goal"] == pytest.approx(4.0)  # successes only
     assert row["time_in_personal_space"] == pytest.approx(0.9)
     assert row["collisions_per_failed_trial"] == [3]
