@@ -181,7 +181,8 @@ def format_table(rows: list[dict]) -> str:
         lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
                      + "".join(f"{r[k]:>6}" for k in OUTCOMES) + f"{r['collision_events']:>6}{tg:>8}{ps:>7}{pm:>8}")
     lines.append("succ/tout/fail/f+to: trials succeeded / timed out / reached with collisions / "
-                 "timed out with collisions; hits: contact events over all trials; t_goal, t_ps: means over successes (s)")
+                 "timed out with collisions; hits: contact events over all trials; "
+                 "t_goal, t_ps: means over successes (s)")
     return "\n".join(lines)
 
 
