@@ -18,6 +18,10 @@ constexpr long kWaypointTrack = -2;
 constexpr long kEvasiveTrack = -3;
 /// Directions tried for an evasive trajectory.
 constexpr int kEvasiveDirections = 16;
+/// Where an escape stops, as fractions of the free run in its direction.
+constexpr double kEvasiveStops[] = {0.25, 0.5, 1.0};
+/// Escapes shorter than this (m) are not worth a candidate.
+constexpr double kMinEvasiveRun = 0.1;
 
 /// Milliseconds since a start point; diagnostics only.
 class Stopwatch {
@@ -66,6 +70,21 @@ bool corridor_clear(const PolarScan& scan, const Vec2& p, double clearance) {
     if ((q - s * p).norm() <= clearance) return false;
   }
   return true;
+}
+
+/// How far the robot can drive from the origin along the unit direction u before its centre
+/// comes within `clearance` of a return of the scan (at most `limit`).
+double free_run(const PolarScan& scan, const Vec2& u, double clearance, double limit) {
+  double run = limit;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (scan.is_free(i)) continue;
+    const Vec2 q = scan.point(i);
+    const double along = q.dot(u);
+    const double lateral = std::abs(u.x() * q.y() - u.y() * q.x());
+    if (along <= 0.0 || lateral >= clearance) continue;
+    run = std::min(run, std::max(0.0, along - std::sqrt(clearance * clearance - lateral * lateral)));
+  }
+  return run;
 }
 
 /// The gaps with every velocity set to zero: the static-world planner's view.
@@ -233,18 +252,28 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   return candidates;
 }
 
-long Planner::add_evasive_candidates(PlannerOutput& out, std::vector<std::array<long, 2>>& ids) {
+long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
+                                     std::vector<std::array<long, 2>>& ids) {
   // Only when staying put is itself unsafe: in a static scene stopping is the safe choice
   // (and escaping to nowhere in particular made a robot wander at a doorway).
   if (scorer_.score(idle_trajectory(config_.rollout)).safe()) return -1;
+  // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
+  // ended in a wall in a corridor, so none was safe and the robot stood in front of a
+  // person walking down the corridor (corridor_approaching, holonomic: an agent contact);
+  // stepping aside by half a metre and waiting lets the person pass.
   std::vector<Trajectory> evasive;
   const double reach = config_.robot.max_linear_velocity * config_.horizon.horizon;
+  const double clearance = config_.manipulation.inflated_radius();
   for (int k = 0; k < kEvasiveDirections; ++k) {
-    const double heading = kTwoPi * k / kEvasiveDirections;
-    Trajectory t = rollout_goal(GapGoal{polar_point(reach, heading), Vec2::Zero(), 0.5}, config_.rollout);
-    t.source = TrajectorySource::Evasive;
-    t.index = k;
-    evasive.push_back(std::move(t));
+    const Vec2 u = polar_point(1.0, kTwoPi * k / kEvasiveDirections);
+    const double run = free_run(scan, u, clearance, reach);
+    for (double fraction : kEvasiveStops) {
+      const double d = fraction * run;
+      if (d < kMinEvasiveRun) continue;
+      Trajectory t = rollout_to_rest(d * u, config_.rollout);
+      t.index = k;
+      evasive.push_back(std::move(t));
+    }
   }
   const std::vector<TrajectoryCost> costs = scorer_.score(evasive);
   long best = -1;
@@ -280,7 +309,6 @@ Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double 
 }
 
 bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
-  if (t.track_ids[0] == kEvasiveTrack) return false;
   if (t.track_ids[0] == kWaypointTrack) {
     return std::any_of(out.candidates.begin(), out.candidates.end(), [](const Trajectory& c) {
       return c.source == TrajectorySource::Waypoint;
@@ -381,7 +409,10 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
     c.robot_position = to_planning * (in.odom_pose.position - current_->origin.position);
     c.cost = current_now.points.size() > 1 ? scorer_.score(current_now).total
                                            : std::numeric_limits<double>::infinity();
-    c.feasible = still_feasible(*current_, out);
+    // An escape is kept while nothing else is safe (and its re-score stays safe): re-planned
+    // every cycle, the best escape flipped between directions and the robot dithered in place
+    // while a person walked into it.
+    c.feasible = current_->track_ids[0] == kEvasiveTrack ? !best_safe : still_feasible(*current_, out);
     current = c;
   }
   out.switch_decision = decide_switch(current, config_.switching);
@@ -393,8 +424,8 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
     // people who do not give way (they walk into a stopped robot: many agent contacts of the
     // first benchmark run happened that way), so when the propagated scans say standing
     // still collides, straight escapes in every direction are scored as well and the best
-    // safe one is taken. They are re-planned every cycle (never "still feasible").
-    chosen = add_evasive_candidates(out, ids);
+    // safe one is taken; it is kept until a gap, ungap or waypoint trajectory is safe again.
+    chosen = add_evasive_candidates(*perceived.scan, out, ids);
   }
   if (out.switch_decision.switch_trajectory) {
     if (chosen < 0) {

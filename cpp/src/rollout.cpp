@@ -260,6 +260,14 @@ Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config)
   return r.finish(TrajectorySource::Ungap);
 }
 
+Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config) {
+  require_input(point.allFinite(), "point", "finite", point.transpose());
+  Roller r(config);
+  r.approach(GapGoal{point, Vec2::Zero(), 0.5}, 0.0, config.horizon);
+  r.hold(config.horizon, std::nullopt);
+  return r.finish(TrajectorySource::Evasive);
+}
+
 Trajectory idle_trajectory(const RolloutConfig& config) {
   Roller r(config);
   r.hold(config.horizon, std::nullopt);

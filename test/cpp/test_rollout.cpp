@@ -172,6 +172,23 @@ TEST(Rollout, IdleStandsStill) {
   for (const TrajectoryPoint& p : t.points) EXPECT_EQ(p.position, Vec2::Zero());
 }
 
+TEST(Rollout, ToRestDrivesStraightThenStandsUntilTheHorizon) {
+  // 1.0 m at bearing -2.0 rad, 0.4 m/s: there at 2.5 s, then standing until 5 s.
+  const RolloutConfig c = config_for(RobotModel::Holonomic);
+  const Vec2 u(std::cos(-2.0), std::sin(-2.0));
+  const Trajectory t = rollout_to_rest(1.0 * u, c);
+  expect_times_increase(t);
+  EXPECT_EQ(t.source, TrajectorySource::Evasive);
+  EXPECT_NEAR(t.duration(), 5.0, 1e-12);
+  for (const TrajectoryPoint& p : t.points) {
+    const double travelled = std::min(0.4 * p.time, 1.0);
+    EXPECT_NEAR((p.position - travelled * u).norm(), 0.0, 1e-12) << "t=" << p.time;
+  }
+  EXPECT_NEAR(point_at(t, 2.0)->velocity.norm(), 0.4, 1e-12);
+  EXPECT_NEAR(point_at(t, 3.0)->velocity.norm(), 0.0, 1e-12);
+  EXPECT_THROW(rollout_to_rest(Vec2(std::nan(""), 0.0), c), InvalidInput);
+}
+
 TEST(Rollout, ValidateNamesTheField) {
   RolloutConfig c;
   c.step = 0.0;

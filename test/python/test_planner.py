@@ -170,3 +170,39 @@ def test_robot_backs_away_from_a_person_it_cannot_pass():
         closest = min(closest, gap)
     assert dg.TrajectorySource.EVASIVE in sources
     assert closest > 0.0, f"the person reached the robot (closest {closest:.3f} m)"
+
+
+def test_robot_steps_aside_in_a_room_too_small_for_a_straight_escape():
+    """A person walks through the door of a 3 m x 3 m room straight at the robot, which wants
+    to leave through that door. Every straight escape that drives on to the horizon (2 m at
+    0.4 m/s) ends in a wall, so only escapes that stop short of the walls are safe: the
+    robot must step aside, let the person pass and never be touched."""
+    from dynamic_gap.scene import ScanGeometry, Twist, integrate_pose
+
+    walls = (Wall((-1.5, -1.5), (1.5, -1.5)), Wall((-1.5, 1.5), (1.5, 1.5)), Wall((-1.5, -1.5), (-1.5, 1.5)),
+             Wall((1.5, -1.5), (1.5, -0.8)), Wall((1.5, 0.8), (1.5, 1.5)))
+    # The door (1.6 m) is wider than the person, so the person's edges are gap points and its
+    # motion is known; in a door the person fills, there is no gap and nothing moves for the
+    # planner (gap-based dynamics are known only at gap end points).
+    person = Disc((3.0, 0.0), 0.25, (-0.3, 0.0))
+    start = Pose(-0.5, 0.0, 0.0)
+    scene = Scene(walls=walls, discs=(person,), start=start)
+    planner = dg.Planner(planner_config(dg.RobotModel.HOLONOMIC))
+    geometry = ScanGeometry.full_circle(512)
+    pose, twist, sources, closest, walls_closest = start, Twist(), set(), math.inf, math.inf
+    for k in range(140):
+        t = 0.1 * k
+        goal = pose.to_body(np.array([[4.0, 0.0]]))[0]
+        out = planner.update(dg.PlannerInput(scene.scan(pose, t, geometry),
+                                             dg.EgoMotion([twist.vx, twist.vy], twist.omega),
+                                             dg.Pose2(pose.position, pose.yaw), [goal], t))
+        if out.status == dg.Status.OK:
+            sources.add(out.chosen.source)
+        v = np.array(out.command.linear_velocity, dtype=float)
+        twist = Twist(float(v[0]), float(v[1]), float(out.command.angular_velocity))
+        pose = integrate_pose(pose, twist, 0.1)
+        closest = min(closest, np.linalg.norm(pose.position - person.center_at(t + 0.1)) - person.radius - 0.2)
+        walls_closest = min(walls_closest, 1.5 - 0.2 - float(np.max(np.abs(pose.position))))
+    assert dg.TrajectorySource.EVASIVE in sources
+    assert closest > 0.0, f"the person reached the robot (closest {closest:.3f} m)"
+    assert walls_closest > 0.0 or pose.position[0] > 1.3, "the escape drove into a wall"

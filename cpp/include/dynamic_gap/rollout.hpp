@@ -89,6 +89,12 @@ Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
 ///        until the horizon.
 Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config);
 
+/// @brief Straight to a static point at max_speed, then standing there until the horizon
+///        (source Evasive; the unicycle turns toward the point first, as in rollout_goal).
+///        An escape that stops short of the walls: one that drives on to the horizon
+///        leaves a corridor through its end wall, so every such escape would be unsafe.
+Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config);
+
 /// @brief The robot standing at the origin until the horizon (source Idle).
 Trajectory idle_trajectory(const RolloutConfig& config);
 
