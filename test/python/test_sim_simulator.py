@@ -88,6 +88,24 @@ def same(a, b):
     return all(np.array_equal(x[0], y[0]) and np.array_equal(x[1], y[1]) and x[2] == y[2] for x, y in zip(a, b))
 
 
+def test_a_brush_inside_one_step_is_counted():
+    # An agent (R = 0.25) at 1 m/s passes the standing robot (r = 0.2) at 0.44 m: the discs
+    # overlap only around x = 0. A 0.5 s step starts and ends with them apart (centre
+    # distance sqrt(0.25^2 + 0.44^2) = 0.506 > 0.45); the contact is in its middle.
+    def run(interval):
+        agent = WaypointAgent([(-0.25, 0.44), (5.0, 0.44)], 1.0, radius=0.25, speed_noise=0.0, loop=False)
+        sim = Simulator(World(), [agent], Robot(radius=0.2), Lidar(noise_std=0.0), seed=0, contact_interval=interval)
+        assert not sim.observe().in_contact
+        obs = sim.step((0.0, 0.0, 0.0), 0.5)
+        assert not obs.in_contact
+        return obs.agent_contacts
+
+    assert run(0.02) == 1
+    assert run(0.5) == 0  # checked only at the step's end, the brush is missed
+    with pytest.raises(ValueError, match="contact_interval"):
+        Simulator(World(), [], Robot(), Lidar(), contact_interval=0.0)
+
+
 def test_same_seed_same_run_and_reset_replays():
     a, b = run(scene(5)), run(scene(5))
     assert same(a, b)

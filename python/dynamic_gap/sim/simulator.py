@@ -1,8 +1,9 @@
 """The simulator: world, agents, robot and LiDAR stepped together, seeded and deterministic.
 
 A step moves the agents (from the state at t, robot included, so the order of agents does
-not matter), then the robot under its limits, then checks contacts and casts the scan at
-t + dt. There is no collision response: contacts are counted (rising edges), and the robot
+not matter), then the robot under its limits, then checks contacts at sub-instants of the
+step (every ``contact_interval``, 0.02 s, positions interpolated linearly) and casts the
+scan at t + dt. There is no collision response: contacts are counted (rising edges), and the robot
 and agents keep their commanded motion, as in a benchmark that scores collisions.
 """
 
@@ -69,7 +70,11 @@ class Simulator:
     noise of the others, and the same seed gives the same run."""
 
     def __init__(self, world: World | None, agents: Sequence = (), robot: Robot | None = None,
-                 lidar: Lidar | None = None, seed: int = 0):
+                 lidar: Lidar | None = None, seed: int = 0, contact_interval: float = 0.02):
+        if not contact_interval > 0.0:
+            raise ValueError(f"contact_interval must be > 0 (got {contact_interval})")
+        #: contacts are checked at least this often within a step (s)
+        self.contact_interval = float(contact_interval)
         self.world = world if world is not None else World()
         self.agents = list(agents)
         self.robot = robot if robot is not None else Robot()
@@ -124,11 +129,20 @@ class Simulator:
             orad = np.array([a.radius for a in others] + [self.robot.radius], dtype=float)
             orob = np.array([False] * len(others) + [True])
             self._crowd.step(dt, opos, ovel, orad, orob, self.world)
+        robot_before = np.array(self.robot.pose[:2])
+        agents_before = self.agent_positions()
         for a in self._waypoint:
             a.step(dt, self._agent_rng[self._index[id(a)]])
         self.robot.step(cmd, dt)
         self.time += dt
-        self._update_contacts()
+        # Contacts at sub-instants of the step (positions interpolated linearly), so a brush
+        # shorter than a planning cycle is still counted.
+        robot_after, agents_after = np.array(self.robot.pose[:2]), self.agent_positions()
+        n = max(1, math.ceil(dt / self.contact_interval - 1e-9))
+        for j in range(1, n + 1):
+            f = j / n
+            self._update_contacts(robot_before + f * (robot_after - robot_before),
+                                  agents_before + f * (agents_after - agents_before))
         self._last = self._observe()
         return self._last
 
@@ -137,9 +151,11 @@ class Simulator:
         last step or reset returned)."""
         return self._last
 
-    def _update_contacts(self) -> None:
-        """Exact disc-vs-segment and disc-vs-disc checks; touching counts as contact."""
-        p = np.array(self.robot.pose[:2])
+    def _update_contacts(self, p: np.ndarray | None = None, agents: np.ndarray | None = None) -> None:
+        """Exact disc-vs-segment and disc-vs-disc checks at robot centre ``p`` with the agents
+        at ``agents`` (default: now); touching counts as contact."""
+        p = np.array(self.robot.pose[:2]) if p is None else p
+        agents = self.agent_positions() if agents is None else agents
         r = self.robot.radius
         local = self._robot_walls.update(p)
         wall = math.inf
@@ -147,7 +163,7 @@ class Simulator:
             wall = float(point_segment_distance(p, local.starts, local.ends).min()) - r
         gaps = np.full(len(self.agents), math.inf)
         if self.agents:
-            d = self.agent_positions() - p
+            d = agents - p
             gaps = np.hypot(d[:, 0], d[:, 1]) - self._radii - r
         touch_static = wall <= 0.0
         touch_agents = gaps <= 0.0
