@@ -142,8 +142,7 @@ bool segment_is_free(const PolarScan& scan, const GapPoint& a, const GapPoint& b
   const double num = cross(a.position, d);
   std::size_t i = (a.beam + 1) % n;
   for (std::size_t steps = 0; i != b.beam && steps < n; i = (i + 1) % n, ++steps) {
-    const double th = scan.bearing(i);
-    const Vec2 u(std::cos(th), std::sin(th));
+    const Vec2& u = scan.axis(i);
     const double den = cross(u, d);
     if (den <= 0.0) return false;  // the ray misses the segment: not between a and b
     if (scan.range(i) <= num / den) return false;

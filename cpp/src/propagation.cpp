@@ -49,11 +49,18 @@ class Points {
     return initial(id).position + initial(id).velocity * t;
   }
   double bearing(std::size_t id, double t) const { return bearing_of(at(id, t)); }
-
-  /// Ids sorted counter-clockwise by bearing in [-pi, pi); Left first at equal bearings.
-  std::vector<std::size_t> sorted(double t) const {
+  /// Bearing of every point at t, by id. Extraction, the arc test and the unwrapping all
+  /// read bearings at one t; computing them once per t instead of per use removed most of
+  /// the atan2 calls of the stage (the same function of the same input: same values).
+  std::vector<double> bearings(double t) const {
     std::vector<double> b(size());
     for (std::size_t id = 0; id < size(); ++id) b[id] = bearing(id, t);
+    return b;
+  }
+
+  /// Ids sorted counter-clockwise by bearing in [-pi, pi) (b: bearings()); Left first at
+  /// equal bearings.
+  std::vector<std::size_t> sorted(const std::vector<double>& b) const {
     std::vector<std::size_t> order(size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
@@ -80,8 +87,9 @@ bool same_ungap(const GapPoint& a, const GapPoint& b) {
   return a.ungap_id >= 0 && a.ungap_id == b.ungap_id;
 }
 
-std::vector<PropagatedGap> extract(const Points& pts, double t, bool full_circle) {
-  const std::vector<std::size_t> order = pts.sorted(t);
+std::vector<PropagatedGap> extract(const Points& pts, const std::vector<double>& bearings,
+                                   bool full_circle) {
+  const std::vector<std::size_t> order = pts.sorted(bearings);
   const std::size_t n = order.size();
   std::vector<PropagatedGap> out;
   std::vector<bool> assigned(n, false);
@@ -128,41 +136,43 @@ std::vector<PropagatedGap> extract(const Points& pts, double t, bool full_circle
 class ObstacleArcs {
  public:
   ObstacleArcs(const Points& pts, bool full_circle) : pts_(pts) {
-    const std::vector<std::size_t> order = pts.sorted(0.0);
+    const std::vector<double> b0 = pts.bearings(0.0);
+    const std::vector<std::size_t> order = pts.sorted(b0);
     const std::size_t n = order.size();
     const std::size_t pairs = n < 2 ? 0 : (full_circle ? n : n - 1);
     for (std::size_t k = 0; k < pairs; ++k) {
       const std::size_t l = order[k], r = order[(k + 1) % n];
       if (side_of(l) == Side::Left && side_of(r) == Side::Right) {
-        arcs_.push_back({l, r, ccw(pts.bearing(l, 0.0), pts.bearing(r, 0.0))});
+        arcs_.push_back({l, r, ccw(b0[l], b0[r])});
       }
     }
-    theta_prev_.resize(pts.size());
-    for (std::size_t id = 0; id < pts.size(); ++id) theta_prev_[id] = pts.bearing(id, 0.0);
+    theta_prev_ = b0;
     theta0_ = theta_prev_;
     unwrapped_prev_ = theta_prev_;
   }
 
-  /// Bearing of the point at t, unwrapped from the last committed step (|change| < pi).
-  double unwrapped(std::size_t id, double t) const {
-    return unwrapped_prev_[id] + wrap_angle(pts_.bearing(id, t) - theta_prev_[id]);
+  /// Bearing of the point at t, unwrapped from the last committed step (|change| < pi);
+  /// b: the bearings at t (Points::bearings).
+  double unwrapped(std::size_t id, const std::vector<double>& b) const {
+    return unwrapped_prev_[id] + wrap_angle(b[id] - theta_prev_[id]);
   }
 
-  bool covers(double bearing, double t) const {
+  bool covers(double bearing, const std::vector<double>& b) const {
     for (const Arc& a : arcs_) {
-      const double extent = a.extent0 + (unwrapped(a.right, t) - theta0_[a.right]) -
-                            (unwrapped(a.left, t) - theta0_[a.left]);
+      const double extent = a.extent0 + (unwrapped(a.right, b) - theta0_[a.right]) -
+                            (unwrapped(a.left, b) - theta0_[a.left]);
       if (extent >= kTwoPi) return true;
-      if (extent > 0.0 && ccw(pts_.bearing(a.left, t), bearing) < extent) return true;
+      if (extent > 0.0 && ccw(b[a.left], bearing) < extent) return true;
     }
     return false;
   }
 
   /// Moves the unwrapping reference to time t (call once per step, in order).
   void commit(double t) {
+    const std::vector<double> b = pts_.bearings(t);
     for (std::size_t id = 0; id < pts_.size(); ++id) {
-      unwrapped_prev_[id] = unwrapped(id, t);
-      theta_prev_[id] = pts_.bearing(id, t);
+      unwrapped_prev_[id] = unwrapped(id, b);
+      theta_prev_[id] = b[id];
     }
   }
 
@@ -178,11 +188,12 @@ class ObstacleArcs {
 
 std::vector<PropagatedGap> extract_checked(const Points& pts, double t, bool full_circle,
                                            const ObstacleArcs& arcs) {
-  std::vector<PropagatedGap> gaps = extract(pts, t, full_circle);
+  const std::vector<double> b = pts.bearings(t);
+  std::vector<PropagatedGap> gaps = extract(pts, b, full_circle);
   for (PropagatedGap& g : gaps) {
     if (!g.available) continue;
-    const double br = pts.bearing(g.right, t), bl = pts.bearing(g.left, t);
-    if (arcs.covers(br + 0.5 * ccw(br, bl), t)) g.available = false;
+    const double br = b[g.right], bl = b[g.left];
+    if (arcs.covers(br + 0.5 * ccw(br, bl), b)) g.available = false;
   }
   return gaps;
 }
@@ -213,7 +224,8 @@ struct TubeState {
 std::vector<PropagatedGap> extract_propagated_gaps(const std::vector<Gap>& gaps, double t,
                                                    bool full_circle) {
   require_input(std::isfinite(t), "t", "finite", t);
-  return extract(Points(gaps), t, full_circle);
+  const Points pts(gaps);
+  return extract(pts, pts.bearings(t), full_circle);
 }
 
 std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circle,

@@ -32,11 +32,29 @@ PolarScan::PolarScan(const LaserScan& scan, const ScanConfig& config)
   require_input(span <= kTwoPi + 1e-6, "scan field of view (ranges.size()-1)*angle_increment",
                 "<= 2*pi", span);
   full_circle_ = static_cast<double>(n) * angle_increment_ >= kTwoPi - 0.5 * angle_increment_;
+  table_ = BeamTable::of(angle_min_, angle_increment_, n);
   clean(scan, config);
 }
 
-double PolarScan::bearing(std::size_t i) const {
-  return wrap_angle(angle_min_ + static_cast<double>(i) * angle_increment_);
+std::shared_ptr<const BeamTable> BeamTable::of(double angle_min, double angle_increment,
+                                               std::size_t beams) {
+  // One entry per thread: no lock, and a planner per thread keeps its own.
+  thread_local std::shared_ptr<const BeamTable> last;
+  if (last && last->angle_min == angle_min && last->angle_increment == angle_increment &&
+      last->bearing.size() == beams) {
+    return last;
+  }
+  auto t = std::make_shared<BeamTable>();
+  t->angle_min = angle_min;
+  t->angle_increment = angle_increment;
+  t->bearing.resize(beams);
+  t->axis.resize(beams);
+  for (std::size_t i = 0; i < beams; ++i) {
+    t->bearing[i] = wrap_angle(angle_min + static_cast<double>(i) * angle_increment);
+    t->axis[i] = polar_point(1.0, t->bearing[i]);
+  }
+  last = std::move(t);
+  return last;
 }
 
 long PolarScan::beam_at(double b) const {

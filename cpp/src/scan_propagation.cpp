@@ -118,10 +118,6 @@ std::size_t PropagatedScans::dynamic_beams() const {
                     [](const BeamDynamics& d) { return d.dynamic; }));
 }
 
-double PropagatedScans::bearing(std::size_t i) const {
-  return wrap_angle(angle_min_ + static_cast<double>(i) * angle_increment_);
-}
-
 long PropagatedScans::beam_at(double b) const {
   // Same rule as PolarScan::beam_at.
   long i = std::lround(offset_from(b, angle_min_) / angle_increment_);
@@ -140,6 +136,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.angle_increment_ = scan.angle_increment();
   out.range_max_ = scan.range_max();
   out.full_circle_ = scan.full_circle();
+  out.table_ = scan.table();
   out.step_ = config.step;
   out.dynamics_ = assign_scan_dynamics(scan, points, config);
   const auto& dyn = out.dynamics_;
@@ -149,10 +146,18 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.times_.resize(steps);
   for (std::size_t k = 0; k < steps; ++k) out.times_[k] = static_cast<double>(k) * config.step;
 
-  // The static part of every L_k: static obstacle beams stay in their own beam.
-  std::vector<double> base_range(n, scan.range_max());
-  std::vector<Vec2> base_point(n, Vec2::Zero());
-  std::vector<long> base_source(n, -1);
+  // The static part of every L_k: static obstacle beams stay in their own beam. It is
+  // written straight into L_0's block and copied from there into the others.
+  out.ranges_.resize(steps * n);
+  out.points_.resize(steps * n);
+  out.velocity_.assign(steps * n, Vec2::Zero());
+  out.source_.resize(steps * n);
+  double* const base_range = out.ranges_.data();
+  Vec2* const base_point = out.points_.data();
+  long* const base_source = out.source_.data();
+  std::fill(base_range, base_range + n, scan.range_max());
+  std::fill(base_point, base_point + n, Vec2::Zero());
+  std::fill(base_source, base_source + n, -1L);
   std::vector<std::size_t> moving;
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_obstacle(scan.kind(i))) continue;
@@ -163,6 +168,11 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     base_range[i] = scan.range(i);
     base_point[i] = scan.point(i);
     base_source[i] = static_cast<long>(i);
+  }
+  for (std::size_t k = 1; k < steps; ++k) {
+    std::copy(base_range, base_range + n, base_range + k * n);
+    std::copy(base_point, base_point + n, base_point + k * n);
+    std::copy(base_source, base_source + n, base_source + k * n);
   }
   // Consecutive moving beams of one surface (see surface_jump): (i, j = i + 1 circularly).
   std::vector<std::pair<std::size_t, std::size_t>> surfaces;
@@ -178,26 +188,20 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = true;
 
   const long max_fill = std::max<long>(1, static_cast<long>(n) / 4);
-  out.ranges_.resize(steps);
-  out.points_.resize(steps);
-  out.velocity_.resize(steps);
-  out.source_.resize(steps);
-  std::vector<Vec2> axis(n);  // unit vector of every beam, computed once
-  for (std::size_t b = 0; b < n; ++b) axis[b] = polar_point(1.0, out.bearing(b));
   struct Landing {
     Vec2 at = Vec2::Zero();  // where a moving beam's point is at t_k
     long beam = -1;          // the beam it lands in; -1 outside the field of view or range
   };
   std::vector<Landing> land(n);
   for (std::size_t k = 0; k < steps; ++k) {
-    auto& rng = out.ranges_[k];
-    auto& pts = out.points_[k];
-    auto& vel = out.velocity_[k];
-    auto& src = out.source_[k];
-    rng = base_range;
-    pts = base_point;
-    src = base_source;
-    vel.assign(n, Vec2::Zero());
+    double* const rng = base_range + k * n;
+    Vec2* const pts = base_point + k * n;
+    Vec2* const vel = out.velocity_.data() + k * n;
+    long* const src = base_source + k * n;
+    // The static part as it was before anything moving was deposited (L_0 is overwritten).
+    auto static_source = [&](std::size_t b) {
+      return is_obstacle(scan.kind(b)) && !dyn[b].dynamic ? static_cast<long>(b) : -1L;
+    };
     const double t = out.times_[k];
     auto deposit = [&](long beam, const Vec2& p, double r, const Vec2& v, long source) {
       const auto b = static_cast<std::size_t>(beam);
@@ -234,10 +238,10 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
       const Vec2& a = land[i].at;
       const Vec2 e = land[j].at - a;
       for (long s = 0; s <= std::abs(span); ++s) {
-        long b = bi + dir * s;
-        if (out.full_circle_) b = ((b % nn) + nn) % nn;
+        long b = bi + dir * s;  // within (-n, 2n): |span| <= n / 4
+        if (out.full_circle_) b += b < 0 ? nn : (b >= nn ? -nn : 0);
         if (b < 0 || b >= nn) break;
-        const Vec2& u = axis[static_cast<std::size_t>(b)];
+        const Vec2& u = scan.axis(static_cast<std::size_t>(b));
         const double den = cross(u, e);
         if (std::abs(den) < 1e-12) continue;
         const double along = cross(a, e) / den;  // ray parameter
@@ -252,7 +256,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     for (std::size_t i : moving) {
       if (land[i].beam < 0) continue;  // left the field of view or the range
       const auto b = static_cast<std::size_t>(land[i].beam);
-      if (in_surface[i] && src[b] != base_source[b]) continue;
+      if (in_surface[i] && src[b] != static_source(b)) continue;
       deposit(land[i].beam, land[i].at, land[i].at.norm(), dyn[i].velocity, static_cast<long>(i));
     }
   }

@@ -40,6 +40,35 @@ void for_each_beam_near(const PropagatedScans& scans, const Vec2& p, double radi
   }
 }
 
+/// for_each_beam_near with the beams of a pose within radius of the robot taken from `near`
+/// (built with 2 radius), the only ones that can be within radius of it.
+template <typename F>
+void for_each_beam_near(const PropagatedScans& scans, const NearBeams& near, std::size_t k,
+                        const Vec2& p, double radius, F&& f) {
+  if (p.norm() <= radius) {
+    for (std::size_t b : near.beams(k)) f(b);
+    return;
+  }
+  for_each_beam_near(scans, p, radius, f);
+}
+
+/// d(p; L_k) below cutoff (+inf if none) over the beams that visit(f) calls f with.
+template <typename Visit>
+double distance_over(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff,
+                     Visit&& visit) {
+  double best2 = cutoff * cutoff;
+  bool found = false;
+  visit([&](std::size_t b) {
+    if (!scans.occupied(k, b)) return;
+    const double d2 = (scans.point(k, b) - p).squaredNorm();
+    if (d2 < best2) {
+      best2 = d2;
+      found = true;
+    }
+  });
+  return found ? std::sqrt(best2) : kInf;
+}
+
 bool is_moving(const PropagatedScans& scans, std::size_t k, std::size_t beam) {
   const long src = scans.source(k, beam);
   return src >= 0 && scans.dynamics()[static_cast<std::size_t>(src)].dynamic;
@@ -79,21 +108,37 @@ double relative_velocity_cost(const Vec2& robot_position, const Vec2& robot_velo
 }
 
 double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff) {
-  double best2 = cutoff * cutoff;
-  bool found = false;
-  for_each_beam_near(scans, p, cutoff, [&](std::size_t b) {
-    if (!scans.occupied(k, b)) return;
-    const double d2 = (scans.point(k, b) - p).squaredNorm();
-    if (d2 < best2) {
-      best2 = d2;
-      found = true;
-    }
-  });
-  return found ? std::sqrt(best2) : kInf;
+  return distance_over(scans, k, p, cutoff,
+                       [&](auto&& f) { for_each_beam_near(scans, p, cutoff, f); });
+}
+
+void NearBeams::reset(const PropagatedScans& scans, double radius) {
+  scans_ = &scans;
+  radius_ = radius;
+  beams_.resize(scans.steps());  // keeps the lists' capacity from cycle to cycle
+  built_.assign(scans.steps(), false);
+}
+
+const std::vector<std::size_t>& NearBeams::beams(std::size_t k) const {
+  std::vector<std::size_t>& out = beams_[k];
+  if (built_[k]) return out;
+  // A margin far above rounding: a beam left out must be clearly out of reach.
+  const double r2 = (radius_ + 1e-6) * (radius_ + 1e-6);
+  out.clear();
+  for (std::size_t b = 0; b < scans_->beams(); ++b) {
+    if (scans_->occupied(k, b) && scans_->point(k, b).squaredNorm() <= r2) out.push_back(b);
+  }
+  built_[k] = true;
+  return out;
 }
 
 PoseWiseScorer::PoseWiseScorer(const ScoringConfig& config) : config_(config) {
   config_.validate();
+}
+
+void PoseWiseScorer::prepare(const ScoringContext& context) {
+  Scorer::prepare(context);
+  if (context.scans != nullptr) near_.reset(*context.scans, 2.0 * config_.max_distance);
 }
 
 void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) const {
@@ -105,8 +150,13 @@ void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) c
   const PropagatedScans& scans = *context_.scans;
   double sum = 0.0;
   for (std::size_t k = 1; k <= n; ++k) {
-    const double d = scan_distance(scans, scans.index_at(pts[k].time), pts[k].position,
-                                   config_.max_distance);
+    const std::size_t at = scans.index_at(pts[k].time);
+    const Vec2& p = pts[k].position;
+    const double cutoff = config_.max_distance;
+    // scan_distance, with the beams of a pose near the robot from near_ (see NearBeams).
+    const double d = distance_over(scans, at, p, cutoff, [&](auto&& f) {
+      for_each_beam_near(scans, near_, at, p, cutoff, f);
+    });
     cost.min_distance = std::min(cost.min_distance, d);
     const double c = obstacle_cost(d, config_);
     if (c == kInf) {
@@ -121,13 +171,28 @@ void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) c
 
 SocialScorer::SocialScorer(const ScoringConfig& config) : config_(config) { config_.validate(); }
 
+void SocialScorer::prepare(const ScoringContext& context) {
+  Scorer::prepare(context);
+  if (context.scans != nullptr && config_.social_weight > 0.0) {
+    near_.reset(*context.scans, 2.0 * config_.social_radius);
+  }
+}
+
 double SocialScorer::pose_cost(const TrajectoryPoint& pose) const {
   if (context_.scans == nullptr) return 0.0;
   const PropagatedScans& scans = *context_.scans;
   const std::size_t k = scans.index_at(pose.time);
   const double r2 = config_.social_radius * config_.social_radius;
   double worst = 0.0;
-  for_each_beam_near(scans, pose.position, config_.social_radius, [&](std::size_t b) {
+  // Without near_ (social_weight = 0, pose_cost called directly): every beam, as before.
+  auto visit = [&](auto&& f) {
+    if (config_.social_weight > 0.0) {
+      for_each_beam_near(scans, near_, k, pose.position, config_.social_radius, f);
+    } else {
+      for_each_beam_near(scans, pose.position, config_.social_radius, f);
+    }
+  };
+  visit([&](std::size_t b) {
     if (!scans.occupied(k, b) || !is_moving(scans, k, b)) return;
     const Vec2& q = scans.point(k, b);
     if ((q - pose.position).squaredNorm() > r2) return;

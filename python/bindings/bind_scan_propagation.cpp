@@ -41,7 +41,7 @@ void bind_scan_propagation(py::module_& m) {
       .def("index_at", &PropagatedScans::index_at)
       .def("ranges", [](const PropagatedScans& s, std::size_t k) {
         if (k >= s.steps()) throw py::index_error("scan index out of range");
-        return py::array_t<double>(static_cast<py::ssize_t>(s.beams()), s.ranges(k).data());
+        return py::array_t<double>(static_cast<py::ssize_t>(s.beams()), s.ranges(k));
       }, py::arg("k"))
       .def("occupied_mask", [](const PropagatedScans& s, std::size_t k) {
         if (k >= s.steps()) throw py::index_error("scan index out of range");

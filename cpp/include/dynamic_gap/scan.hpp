@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "dynamic_gap/geometry.hpp"
@@ -37,6 +38,21 @@ struct ScanConfig {
   void validate() const;
 };
 
+/// @brief Bearing and unit axis of every beam of one scan geometry, computed once.
+///
+/// bearing[i] = wrap_angle(angle_min + i * angle_increment) and axis[i] = (cos, sin) of it:
+/// the very expressions PolarScan::bearing and point used per call, so a point
+/// range * axis[i] is bit for bit polar_point(range, bearing[i]) (1.0 * x == x).
+struct BeamTable {
+  double angle_min = 0.0, angle_increment = 0.0;
+  std::vector<double> bearing;
+  std::vector<Vec2> axis;
+  /// @brief The table of a geometry. The last one made on this thread is reused while the
+  ///        geometry is the same (a laser's never changes), so a scan costs no sin/cos.
+  static std::shared_ptr<const BeamTable> of(double angle_min, double angle_increment,
+                                             std::size_t beams);
+};
+
 /// @brief A validated scan: every range finite, every beam classified.
 class PolarScan {
  public:
@@ -49,9 +65,13 @@ class PolarScan {
   /// @brief True for beams with free space up to range_max.
   bool is_free(std::size_t i) const { return kinds_[i] == BeamKind::NoReturn; }
   /// @brief Bearing of beam i in the sensor frame, wrapped to [-pi, pi) (rad).
-  double bearing(std::size_t i) const;
+  double bearing(std::size_t i) const { return table_->bearing[i]; }
+  /// @brief Unit vector along beam i (cos, sin of its bearing).
+  const Vec2& axis(std::size_t i) const { return table_->axis[i]; }
   /// @brief Cartesian point of beam i at its clean range (m).
-  Vec2 point(std::size_t i) const { return polar_point(ranges_[i], bearing(i)); }
+  Vec2 point(std::size_t i) const { return ranges_[i] * table_->axis[i]; }
+  /// @brief The beam geometry (shared by scans of the same laser).
+  const std::shared_ptr<const BeamTable>& table() const { return table_; }
   /// @brief True when the beams cover the full circle, so beam size()-1 neighbours beam 0.
   bool full_circle() const { return full_circle_; }
   /// @brief Beam whose bearing is nearest to a bearing; -1 outside a partial field of view.
@@ -72,6 +92,7 @@ class PolarScan {
   bool full_circle_ = false;
   std::vector<double> ranges_;
   std::vector<BeamKind> kinds_;
+  std::shared_ptr<const BeamTable> table_;
 };
 
 }  // namespace dynamic_gap

@@ -70,18 +70,22 @@ class PropagatedScans {
   /// @brief Index k of the scan nearest in time to t (clamped to [0, K]).
   std::size_t index_at(double t) const;
 
-  /// @brief Ranges of L_k (m); range_max where the beam is free.
-  const std::vector<double>& ranges(std::size_t k) const { return ranges_[k]; }
-  double range(std::size_t k, std::size_t beam) const { return ranges_[k][beam]; }
+  /// @brief Ranges of L_k (m), beams() values; range_max where the beam is free.
+  const double* ranges(std::size_t k) const { return &ranges_[k * beam_count_]; }
+  double range(std::size_t k, std::size_t beam) const { return ranges_[k * beam_count_ + beam]; }
   /// @brief True when an obstacle point lies in the beam at t_k.
-  bool occupied(std::size_t k, std::size_t beam) const { return source_[k][beam] >= 0; }
+  bool occupied(std::size_t k, std::size_t beam) const { return source(k, beam) >= 0; }
   /// @brief The obstacle point in the beam at t_k (m, exact, not snapped to the beam axis).
-  const Vec2& point(std::size_t k, std::size_t beam) const { return points_[k][beam]; }
+  const Vec2& point(std::size_t k, std::size_t beam) const {
+    return points_[k * beam_count_ + beam];
+  }
   /// @brief Beam of L_0 the point in the beam at t_k came from (-1: free). For a point on a
   ///        surface segment (see propagate_scan), the nearer of the segment's two ends.
-  long source(std::size_t k, std::size_t beam) const { return source_[k][beam]; }
+  long source(std::size_t k, std::size_t beam) const { return source_[k * beam_count_ + beam]; }
   /// @brief World velocity of the obstacle point in the beam at t_k (m/s; zero if static).
-  Vec2 velocity(std::size_t k, std::size_t beam) const { return velocity_[k][beam]; }
+  Vec2 velocity(std::size_t k, std::size_t beam) const {
+    return velocity_[k * beam_count_ + beam];
+  }
   /// @brief The scan dynamics (L-dot) the scans were built from.
   const std::vector<BeamDynamics>& dynamics() const { return dynamics_; }
   /// @brief Number of beams with a model (diagnostics).
@@ -93,7 +97,10 @@ class PropagatedScans {
   double range_max() const { return range_max_; }
   bool full_circle() const { return full_circle_; }
   /// @brief Bearing of beam i (rad, [-pi, pi)).
-  double bearing(std::size_t i) const;
+  double bearing(std::size_t i) const {
+    return table_ ? table_->bearing[i]
+                  : wrap_angle(angle_min_ + static_cast<double>(i) * angle_increment_);
+  }
   /// @brief Beam nearest to a bearing; -1 outside a partial field of view.
   long beam_at(double bearing) const;
 
@@ -104,11 +111,14 @@ class PropagatedScans {
   double angle_min_ = 0.0, angle_increment_ = 0.0, range_max_ = 0.0, step_ = 0.0;
   bool full_circle_ = false;
   std::vector<double> times_;
-  std::vector<std::vector<double>> ranges_;
-  std::vector<std::vector<Vec2>> points_;
-  std::vector<std::vector<Vec2>> velocity_;
-  std::vector<std::vector<long>> source_;
+  // L_k beam b at [k * beams() + b]: one block per quantity, not a vector per scan (the
+  // 4 (K + 1) allocations per cycle and their page faults were a tenth of the cycle).
+  std::vector<double> ranges_;
+  std::vector<Vec2> points_;
+  std::vector<Vec2> velocity_;
+  std::vector<long> source_;
   std::vector<BeamDynamics> dynamics_;
+  std::shared_ptr<const BeamTable> table_;
 };
 
 /// @brief Algorithm 3: assign the scan dynamics, then make L_k for t_k = 0, step, ..., horizon.

@@ -48,6 +48,29 @@ double relative_velocity_cost(const Vec2& robot_position, const Vec2& robot_velo
 /// points) of p's bearing. With r_max = 0.5 m that is a few percent of the scan per pose.
 double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff);
 
+/// @brief The occupied beams of each propagated scan whose point lies within a radius R of
+///        the robot, gathered once per cycle.
+///
+/// A pose p with |p| <= r can have points within r in any beam, so scan_distance visits
+/// every beam for it (the first pose of every trajectory, and every pose of a robot that
+/// waits). A point q with |q| > 2 r is farther than r from such a pose (|q - p| >= |q| - |p|),
+/// so the beams of this list (R = 2 r) are all that can matter: same result, a few percent
+/// of the beams.
+class NearBeams {
+ public:
+  /// @brief Forgets the lists; each is gathered on first use (most cycles use L_1, L_2 only).
+  void reset(const PropagatedScans& scans, double radius);
+  /// @brief Beams of L_k within the radius, in beam order.
+  const std::vector<std::size_t>& beams(std::size_t k) const;
+
+ private:
+  const PropagatedScans* scans_ = nullptr;
+  double radius_ = 0.0;
+  // Filled lazily from const scoring calls; a scorer is used by one thread at a time.
+  mutable std::vector<std::vector<std::size_t>> beams_;
+  mutable std::vector<bool> built_;
+};
+
 /// @brief Per-trajectory cost breakdown; total = terminal + obstacle + social.
 struct TrajectoryCost {
   double terminal = 0.0;  ///< w ||p[N] - p*||
@@ -92,10 +115,12 @@ class PoseWiseScorer : public Scorer {
  public:
   explicit PoseWiseScorer(const ScoringConfig& config = {});
   std::string name() const override { return "pose_wise"; }
+  void prepare(const ScoringContext& context) override;
   void score(const Trajectory& trajectory, TrajectoryCost& cost) const override;
 
  private:
   ScoringConfig config_;
+  NearBeams near_;  ///< within 2 max_distance
 };
 
 /// @brief DGap+Social: mean over poses k = 1..N of the largest rel_vel_cost between the
@@ -108,12 +133,14 @@ class SocialScorer : public Scorer {
  public:
   explicit SocialScorer(const ScoringConfig& config = {});
   std::string name() const override { return "social"; }
+  void prepare(const ScoringContext& context) override;
   void score(const Trajectory& trajectory, TrajectoryCost& cost) const override;
   /// @brief Unweighted cost of one pose: max_h rel_vel_cost against L[index_at(pose.time)].
   double pose_cost(const TrajectoryPoint& pose) const;
 
  private:
   ScoringConfig config_;
+  NearBeams near_;  ///< within 2 social_radius (built only when social_weight > 0)
 };
 
 /// @brief The scorers of a cycle, composed: pose-wise always, social when its weight > 0.
