@@ -59,6 +59,8 @@ BENCHMARKS = {
     "scenarios": ("Experiment Two: the canonical scenarios, every planner mode and robot", "dynamic_gap.bench_scenarios"),
     "envs": ("Experiment Three: Empty, Factory, Hospital with 0 and 15 agents, every planner mode and robot",
              "dynamic_gap.bench_envs"),
+    "timing": ("stage times of the core's timers: Factory, scenarios, sweeps of beams/gaps/horizon/agents",
+               "dynamic_gap.bench_timing"),
 }
 
 
