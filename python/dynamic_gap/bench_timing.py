@@ -13,9 +13,10 @@ and the median and 95th percentile are taken over cycles.
     planning cycle = total - perception (manipulation through control)
 
 Scenes: the Factory with 15 agents (dgap+, holonomic, start 0 to goal 0), the canonical
-scenarios, and a ring of walls with N openings (a scene whose gap count is controlled).
-Sweeps: beams 256-2048 and agents 0-15 (Factory, re-simulated), horizon 1-10 s (the Factory
-recording replayed with another horizon) and gaps (the ring with 1-30 openings).
+scenarios, and a wall ring with N notches (2 N + 2 gaps: a scene whose gap count is set;
+N = 3 gives about 6 gaps, the paper's 5.8). Sweeps: beams 256-2048 and agents 0-15 (Factory,
+re-simulated), horizon 1-10 s (the Factory recording replayed with another horizon) and
+gaps (the ring with 0-15 notches, about 1.5-30 gaps).
 
 Writes JSON ``{"scan_stage_us": {"median", "p95"}, "plan_cycle_us": {"median", "p95"},
 "gaps_mean", "beams", "horizon_s", "stages": {stage: {"median", "p95"}}, "scenes": {...},
@@ -148,31 +149,38 @@ def record_scenario(name: str, scenario: str, agents: int | None, cycles: int, s
     return rec
 
 
-def ring_scene(openings: int):
-    """A ring of walls 3 m around the robot with `openings` equal openings onto free space
-    (beyond range_max: each is one gap), and one moving disc 1.8 m out per two openings
-    (each adds its own gaps against the wall behind it), so gap count is set by `openings`."""
+def ring_scene(notches: int):
+    """A wall ring 2 m around the robot with `notches` narrow notches 3.5 m deep, and one
+    disc walking 1.2 m out. A notch is too narrow (0.2 m) for its two edges to merge into
+    one gap, so it makes two radial gaps; the disc makes two more against the wall behind
+    it: 2 notches + 2 gaps, the count the gap sweep controls."""
     from dynamic_gap.scene import Disc, Pose, Scene, Wall
 
-    walls, discs = [], []
-    sector = 2.0 * math.pi / openings
-    for k in range(openings):
-        a0, a1 = k * sector + 0.35 * sector, (k + 1) * sector  # the first 35% of each sector is open
-        pts = [(3.0 * math.cos(a), 3.0 * math.sin(a)) for a in np.linspace(a0, a1, 4)]
-        walls += [Wall(pts[i], pts[i + 1]) for i in range(3)]
-        if k % 2 == 1:
-            a = (k + 0.7) * sector
-            discs.append(Disc((1.8 * math.cos(a), 1.8 * math.sin(a)), 0.2, (-0.4 * math.sin(a), 0.4 * math.cos(a))))
-    return Scene(walls=tuple(walls), discs=tuple(discs), start=Pose(0.0, 0.0, 0.0))
+    half = 0.05  # notch half-width (rad): 0.2 m at 2 m
+    centres = [2.0 * math.pi * (k + 0.5) / max(notches, 1) for k in range(notches)]
+    # Wall arcs between notches (the whole circle without notches), as short chords.
+    edges = sorted([(c - half, c + half) for c in centres]) or [(0.0, 0.0)]
+    walls = []
+    for (_, a0), (a1, _) in zip(edges, edges[1:] + [(edges[0][0] + 2.0 * math.pi, 0.0)]):
+        arc = np.linspace(a0, a1, max(3, int((a1 - a0) / 0.2) + 1))
+        pts = [(2.0 * math.cos(a), 2.0 * math.sin(a)) for a in arc]
+        walls += [Wall(pts[i], pts[i + 1]) for i in range(len(pts) - 1)]
+    for c in centres:  # the notch: two side walls and a back wall at 3.5 m
+        a0, a1 = c - half, c + half
+        p0, p1 = (2.0 * math.cos(a0), 2.0 * math.sin(a0)), (2.0 * math.cos(a1), 2.0 * math.sin(a1))
+        q0, q1 = (3.5 * math.cos(a0), 3.5 * math.sin(a0)), (3.5 * math.cos(a1), 3.5 * math.sin(a1))
+        walls += [Wall(p0, q0), Wall(q0, q1), Wall(q1, p1)]
+    disc = Disc((1.2 * math.cos(0.3), 1.2 * math.sin(0.3)), 0.2, (-0.3 * math.sin(0.3), 0.3 * math.cos(0.3)))
+    return Scene(walls=tuple(walls), discs=(disc,), start=Pose(0.0, 0.0, 0.0))
 
 
-def record_ring(openings: int, cycles: int, beams: int = 512) -> Recording:
+def record_ring(notches: int, cycles: int, beams: int = 512) -> Recording:
     """The ring scene with the robot held still, goal 4 m ahead, scans at 10 Hz."""
     from dynamic_gap.scene import ScanGeometry
 
-    scene = ring_scene(openings)
+    scene = ring_scene(notches)
     geometry = ScanGeometry.full_circle(beams)
-    rec = Recording(f"ring_{openings}", {"planner": "dgap+", "robot": "holonomic"})
+    rec = Recording(f"ring_{notches}", {"planner": "dgap+", "robot": "holonomic"})
     twist = scene.twist_at(0.0).ego_motion()
     for k in range(cycles):
         t = 0.1 * k
@@ -282,7 +290,7 @@ class Plan:
     scenario_cycles: int
     ring_cycles: int
     beams: tuple[int, ...]
-    openings: tuple[int, ...]
+    notches: tuple[int, ...]
     horizons: tuple[float, ...]
     agents: tuple[int, ...]
     sweep_cycles: int
@@ -293,9 +301,9 @@ def make_plan(args) -> Plan:
     from dynamic_gap.scenarios import CANONICAL
 
     if args.quick:
-        p = Plan(30, 1, 20, 10, (256, 1024), (2, 8), (2.0, 5.0), (0, 15), 15, CANONICAL[:1])
+        p = Plan(30, 1, 20, 10, (256, 1024), (1, 4), (2.0, 5.0), (0, 15), 15, CANONICAL[:1])
     else:
-        p = Plan(300, 3, 150, 40, (256, 512, 1024, 2048), (1, 2, 4, 6, 8, 12, 16, 20, 24, 30),
+        p = Plan(300, 3, 150, 40, (256, 512, 1024, 2048), (0, 1, 2, 4, 6, 9, 12, 15),
                  (1.0, 2.5, 5.0, 7.5, 10.0), (0, 5, 10, 15), 100, CANONICAL)
     return Plan(**{**p.__dict__, "cycles": args.cycles or p.cycles, "repeats": args.repeats or p.repeats})
 
@@ -316,7 +324,8 @@ def run(args: argparse.Namespace) -> int:
     plan = make_plan(args)
     factory = record_scenario("factory_15", "factory", 15, plan.cycles, args.seed)
     scenes = [factory] + [record_scenario(s, s, None, plan.scenario_cycles, args.seed) for s in plan.scenarios]
-    scenes.append(record_ring(max(plan.openings), plan.ring_cycles))
+    # About 6 gaps (the paper's 5.8) and the most gaps of the sweep.
+    scenes += [record_ring(n, plan.ring_cycles) for n in sorted({3, max(plan.notches)})]
 
     result: dict = {}
     summaries = {r.name: summarize(replay(r, plan.repeats)) for r in scenes}
@@ -333,7 +342,7 @@ def run(args: argparse.Namespace) -> int:
     for n in plan.beams:
         rec = record_scenario(f"factory_15_{n}", "factory", 15, plan.sweep_cycles, args.seed, beams=n)
         sweeps["beams"].append({"x": n} | summarize(replay(rec, plan.repeats)))
-    for n in plan.openings:
+    for n in plan.notches:
         sweeps["gaps"].append({"x": n} | summarize(replay(record_ring(n, plan.ring_cycles), plan.repeats)))
     for h in plan.horizons:
         rec = Recording(f"factory_15_h{h}", factory.recipe | {"horizon": h}, factory.cycles[: plan.sweep_cycles])

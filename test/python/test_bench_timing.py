@@ -31,28 +31,30 @@ def test_bench_timing_quick(tmp_path):
     _check_block(result, beams=512)
     assert result["scene"] == "factory_15"
     assert result["paper"]["scan_loop_us"] == 7000.0 and result["paper"]["plan_loop_us"] == 16000.0
-    assert {"factory_15", "closing_reopening", "ring_8"} <= set(result["scenes"])
+    assert {"factory_15", "closing_reopening", "ring_3", "ring_4"} <= set(result["scenes"])
     for block in result["scenes"].values():
         _check_block(block)
     sweeps = result["sweeps"]
     assert [r["x"] for r in sweeps["beams"]] == [256, 1024]
     for r in sweeps["beams"]:
         _check_block(r, beams=r["x"])
-    assert [r["x"] for r in sweeps["gaps"]] == [2, 8]
+    assert [r["x"] for r in sweeps["gaps"]] == [1, 4]
     assert [r["horizon_s"] for r in sweeps["horizon"]] == [2.0, 5.0]
     assert [r["x"] for r in sweeps["agents"]] == [0, 15]
     for rows in sweeps.values():
         for r in rows:
             _check_block(r)
-    # More openings in the ring, more gaps: the sweep controls what it claims to.
-    assert sweeps["gaps"][1]["gaps_mean"] > sweeps["gaps"][0]["gaps_mean"]
+    # Each notch of the ring is two gaps: the sweep controls what it claims to.
+    assert 2.0 <= sweeps["gaps"][0]["gaps_mean"] <= 4.0 and 8.0 <= sweeps["gaps"][1]["gaps_mean"] <= 10.0
     for name in ("beams", "gaps", "horizon", "agents"):
         assert (tmp_path / f"timing_{name}.png").stat().st_size > 0
 
 
-def test_ring_scene_has_the_openings_asked_for():
-    scene = ring_scene(8)
-    assert len(scene.walls) == 3 * 8 and len(scene.discs) == 4
+def test_ring_scene_has_the_notches_asked_for():
+    for notches in (0, 1, 8):
+        scene = ring_scene(notches)
+        backs = [w for w in scene.walls if abs(math.hypot(*w.start) - 3.5) < 1e-9 and abs(math.hypot(*w.end) - 3.5) < 1e-9]
+        assert len(backs) == notches and len(scene.discs) == 1
 
 
 def test_summarize_takes_plan_cycle_as_total_minus_perception():
