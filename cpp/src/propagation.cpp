@@ -157,12 +157,22 @@ class ObstacleArcs {
     return unwrapped_prev_[id] + wrap_angle(b[id] - theta_prev_[id]);
   }
 
-  bool covers(double bearing, const std::vector<double>& b) const {
-    for (const Arc& a : arcs_) {
-      const double extent = a.extent0 + (unwrapped(a.right, b) - theta0_[a.right]) -
-                            (unwrapped(a.left, b) - theta0_[a.left]);
-      if (extent >= kTwoPi) return true;
-      if (extent > 0.0 && ccw(b[a.left], bearing) < extent) return true;
+  /// Extent of every arc at the time of the bearings b (the argument of covers).
+  std::vector<double> extents(const std::vector<double>& b) const {
+    std::vector<double> e(arcs_.size());
+    for (std::size_t i = 0; i < arcs_.size(); ++i) {
+      const Arc& a = arcs_[i];
+      e[i] = a.extent0 + (unwrapped(a.right, b) - theta0_[a.right]) -
+             (unwrapped(a.left, b) - theta0_[a.left]);
+    }
+    return e;
+  }
+
+  /// True when an arc covers the bearing; b: bearings, e: extents(b), of one time.
+  bool covers(double bearing, const std::vector<double>& b, const std::vector<double>& e) const {
+    for (std::size_t i = 0; i < arcs_.size(); ++i) {
+      if (e[i] >= kTwoPi) return true;
+      if (e[i] > 0.0 && ccw(b[arcs_[i].left], bearing) < e[i]) return true;
     }
     return false;
   }
@@ -190,10 +200,11 @@ std::vector<PropagatedGap> extract_checked(const Points& pts, double t, bool ful
                                            const ObstacleArcs& arcs) {
   const std::vector<double> b = pts.bearings(t);
   std::vector<PropagatedGap> gaps = extract(pts, b, full_circle);
+  const std::vector<double> e = arcs.extents(b);  // once per time, not per gap
   for (PropagatedGap& g : gaps) {
     if (!g.available) continue;
     const double br = b[g.right], bl = b[g.left];
-    if (arcs.covers(br + 0.5 * ccw(br, bl), b)) g.available = false;
+    if (arcs.covers(br + 0.5 * ccw(br, bl), b, e)) g.available = false;
   }
   return gaps;
 }

@@ -196,3 +196,24 @@ TEST(SpeedupReference, PropagatedScansKeepTheInputScanAtTimeZeroAndOneLayoutPerS
     }
   }
 }
+
+TEST(SpeedupReference, WrapAngleMatchesFmodBitForBit) {
+  auto reference = [](double a) {
+    a = std::fmod(a + kPi, kTwoPi);
+    if (a < 0.0) a += kTwoPi;
+    return a - kPi;
+  };
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-30.0, 30.0);
+  std::vector<double> xs = {0.0, -0.0, kPi, -kPi, kTwoPi, -kTwoPi, 3.0 * kPi, -3.0 * kPi,
+                            std::nextafter(kPi, 0.0), std::nextafter(-kPi, 0.0),
+                            std::nextafter(3.0 * kPi, 0.0), 1e-300, -1e-300, 1e6, -1e6};
+  for (int i = 0; i < 200000; ++i) xs.push_back(i % 2 ? u(rng) : u(rng) / 10.0);
+  for (double x : xs) {
+    const double got = wrap_angle(x), want = reference(x);
+    ASSERT_EQ(std::signbit(got), std::signbit(want)) << x;
+    ASSERT_EQ(got, want) << x;
+  }
+  EXPECT_TRUE(std::isnan(wrap_angle(std::numeric_limits<double>::quiet_NaN())));
+  EXPECT_TRUE(std::isnan(wrap_angle(kInf)));
+}

@@ -15,7 +15,17 @@ constexpr double kTwoPi = 2.0 * kPi;
 
 /// @brief Wraps an angle to [-pi, pi).
 inline double wrap_angle(double a) {
-  a = std::fmod(a + kPi, kTwoPi);
+  a += kPi;
+  // fmod(a, 2 pi) without the library call in the two common cases, with the same result
+  // bit for bit: a itself on [0, 2 pi), and a - 2 pi on [2 pi, 4 pi), which fmod returns
+  // exactly and which the subtraction gives exactly (Sterbenz). fmod was a fifth of the
+  // planning cycle with many gaps.
+  if (a >= 0.0 && a < kTwoPi) {
+  } else if (a >= kTwoPi && a < 2.0 * kTwoPi) {
+    a -= kTwoPi;
+  } else {
+    a = std::fmod(a, kTwoPi);
+  }
   if (a < 0.0) a += kTwoPi;
   return a - kPi;
 }
