@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -268,7 +269,18 @@ std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circ
   double t_prev = 0.0;
   for (std::size_t k = 1; k <= steps; ++k) {
     const double t = std::min(static_cast<double>(k) * config.step, config.horizon);
-    const std::vector<PropagatedGap> cur = extract_checked(pts, t, full_circle, arcs);
+    // Extractions of this step by time: the bisections of tubes that change in the same step
+    // start from the same interval and share their first midpoints (and all of them end at
+    // t), so each time is extracted once. Valid until arcs.commit below.
+    std::deque<std::pair<double, std::vector<PropagatedGap>>> extracted;
+    auto extracted_at = [&](double tm) -> const std::vector<PropagatedGap>& {
+      for (const auto& [time, gaps_at] : extracted) {
+        if (time == tm) return gaps_at;
+      }
+      extracted.emplace_back(tm, extract_checked(pts, tm, full_circle, arcs));
+      return extracted.back().second;
+    };
+    const std::vector<PropagatedGap> cur = extracted_at(t);
 
     // Rows: every gap of the previous step, plus the closed stand-ins of tubes whose gap
     // was left unassigned.
@@ -304,7 +316,7 @@ std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circ
         const bool was_ghost = s.ghost;
         const PropagatedGap old = s.gap;
         auto old_holds = [&](double tm) {
-          const std::vector<PropagatedGap> g_tm = extract_checked(pts, tm, full_circle, arcs);
+          const std::vector<PropagatedGap>& g_tm = extracted_at(tm);
           return was_ghost ? !contains(g_tm, next) : contains(g_tm, old);
         };
         double lo = t_prev, hi = t;
