@@ -146,18 +146,11 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.times_.resize(steps);
   for (std::size_t k = 0; k < steps; ++k) out.times_[k] = static_cast<double>(k) * config.step;
 
-  // The static part of every L_k: static obstacle beams stay in their own beam. It is
-  // written straight into L_0's block and copied from there into the others.
-  out.ranges_.resize(steps * n);
-  out.points_.resize(steps * n);
-  out.velocity_.assign(steps * n, Vec2::Zero());
-  out.source_.resize(steps * n);
-  double* const base_range = out.ranges_.data();
-  Vec2* const base_point = out.points_.data();
-  long* const base_source = out.source_.data();
-  std::fill(base_range, base_range + n, scan.range_max());
-  std::fill(base_point, base_point + n, Vec2::Zero());
-  std::fill(base_source, base_source + n, -1L);
+  // The static part of every L_k: static obstacle beams stay in their own beam. Built once
+  // and appended K + 1 times (no zero-fill of the blocks first: it cost as much as the copy).
+  std::vector<double> base_range(n, scan.range_max());
+  std::vector<Vec2> base_point(n, Vec2::Zero());
+  std::vector<long> base_source(n, -1);
   std::vector<std::size_t> moving;
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_obstacle(scan.kind(i))) continue;
@@ -169,11 +162,15 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     base_point[i] = scan.point(i);
     base_source[i] = static_cast<long>(i);
   }
-  for (std::size_t k = 1; k < steps; ++k) {
-    std::copy(base_range, base_range + n, base_range + k * n);
-    std::copy(base_point, base_point + n, base_point + k * n);
-    std::copy(base_source, base_source + n, base_source + k * n);
+  out.ranges_.reserve(steps * n);
+  out.points_.reserve(steps * n);
+  out.source_.reserve(steps * n);
+  for (std::size_t k = 0; k < steps; ++k) {
+    out.ranges_.insert(out.ranges_.end(), base_range.begin(), base_range.end());
+    out.points_.insert(out.points_.end(), base_point.begin(), base_point.end());
+    out.source_.insert(out.source_.end(), base_source.begin(), base_source.end());
   }
+  out.velocity_.assign(steps * n, Vec2::Zero());
   // Consecutive moving beams of one surface (see surface_jump): (i, j = i + 1 circularly).
   std::vector<std::pair<std::size_t, std::size_t>> surfaces;
   for (std::size_t i : moving) {
@@ -194,14 +191,10 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   };
   std::vector<Landing> land(n);
   for (std::size_t k = 0; k < steps; ++k) {
-    double* const rng = base_range + k * n;
-    Vec2* const pts = base_point + k * n;
+    double* const rng = out.ranges_.data() + k * n;
+    Vec2* const pts = out.points_.data() + k * n;
     Vec2* const vel = out.velocity_.data() + k * n;
-    long* const src = base_source + k * n;
-    // The static part as it was before anything moving was deposited (L_0 is overwritten).
-    auto static_source = [&](std::size_t b) {
-      return is_obstacle(scan.kind(b)) && !dyn[b].dynamic ? static_cast<long>(b) : -1L;
-    };
+    long* const src = out.source_.data() + k * n;
     const double t = out.times_[k];
     auto deposit = [&](long beam, const Vec2& p, double r, const Vec2& v, long source) {
       const auto b = static_cast<std::size_t>(beam);
@@ -256,7 +249,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     for (std::size_t i : moving) {
       if (land[i].beam < 0) continue;  // left the field of view or the range
       const auto b = static_cast<std::size_t>(land[i].beam);
-      if (in_surface[i] && src[b] != static_source(b)) continue;
+      if (in_surface[i] && src[b] != base_source[b]) continue;
       deposit(land[i].beam, land[i].at, land[i].at.norm(), dyn[i].velocity, static_cast<long>(i));
     }
   }
