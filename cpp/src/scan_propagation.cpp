@@ -118,10 +118,6 @@ std::size_t PropagatedScans::dynamic_beams() const {
                     [](const BeamDynamics& d) { return d.dynamic; }));
 }
 
-double PropagatedScans::bearing(std::size_t i) const {
-  return wrap_angle(angle_min_ + static_cast<double>(i) * angle_increment_);
-}
-
 long PropagatedScans::beam_at(double b) const {
   // Same rule as PolarScan::beam_at.
   long i = std::lround(offset_from(b, angle_min_) / angle_increment_);
@@ -140,6 +136,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.angle_increment_ = scan.angle_increment();
   out.range_max_ = scan.range_max();
   out.full_circle_ = scan.full_circle();
+  out.table_ = scan.table();
   out.step_ = config.step;
   out.dynamics_ = assign_scan_dynamics(scan, points, config);
   const auto& dyn = out.dynamics_;
@@ -149,7 +146,8 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.times_.resize(steps);
   for (std::size_t k = 0; k < steps; ++k) out.times_[k] = static_cast<double>(k) * config.step;
 
-  // The static part of every L_k: static obstacle beams stay in their own beam.
+  // The static part of every L_k: static obstacle beams stay in their own beam. Built once
+  // and appended K + 1 times (no zero-fill of the blocks first: it cost as much as the copy).
   std::vector<double> base_range(n, scan.range_max());
   std::vector<Vec2> base_point(n, Vec2::Zero());
   std::vector<long> base_source(n, -1);
@@ -164,6 +162,15 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     base_point[i] = scan.point(i);
     base_source[i] = static_cast<long>(i);
   }
+  out.ranges_.reserve(steps * n);
+  out.points_.reserve(steps * n);
+  out.source_.reserve(steps * n);
+  for (std::size_t k = 0; k < steps; ++k) {
+    out.ranges_.insert(out.ranges_.end(), base_range.begin(), base_range.end());
+    out.points_.insert(out.points_.end(), base_point.begin(), base_point.end());
+    out.source_.insert(out.source_.end(), base_source.begin(), base_source.end());
+  }
+  out.velocity_.assign(steps * n, Vec2::Zero());
   // Consecutive moving beams of one surface (see surface_jump): (i, j = i + 1 circularly).
   std::vector<std::pair<std::size_t, std::size_t>> surfaces;
   for (std::size_t i : moving) {
@@ -178,26 +185,16 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = true;
 
   const long max_fill = std::max<long>(1, static_cast<long>(n) / 4);
-  out.ranges_.resize(steps);
-  out.points_.resize(steps);
-  out.velocity_.resize(steps);
-  out.source_.resize(steps);
-  std::vector<Vec2> axis(n);  // unit vector of every beam, computed once
-  for (std::size_t b = 0; b < n; ++b) axis[b] = polar_point(1.0, out.bearing(b));
   struct Landing {
     Vec2 at = Vec2::Zero();  // where a moving beam's point is at t_k
     long beam = -1;          // the beam it lands in; -1 outside the field of view or range
   };
   std::vector<Landing> land(n);
   for (std::size_t k = 0; k < steps; ++k) {
-    auto& rng = out.ranges_[k];
-    auto& pts = out.points_[k];
-    auto& vel = out.velocity_[k];
-    auto& src = out.source_[k];
-    rng = base_range;
-    pts = base_point;
-    src = base_source;
-    vel.assign(n, Vec2::Zero());
+    double* const rng = out.ranges_.data() + k * n;
+    Vec2* const pts = out.points_.data() + k * n;
+    Vec2* const vel = out.velocity_.data() + k * n;
+    long* const src = out.source_.data() + k * n;
     const double t = out.times_[k];
     auto deposit = [&](long beam, const Vec2& p, double r, const Vec2& v, long source) {
       const auto b = static_cast<std::size_t>(beam);
@@ -234,10 +231,10 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
       const Vec2& a = land[i].at;
       const Vec2 e = land[j].at - a;
       for (long s = 0; s <= std::abs(span); ++s) {
-        long b = bi + dir * s;
-        if (out.full_circle_) b = ((b % nn) + nn) % nn;
+        long b = bi + dir * s;  // within (-n, 2n): |span| <= n / 4
+        if (out.full_circle_) b += b < 0 ? nn : (b >= nn ? -nn : 0);
         if (b < 0 || b >= nn) break;
-        const Vec2& u = axis[static_cast<std::size_t>(b)];
+        const Vec2& u = scan.axis(static_cast<std::size_t>(b));
         const double den = cross(u, e);
         if (std::abs(den) < 1e-12) continue;
         const double along = cross(a, e) / den;  // ray parameter
