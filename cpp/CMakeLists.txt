@@ -20,6 +20,16 @@ target_compile_features(dynamic_gap_core PUBLIC cxx_std_17)
 set_target_properties(dynamic_gap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(dynamic_gap_core PRIVATE -Wall -Wextra -Wpedantic)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh). PUBLIC, so everything
+# linking the core (the Python bindings, the gtests) is instrumented and linked alike. UBSan
+# halts on the first error, so a run with undefined behaviour fails instead of printing.
+option(DYNAMIC_GAP_SANITIZE "Build the core and its users with ASan + UBSan" OFF)
+if(DYNAMIC_GAP_SANITIZE)
+  target_compile_options(dynamic_gap_core PUBLIC
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(dynamic_gap_core PUBLIC -fsanitize=address,undefined)
+endif()
+
 # The gtests live in test/cpp; standalone builds run them with ctest.
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   option(DYNAMIC_GAP_BUILD_TESTS "Build the core's gtests" ON)

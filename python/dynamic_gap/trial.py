@@ -72,14 +72,18 @@ def trial_config(scenario: Scenario, planner: str, robot: str):
 
 
 def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,
-              time_limit: float | None = None, rate: float = 10.0, trace: list | None = None) -> TrialMetrics:
-    """Runs one trial; appends (time, x, y, yaw) per cycle to `trace` if given."""
+              time_limit: float | None = None, rate: float = 10.0, trace: list | None = None,
+              faults=None) -> TrialMetrics:
+    """Runs one trial; appends (time, x, y, yaw) per cycle to `trace` if given; `faults` (a
+    dynamic_gap.sim.faults.FaultLayer) sits between the simulator and the planner."""
     config = trial_config(scenario, planner, robot)
     sim = make_simulator(scenario, start, robot, config, seed)
     follower = PathFollower(scenario.global_path(start, goal))
     limit = scenario.time_limit if time_limit is None else time_limit
     dt = 1.0 / rate
     plan = Planner(config)
+    if faults is not None:
+        sim, plan = faults.attach(sim, plan)
     recorder = TrialRecorder(scenario.robot.radius, np.array([a.radius for a in scenario.agents]))
     obs = sim.observe()
     reached = False
