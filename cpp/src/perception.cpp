@@ -55,6 +55,26 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
   } catch (const InvalidInput& e) {
     return fail(Status::InvalidScan, e.what());
   }
+  // Every derived quantity is computed on copies of the state, committed only at the end:
+  // a finite but extreme input (a dt of 1e-300 s, a twist of 1e300 m/s) can still overflow
+  // downstream (the fuzz tests found both), and a stage refusing it must leave the tracks
+  // and the acceleration estimate as they were, not half-updated or infinite for good.
+  try {
+    return commit(in, dt, std::move(*scan), out);
+  } catch (const InvalidInput& e) {
+    out = PerceptionOutput{};
+    std::ostringstream os;
+    os << "ego motion over dt = " << dt << " s gives non-finite values: " << e.what();
+    return fail(Status::InvalidEgoMotion, os.str());
+  }
+}
+
+PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, PolarScan polar,
+                                       PerceptionOutput& out) {
+  std::optional<PolarScan> scan(std::move(polar));
+  EgoAccelerationEstimator acceleration = acceleration_;
+  std::vector<Track> tracks = tracks_;
+  long next_id = next_id_;
   out.full_circle = scan->full_circle();
   out.raw_gaps = detect_gaps(*scan, config_.detection);
   out.gaps = simplify_gaps(*scan, out.raw_gaps, config_.detection);
@@ -67,12 +87,13 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
        << "perception.max_scan_interval = " << config_.max_scan_interval << " s";
     out.reason = os.str();
     out.tracks_reset = true;
-    acceleration_.reset();
+    acceleration.reset();
   }
   // The estimator is fed every scan, so it is ready if an external source stops.
-  const Vec2 derived = carry ? acceleration_.update(dt, in.ego.linear_velocity, in.ego.angular_velocity)
-                             : acceleration_.start(in.ego.linear_velocity, in.ego.angular_velocity);
+  const Vec2 derived = carry ? acceleration.update(dt, in.ego.linear_velocity, in.ego.angular_velocity)
+                             : acceleration.start(in.ego.linear_velocity, in.ego.angular_velocity);
   const Vec2 acc = in.ego.linear_acceleration ? *in.ego.linear_acceleration : derived;
+  require_input(acc.allFinite(), "ego acceleration", "finite", acc.transpose());
   out.ego_acceleration = acc;
 
   std::vector<Vec2> current;
@@ -85,11 +106,11 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
     const Vec2 v_mid = 0.5 * (previous_ego_.linear_velocity + in.ego.linear_velocity);
     const double w_mid = 0.5 * (previous_ego_.angular_velocity + in.ego.angular_velocity);
     std::vector<Vec2> previous;
-    for (const Track& t : tracks_) previous.push_back(t.filter.position());
+    for (const Track& t : tracks) previous.push_back(t.filter.position());
     AssociationConfig gated = config_.association;
     gated.max_distance = gate_distance(config_.association, dt);
     assoc = associate_points(compensate_ego_motion(previous, v_mid, w_mid, dt), current, gated);
-    for (Track& t : tracks_) t.filter.predict(dt, w_mid, acc);
+    for (Track& t : tracks) t.filter.predict(dt, w_mid, acc);
   } else {
     assoc.previous_of_current.assign(current.size(), -1);
   }
@@ -99,26 +120,28 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
   for (std::size_t j = 0; j < current.size(); ++j) {
     const long i = assoc.previous_of_current[j];
     if (i >= 0) {
-      Track t = tracks_[static_cast<std::size_t>(i)];
+      Track t = tracks[static_cast<std::size_t>(i)];
       t.filter.update(current[j]);
       next.push_back(t);
     } else {
-      next.push_back({next_id_++, GapPointFilter(current[j], in.ego.linear_velocity, config_.estimation)});
+      next.push_back({next_id++, GapPointFilter(current[j], in.ego.linear_velocity, config_.estimation)});
     }
   }
-  tracks_ = std::move(next);
+  tracks = std::move(next);
 
   std::size_t k = 0;
   for (Gap& g : out.gaps) {
     for (Side s : kSides) {
       GapPoint& p = g.point(s);
-      const Track& t = tracks_[k++];
+      const Track& t = tracks[k++];
       p.track_id = t.id;
       p.relative_velocity = t.filter.relative_velocity();
       p.velocity = t.filter.world_velocity(in.ego.linear_velocity);
       const Vec4 sd = t.filter.covariance().diagonal().cwiseSqrt();
       p.position_std = sd.head<2>();
       p.velocity_std = sd.tail<2>();
+      require_input(p.velocity.allFinite() && sd.allFinite(), "gap point estimate", "finite",
+                    p.velocity.transpose());
     }
   }
   out.ungaps = detect_ungaps(out.gaps, out.full_circle, config_.ungap);
@@ -130,6 +153,9 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
   }
 
   out.scan = std::move(scan);
+  acceleration_ = acceleration;
+  tracks_ = std::move(tracks);
+  next_id_ = next_id;
   has_previous_ = true;
   previous_time_ = in.time;
   previous_ego_ = in.ego;

@@ -18,6 +18,9 @@ constexpr long kWaypointTrack = -2;
 constexpr long kEvasiveTrack = -3;
 /// Directions tried for an evasive trajectory.
 constexpr int kEvasiveDirections = 16;
+/// Farther than this a path point is a corrupt value, not a place (m): distances to it
+/// overflow (a finite path point at 1e300 m made every terminal cost infinite).
+constexpr double kMaxPathDistance = 1e6;
 
 /// Milliseconds since a start point; diagnostics only.
 class Stopwatch {
@@ -338,9 +341,9 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
   }
   if (in.path.empty()) return stopped(std::move(out), Status::NoPath, "no global path or goal");
   for (const Vec2& p : in.path) {
-    if (!p.allFinite()) {
+    if (!p.allFinite() || !(p.norm() <= kMaxPathDistance)) {
       return stopped(std::move(out), Status::NoPath,
-                     detail::describe("path point", "finite", p.transpose()));
+                     detail::describe("path point", "finite and within 1e6 m", p.transpose()));
     }
   }
   if (in.path.back().norm() <= config_.goal.xy_tolerance) {

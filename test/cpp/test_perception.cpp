@@ -360,6 +360,29 @@ TEST_F(BadInput, NonFiniteOdometry) {
   expect_rejected(input(good_scan(), 1.2, ego), Status::InvalidEgoMotion, "ego.linear_acceleration", "inf");
 }
 
+// Finite odometry whose derived acceleration overflows (found by test_fuzz_stages.py): the
+// scan is refused and the tracks and acceleration estimate stay as they were.
+TEST_F(BadInput, OdometryThatOverflowsIsRefusedWithoutHarm) {
+  EgoMotion ego;
+  ego.linear_velocity = {1e307, 0.0};
+  ego.angular_velocity = 1e307;
+  expect_rejected(input(good_scan(), 1.02, ego), Status::InvalidEgoMotion, "ego acceleration", "inf");
+}
+
+TEST(Perception, ScanADenormalAfterThePreviousIsRefusedWithoutHarm) {
+  GapPerception perception;
+  ASSERT_EQ(perception.update(input(good_scan(), 0.0)).status, Status::Ok);
+  EgoMotion ego;
+  ego.linear_velocity = {1.0, 0.0};  // 1 m/s change over 5e-324 s: an infinite acceleration
+  const PerceptionOutput out = perception.update(input(good_scan(), 5e-324, ego));
+  EXPECT_EQ(out.status, Status::InvalidEgoMotion) << out.reason;
+  EXPECT_NE(out.reason.find("dt = 4.94066e-324"), std::string::npos) << out.reason;
+  const PerceptionOutput next = perception.update(input(good_scan(), 0.04));
+  EXPECT_EQ(next.status, Status::Ok) << next.reason;
+  EXPECT_TRUE(next.ego_acceleration.allFinite());
+  EXPECT_FALSE(next.tracks_reset);
+}
+
 TEST(Perception, NonFiniteRangesEverywhere) {
   GapPerception p;
   double t = 0.0;

@@ -102,6 +102,10 @@ TEST(Planner, BadInputStopsWithAReason) {
   EXPECT_EQ(out.status, Status::NoPath);
   out = p.update(input(room(), 2.0, {{std::nan(""), 0.0}}));
   EXPECT_EQ(out.status, Status::NoPath);
+  // Finite but absurd (found by test_fuzz_planner.py: its distance overflowed the costs).
+  out = p.update(input(room(), 2.2, {{3.0, 0.0}, {1e300, 0.0}}));
+  EXPECT_EQ(out.status, Status::NoPath);
+  EXPECT_NE(out.reason.find("path point must be finite and within 1e6 m"), std::string::npos) << out.reason;
   out = p.update(input(room(), 2.5, {{3.0, 0.0}}));
   EXPECT_EQ(out.status, Status::Ok) << out.reason;  // works again on good input
   out = p.update(input(room(), 2.5, {{3.0, 0.0}}));  // time did not advance

@@ -23,11 +23,17 @@ from hypothesis import strategies as st
 MODELS = [dg.RobotModel.HOLONOMIC, dg.RobotModel.DIFFERENTIAL_DRIVE]
 
 
-def make_planner(model) -> dg.Planner:
+def make_planner(model, min_gap_width: float | None = None) -> dg.Planner:
     config = dg.PlannerConfig()
     robot = config.robot
     robot.model = model
     config.robot = robot
+    if min_gap_width is not None:  # keeps millimetre gaps: a dense comb gives thousands
+        perception = config.perception
+        detection = perception.detection
+        detection.min_gap_width = min_gap_width
+        perception.detection = detection
+        config.perception = perception
     return dg.Planner(config)
 
 
@@ -123,7 +129,11 @@ def test_extreme_measured_velocity_gives_a_command_within_the_speed_limit(model,
     planner = make_planner(model)
     out = cycle(planner, room_scan(), v=(speed, speed), w=speed)
     check(planner, out, (speed, speed), speed)
-    assert out.status == dg.Status.OK
+    if abs(speed) < 1e6:
+        assert out.status == dg.Status.OK, out.reason
+    else:  # finite, but the derived ego acceleration overflows: refused, state kept
+        assert out.status == dg.Status.INVALID_EGO_MOTION and "ego acceleration" in out.reason
+        assert cycle(planner, room_scan(), t=0.1).status == dg.Status.OK
 
 
 @pytest.mark.parametrize("model", MODELS)
@@ -132,11 +142,13 @@ def test_thousands_of_gaps(model):
     n = 4000
     r = np.where(np.arange(n) % 4 < 2, 1.5, np.inf)
     scan = dg.LaserScan(-math.pi, 2 * math.pi / n, 0.05, 5.0, r.tolist())
-    planner = make_planner(model)
+    planner = make_planner(model, min_gap_width=1e-3)
+    perception = dg.GapPerception(planner.config.perception)
     for k in range(3):
         out = cycle(planner, scan, t=0.1 * k, path=[(4.0, 0.0)])
         check(planner, out)
-    assert len(dg.detect_gaps(dg.PolarScan(scan, dg.ScanConfig()))) >= 1000
+        seen = perception.update(dg.PerceptionInput(scan, dg.EgoMotion(np.zeros(2), 0.0), 0.1 * k))
+        assert len(seen.raw_gaps) >= 1000, len(seen.raw_gaps)  # simplification merges them
 
 
 @given(values=st.lists(st.sampled_from(NASTY), min_size=2, max_size=50))

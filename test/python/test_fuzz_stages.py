@@ -153,7 +153,7 @@ def test_scan_propagation_and_scoring(scan, gs, speed, heading):
     scans = attempt(dg.propagate_scan, clean, points, dg.ScanPropagationConfig())
     if scans is None:
         return
-    for k in range(len(scans)):
+    for k in range(scans.steps):
         assert finite(scans.ranges(k))
     scorer = dg.TrajectoryScorer(dg.ScoringConfig())
     wp = np.array([3.0, 0.0])
@@ -207,11 +207,18 @@ def test_association(prev, cur):
     assert len(matched) == len(set(matched)) and all(i < len(prev) for i in matched)
 
 
+def many_gaps_config() -> dg.DetectionConfig:
+    """Detection that keeps millimetre-wide gaps, so a dense comb of edges gives thousands."""
+    config = dg.DetectionConfig()
+    config.min_gap_width = 1e-3
+    return config
+
+
 def test_thousands_of_gaps_through_every_stage():
     n = 6000
     r = np.where(np.arange(n) % 3 == 0, np.inf, 1.0 + 0.5 * (np.arange(n) % 2))
     clean = dg.PolarScan(dg.LaserScan(-math.pi, 2 * math.pi / n, 0.05, 5.0, r.tolist()), dg.ScanConfig())
-    raw = dg.detect_gaps(clean, dg.DetectionConfig())
+    raw = dg.detect_gaps(clean, many_gaps_config())
     assert len(raw) >= 1000
     manip = dg.manipulate_gaps(raw, [], dg.ManipulationConfig(), clean, np.array([3.0, 0.0]))
     tubes = dg.propagate_gaps([m.gap for m in manip.gaps], True, dg.PropagationConfig())

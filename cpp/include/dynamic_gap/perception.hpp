@@ -72,6 +72,9 @@ class GapPerception {
     long id;
     GapPointFilter filter;
   };
+  /// The part of update() after the input checks: works on copies of the state and commits
+  /// them only when every stage accepted its input (throws InvalidInput otherwise).
+  PerceptionOutput commit(const PerceptionInput& in, double dt, PolarScan scan, PerceptionOutput& out);
   PerceptionConfig config_;
   EgoAccelerationEstimator acceleration_;
   bool has_previous_ = false;

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer):
+# builds the core, the Python bindings and the gtests with -DDYNAMIC_GAP_SANITIZE=ON into
+# build_sanitize/ (never build/, so it does not clash with the normal build), then runs every
+# gtest and the whole pytest suite. Python itself is not instrumented: the sanitizer runtimes
+# are preloaded, and CPython's own never-freed objects are suppressed by allocator entry
+# point (scripts/sanitize_lsan.supp), which none of our allocations pass through.
+# Prints "sanitize: N gtest binaries, M pytest tests, no error" or fails.
+#   SANITIZE_DIR=... (default build_sanitize)   SANITIZE_PYTEST_ARGS="-x test/python/test_scan.py"
+set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+cd "$REPO_ROOT"
+OUT="${SANITIZE_DIR:-$REPO_ROOT/build_sanitize}"
+JOBS="${SANITIZE_JOBS:-2}"
+start=$(date +%s)
+
+echo "== sanitize: build (ASan + UBSan) into $OUT =="
+export MAKEFLAGS="-j$JOBS"
+colcon --log-base "$OUT/log" build --build-base "$OUT/build" --install-base "$OUT/install" \
+  --event-handlers console_cohesion- --parallel-workers 1 \
+  --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DDYNAMIC_GAP_SANITIZE=ON > "$OUT.build.log" 2>&1 || { tail -n 60 "$OUT.build.log"; exit 1; }
+# catkin builds the gtests only with the `tests` target.
+cmake --build "$OUT/build/dynamic_gap" --target tests -- -j"$JOBS" >> "$OUT.build.log" 2>&1 \
+  || { tail -n 60 "$OUT.build.log"; exit 1; }
+
+SUPP="$REPO_ROOT/scripts/sanitize_lsan.supp"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:strict_init_order=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$SUPP:print_suppressions=0"
+
+echo "== sanitize: gtests =="
+mapfile -t gtests < <(find "$OUT/build/dynamic_gap" -type f -name 'test_*' -perm -u+x | sort)
+[ ${#gtests[@]} -gt 0 ] || { echo "sanitize: no gtest binary was built" >&2; exit 1; }
+for t in "${gtests[@]}"; do
+  log="$OUT/$(basename "$t").log"
+  if ! "$t" --gtest_brief=1 > "$log" 2>&1; then
+    cat "$log"
+    echo "sanitize: FAILED in $(basename "$t")" >&2
+    exit 1
+  fi
+done
+
+echo "== sanitize: pytest =="
+# The runtimes must be loaded before anything else in the (uninstrumented) interpreter.
+PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
+set +u
+. "$OUT/install/setup.sh"
+set -u
+log="$OUT/pytest.log"
+# shellcheck disable=SC2086
+if ! LD_PRELOAD="$PRELOAD" python3 -m pytest -q -p no:cacheprovider ${SANITIZE_PYTEST_ARGS:-test/python} \
+    > "$log" 2>&1; then
+  tail -n 80 "$log"
+  echo "sanitize: FAILED in pytest (log: $log)" >&2
+  exit 1
+fi
+if grep -q "ERROR: AddressSanitizer\|runtime error:\|ERROR: LeakSanitizer" "$log"; then
+  grep -n -A30 "ERROR: AddressSanitizer\|runtime error:\|ERROR: LeakSanitizer" "$log" | head -n 80
+  echo "sanitize: a sanitizer report in pytest's output (log: $log)" >&2
+  exit 1
+fi
+summary=$(tail -n 1 "$log")
+echo "sanitize: ${#gtests[@]} gtest binaries passed, pytest: $summary; no ASan/UBSan/LSan report ($(( $(date +%s) - start )) s)"
