@@ -6,7 +6,8 @@ Variants: dropped scans (single, and 0.5 s outages), scans delayed by 0.2 s, odo
 range noise, outliers, a 180 degree field of view, an agent appearing inside the robot's
 inflation radius. Reported per variant: outcome counts (success / timeout / failed /
 failed_timeout, see :mod:`dynamic_gap.metrics`), collision events, mean time to goal, the
-change in successes against the baseline, planning cycles that did not run, and trials
+change in successes against the baseline, contacts with the pop-up agent (also counted in
+the agent collisions), planning cycles that did not run, and trials
 that raised (``errors``: must be 0). JSON ``{"protocol", "results": [...], "trials": [...]}``.
 
 Usage::
@@ -51,8 +52,10 @@ VARIANTS = {
     "scan_noise": ("range noise 5 cm", lambda: [ScanNoise(0.05, 0.0)]),
     "scan_outliers": ("5% of beams NaN / 0 / inf / spurious", lambda: [ScanNoise(0.01, 0.05)]),
     "partial_fov": ("only the front 180 degrees", lambda: [PartialFieldOfView(math.radians(180.0))]),
-    "popup_agent": ("agent appears inside r_infl at t = 3 s for 3 s",
-                    lambda: [PopUpAgent(at_time=3.0, duration=3.0)]),
+    "popup_agent": ("agent appears inside r_infl, 30 deg off the nose, at t = 3 s for 3 s",
+                    lambda: [PopUpAgent(at_time=3.0, bearing=math.radians(30.0), duration=3.0)]),
+    "popup_beside": ("agent appears inside r_infl, 90 deg left, at t = 3 s for 3 s",
+                     lambda: [PopUpAgent(at_time=3.0, bearing=math.radians(90.0), duration=3.0)]),
 }
 
 
@@ -78,9 +81,11 @@ def run_one(job: tuple) -> dict:
     try:
         scenario = load_scenario(scenario_name)
         metrics = run_trial(scenario, 0, 0, planner, robot, seed, time_limit, rate, faults=layer)
-        record.update(metrics.to_dict(), error=None, skipped_cycles=layer.dropped)
+        record.update(metrics.to_dict(), error=None, skipped_cycles=layer.dropped,
+                      popup_contacts=layer.popup_contacts)
     except Exception:  # noqa: BLE001 - the benchmark reports every failure
-        record.update(outcome="error", error=traceback.format_exc(limit=5), skipped_cycles=layer.dropped)
+        record.update(outcome="error", error=traceback.format_exc(limit=5), skipped_cycles=layer.dropped,
+                      popup_contacts=layer.popup_contacts)
     return record
 
 
@@ -95,7 +100,8 @@ def aggregate(records: list[dict]) -> list[dict]:
         ok = [TrialMetrics(**{k: v for k, v in r.items() if k in fields}) for r in mine if r["error"] is None]
         row = {"variant": variant, "description": VARIANTS[variant][0], **summarize(ok),
                "trials": len(mine), "errors": sum(r["error"] is not None for r in mine),
-               "skipped_cycles": sum(r["skipped_cycles"] for r in mine)}
+               "skipped_cycles": sum(r["skipped_cycles"] for r in mine),
+               "popup_contacts": sum(r["popup_contacts"] for r in mine)}
         rows.append(row)
     base = next((r for r in rows if r["variant"] == "baseline"), None)
     for r in rows:
@@ -105,15 +111,16 @@ def aggregate(records: list[dict]) -> list[dict]:
 
 def format_table(rows: list[dict]) -> str:
     head = (f"{'variant':<16}{'trials':>7}" + "".join(f"{k[:6]:>8}" for k in ("succ", "tout", "fail", "f+to"))
-            + f"{'coll':>6}{'t_goal':>8}{'d_succ':>8}{'skipped':>9}{'errors':>7}  description")
+            + f"{'coll':>6}{'popup':>6}{'t_goal':>8}{'d_succ':>8}{'skipped':>9}{'errors':>7}  description")
     lines = [head, "-" * len(head)]
     for r in rows:
         tg = f"{r['mean_time_to_goal']:.1f}" if r.get("mean_time_to_goal") is not None else "-"
         ds = f"{r['success_delta']:+d}" if r["success_delta"] is not None else "-"
         lines.append(f"{r['variant']:<16}{r['trials']:>7}" + "".join(f"{r.get(k, 0):>8}" for k in OUTCOMES)
-                     + f"{r.get('collisions', 0):>6}{tg:>8}{ds:>8}{r['skipped_cycles']:>9}{r['errors']:>7}  "
+                     + f"{r.get('collisions', 0):>6}{r['popup_contacts']:>6}{tg:>8}{ds:>8}{r['skipped_cycles']:>9}{r['errors']:>7}  "
                      + r["description"])
-    lines.append("d_succ: successes minus the baseline's; skipped: planning cycles without a delivered scan")
+    lines.append("coll: collision events (static + agent); popup: of them, with the pop-up agent; d_succ: successes\n"
+                 "minus the baseline's; skipped: planning cycles without a delivered scan")
     return "\n".join(lines)
 
 

@@ -187,6 +187,11 @@ class FaultLayer:
         self.sensor_pose = sim.lidar.sensor_pose
         return FaultySimulator(sim, self), FaultyPlanner(planner, self)
 
+    @property
+    def popup_contacts(self) -> int:
+        """Contacts with pop-up agents so far (they are also in the agent collisions)."""
+        return sum(s["contacts"] for s in self.state.values() if isinstance(s, dict) and "contacts" in s)
+
     def observe(self, obs):
         for f in self.faults:
             if hasattr(f, "observe"):
