@@ -19,6 +19,8 @@ PACKAGES=(
   python3-dynamic-reconfigure python3-tf2-ros
   # Python side: tests, tooling, plots
   python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib python3-yaml
+  # reliability: property-based fuzz tests (test/python/test_fuzz_*.py)
+  python3-hypothesis
 )
 
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi

@@ -15,14 +15,15 @@ JOBS="${SANITIZE_JOBS:-2}"
 start=$(date +%s)
 
 echo "== sanitize: build (ASan + UBSan) into $OUT =="
+mkdir -p "$OUT"
 export MAKEFLAGS="-j$JOBS"
 colcon --log-base "$OUT/log" build --build-base "$OUT/build" --install-base "$OUT/install" \
   --event-handlers console_cohesion- --parallel-workers 1 \
   --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-  -DDYNAMIC_GAP_SANITIZE=ON > "$OUT.build.log" 2>&1 || { tail -n 60 "$OUT.build.log"; exit 1; }
+  -DDYNAMIC_GAP_SANITIZE=ON > "$OUT/build.log" 2>&1 || { tail -n 60 "$OUT/build.log"; exit 1; }
 # catkin builds the gtests only with the `tests` target.
-cmake --build "$OUT/build/dynamic_gap" --target tests -- -j"$JOBS" >> "$OUT.build.log" 2>&1 \
-  || { tail -n 60 "$OUT.build.log"; exit 1; }
+cmake --build "$OUT/build/dynamic_gap" --target tests -- -j"$JOBS" >> "$OUT/build.log" 2>&1 \
+  || { tail -n 60 "$OUT/build.log"; exit 1; }
 
 SUPP="$REPO_ROOT/scripts/sanitize_lsan.supp"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:strict_init_order=1"

@@ -19,6 +19,9 @@ if ! ctest --test-dir build/core_standalone --output-on-failure -j"$(nproc)" > "
 fi
 tail -n 3 "$log"
 
+echo "== sanitizers: ASan + UBSan build, every gtest and the pytest suite =="
+bash scripts/sanitize.sh  # prints its summary; any error, leak or failure fails here
+
 echo "== colcon test =="
 rm -rf build/dynamic_gap/test_results  # results of tests that no longer exist must not count
 colcon test --event-handlers console_cohesion+ --return-code-on-test-failure || true
