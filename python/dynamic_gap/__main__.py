@@ -59,7 +59,7 @@ BENCHMARKS = {
     "scenarios": ("Experiment Two: the canonical scenarios, every planner mode and robot", "dynamic_gap.bench_scenarios"),
     "envs": ("Experiment Three: Empty, Factory, Hospital with 0 and 15 agents, every planner mode and robot",
              "dynamic_gap.bench_envs"),
-    "faults": ("faults in simulation (dropped/delayed scans, odometry jumps, noise, FOV, ...) vs none", "dynamic_gap.bench_faults"),
+    "faults": ("faults in simulation (dropped/delayed scans, odometry jumps, noise, ...)", "dynamic_gap.bench_faults"),
     "soak": ("long run: >= 1,000 short trials in one process; crashes, memory, outcomes", "dynamic_gap.bench_soak"),
 }
 

@@ -117,15 +117,16 @@ def format_table(rows: list[dict]) -> str:
         tg = f"{r['mean_time_to_goal']:.1f}" if r.get("mean_time_to_goal") is not None else "-"
         ds = f"{r['success_delta']:+d}" if r["success_delta"] is not None else "-"
         lines.append(f"{r['variant']:<16}{r['trials']:>7}" + "".join(f"{r.get(k, 0):>8}" for k in OUTCOMES)
-                     + f"{r.get('collisions', 0):>6}{r['popup_contacts']:>6}{tg:>8}{ds:>8}{r['skipped_cycles']:>9}{r['errors']:>7}  "
-                     + r["description"])
+                     + f"{r.get('collisions', 0):>6}{r['popup_contacts']:>6}{tg:>8}{ds:>8}"
+                     + f"{r['skipped_cycles']:>9}{r['errors']:>7}  {r['description']}")
     lines.append("coll: collision events (static + agent); popup: of them, with the pop-up agent; d_succ: successes\n"
                  "minus the baseline's; skipped: planning cycles without a delivered scan")
     return "\n".join(lines)
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.trials < 1 or args.workers < 1 or args.rate <= 0 or (args.time_limit is not None and args.time_limit <= 0):
+    bad_limit = args.time_limit is not None and args.time_limit <= 0
+    if args.trials < 1 or args.workers < 1 or args.rate <= 0 or bad_limit:
         print("--trials and --workers must be >= 1, --rate and --time-limit > 0", file=sys.stderr)
         return 2
     jobs = [(v, s, p, r, args.seed + k, args.time_limit, args.rate) for v in args.variants

@@ -87,7 +87,10 @@ def test_popup_agent_appears_inside_the_inflated_radius_and_leaves():
     sim = room_sim()
     layer, fsim, _ = attach([PopUpAgent(at_time=0.2, bearing=0.0, depth=0.5, radius=0.25, duration=0.2)], sim=sim)
     r_robot, r_infl = 0.2, 0.2 * 1.5
-    front = lambda obs: float(np.asarray(obs.scan.ranges)[256])  # bearing 0
+
+    def front(obs):
+        return float(np.asarray(obs.scan.ranges)[256])  # bearing 0
+
     obs = [fsim.observe()] + [fsim.step((0.0, 0.0, 0.0), 0.1) for _ in range(5)]
     assert front(obs[1]) == pytest.approx(3.0)  # t = 0.1: the wall
     surface = r_infl - 0.5 * (r_infl - r_robot)

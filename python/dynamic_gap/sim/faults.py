@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dynamic_gap._core import Command, EgoMotion, LaserScan, PlannerInput, Pose2
+from dynamic_gap._core import Command, LaserScan, Pose2
 
 
 # ------------------------------------------------------------------------ sensor faults
