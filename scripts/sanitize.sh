@@ -5,7 +5,8 @@
 # gtest and the whole pytest suite. Python itself is not instrumented: the sanitizer runtimes
 # are preloaded, and CPython's own never-freed objects are suppressed by allocator entry
 # point (scripts/sanitize_lsan.supp), which none of our allocations pass through.
-# Prints "sanitize: N gtest binaries, M pytest tests, no error" or fails.
+# -O1 -g1: the sanitizers' recommended optimisation, line tables for the reports, and a
+# build about half as long as -O2 -g. Prints a one-line summary or fails.
 #   SANITIZE_DIR=... (default build_sanitize)   SANITIZE_PYTEST_ARGS="-x test/python/test_scan.py"
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/env.sh"
@@ -19,8 +20,8 @@ mkdir -p "$OUT"
 export MAKEFLAGS="-j$JOBS"
 colcon --log-base "$OUT/log" build --build-base "$OUT/build" --install-base "$OUT/install" \
   --event-handlers console_cohesion- --parallel-workers 1 \
-  --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-  -DDYNAMIC_GAP_SANITIZE=ON > "$OUT/build.log" 2>&1 || { tail -n 60 "$OUT/build.log"; exit 1; }
+  --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+  -DPYTHON_EXECUTABLE=/usr/bin/python3 -DDYNAMIC_GAP_SANITIZE=ON > "$OUT/build.log" 2>&1 || { tail -n 60 "$OUT/build.log"; exit 1; }
 # catkin builds the gtests only with the `tests` target.
 cmake --build "$OUT/build/dynamic_gap" --target tests -- -j"$JOBS" >> "$OUT/build.log" 2>&1 \
   || { tail -n 60 "$OUT/build.log"; exit 1; }
