@@ -61,6 +61,8 @@ BENCHMARKS = {
              "dynamic_gap.bench_envs"),
     "timing": ("stage times of the core's timers: Factory, scenarios, sweeps of beams/gaps/horizon/agents",
                "dynamic_gap.bench_timing"),
+    "faults": ("faults in simulation (dropped/delayed scans, odometry jumps, noise, ...)", "dynamic_gap.bench_faults"),
+    "soak": ("long run: >= 1,000 short trials in one process; crashes, memory, outcomes", "dynamic_gap.bench_soak"),
 }
 
 
