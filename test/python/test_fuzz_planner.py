@@ -96,7 +96,8 @@ def test_misbehaving_clock_odometry_and_path(model, run):
     statuses = []
     for dt, v, w, jump, path, scan in run:
         t += dt
-        pose = pose + np.array(jump)
+        with np.errstate(invalid="ignore"):  # inf - inf: a NaN pose is one of the inputs
+            pose = pose + np.array(jump)
         out = cycle(planner, scan if scan is not None else room_scan(), v, w,
                     ((pose[0], pose[1]), pose[2]), path, t)
         check(planner, out, v, w)
