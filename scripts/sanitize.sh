@@ -32,8 +32,13 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$SUPP:print_suppressions=0"
 
 echo "== sanitize: gtests =="
-mapfile -t gtests < <(find "$OUT/build/dynamic_gap" -type f -name 'test_*' -perm -u+x | sort)
-[ ${#gtests[@]} -gt 0 ] || { echo "sanitize: no gtest binary was built" >&2; exit 1; }
+# The core's gtests: one binary per test/cpp/test_*.cpp, every one of them must exist.
+gtests=()
+for src in test/cpp/test_*.cpp; do
+  bin="$OUT/build/dynamic_gap/devel/lib/dynamic_gap/$(basename "$src" .cpp)"
+  [ -x "$bin" ] || { echo "sanitize: gtest $bin was not built" >&2; exit 1; }
+  gtests+=("$bin")
+done
 for t in "${gtests[@]}"; do
   log="$OUT/$(basename "$t").log"
   if ! "$t" --gtest_brief=1 > "$log" 2>&1; then
