@@ -54,6 +54,10 @@ PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
 set +u
 . "$OUT/install/setup.sh"
 set -u
+# The instrumented module must be the one imported (not a normal build earlier on the path).
+core=$(LD_PRELOAD="$PRELOAD" ASAN_OPTIONS=detect_leaks=0 python3 -c "import dynamic_gap._core as c; print(c.__file__)")
+case "$core" in "$OUT"/*) ;; *) echo "sanitize: imported $core, not the build in $OUT" >&2; exit 1 ;; esac
+ldd "$core" | grep -q libasan || { echo "sanitize: $core is not linked with ASan" >&2; exit 1; }
 log="$OUT/pytest.log"
 # shellcheck disable=SC2086
 if ! LD_PRELOAD="$PRELOAD" python3 -m pytest -q -p no:cacheprovider ${SANITIZE_PYTEST_ARGS:-test/python} \
