@@ -3,8 +3,8 @@
 # builds the core, the Python bindings and the gtests with -DDYNAMIC_GAP_SANITIZE=ON into
 # build_sanitize/ (never build/, so it does not clash with the normal build), then runs every
 # gtest and the whole pytest suite. Python itself is not instrumented: the sanitizer runtimes
-# are preloaded, and CPython's own never-freed objects are suppressed by allocator entry
-# point (scripts/sanitize_lsan.supp), which none of our allocations pass through.
+# are preloaded, and CPython's own never-freed objects are suppressed
+# (scripts/sanitize_lsan.supp: allocations the interpreter binary made itself).
 # -O1 -g1: the sanitizers' recommended optimisation, line tables for the reports, and a
 # build about half as long as -O2 -g. Prints a one-line summary or fails.
 #   SANITIZE_DIR=... (default build_sanitize)   SANITIZE_PYTEST_ARGS="-x test/python/test_scan.py"
@@ -59,6 +59,19 @@ core=$(LD_PRELOAD="$PRELOAD" ASAN_OPTIONS=detect_leaks=0 python3 -c "import dyna
 case "$core" in "$OUT"/*) ;; *) echo "sanitize: imported $core, not the build in $OUT" >&2; exit 1 ;; esac
 ldd "$core" | grep -q libasan || { echo "sanitize: $core is not linked with ASan" >&2; exit 1; }
 log="$OUT/pytest.log"
+# PYTHONMALLOC=malloc: Python objects on the heap LSan scans (pymalloc's mmap arenas are
+# invisible to it, so everything they point to looked leaked); malloc_context_size=2: see
+# sanitize_lsan.supp (rerun with a larger value to see more of a report's allocation stack).
+export PYTHONMALLOC=malloc
+export ASAN_OPTIONS="$ASAN_OPTIONS:malloc_context_size=${SANITIZE_PY_CONTEXT:-2}"
+# Self-check: a leak that is not the interpreter's (1000 bytes malloc'ed through ctypes) must
+# be reported, or the suppressions hide too much.
+if LD_PRELOAD="$PRELOAD" python3 -c "import ctypes; ctypes.CDLL(None).malloc(1000)" > "$OUT/selfcheck.log" 2>&1 \
+    || ! grep -q "Direct leak of 1000 byte" "$OUT/selfcheck.log"; then
+  cat "$OUT/selfcheck.log"
+  echo "sanitize: LeakSanitizer did not report a deliberate leak in Python" >&2
+  exit 1
+fi
 # shellcheck disable=SC2086
 if ! LD_PRELOAD="$PRELOAD" python3 -m pytest -q -p no:cacheprovider ${SANITIZE_PYTEST_ARGS:-test/python} \
     > "$log" 2>&1; then
