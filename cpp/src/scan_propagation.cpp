@@ -150,7 +150,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   // and appended K + 1 times (no zero-fill of the blocks first: it cost as much as the copy).
   std::vector<double> base_range(n, scan.range_max());
   std::vector<Vec2> base_point(n, Vec2::Zero());
-  std::vector<long> base_source(n, -1);
+  std::vector<std::int32_t> base_source(n, -1);
   std::vector<std::size_t> moving;
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_obstacle(scan.kind(i))) continue;
@@ -160,7 +160,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     }
     base_range[i] = scan.range(i);
     base_point[i] = scan.point(i);
-    base_source[i] = static_cast<long>(i);
+    base_source[i] = static_cast<std::int32_t>(i);
   }
   out.ranges_.reserve(steps * n);
   out.points_.reserve(steps * n);
@@ -170,7 +170,6 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     out.points_.insert(out.points_.end(), base_point.begin(), base_point.end());
     out.source_.insert(out.source_.end(), base_source.begin(), base_source.end());
   }
-  out.velocity_.assign(steps * n, Vec2::Zero());
   // Consecutive moving beams of one surface (see surface_jump): (i, j = i + 1 circularly).
   std::vector<std::pair<std::size_t, std::size_t>> surfaces;
   for (std::size_t i : moving) {
@@ -193,22 +192,21 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   for (std::size_t k = 0; k < steps; ++k) {
     double* const rng = out.ranges_.data() + k * n;
     Vec2* const pts = out.points_.data() + k * n;
-    Vec2* const vel = out.velocity_.data() + k * n;
-    long* const src = out.source_.data() + k * n;
+    std::int32_t* const src = out.source_.data() + k * n;
     const double t = out.times_[k];
-    auto deposit = [&](long beam, const Vec2& p, double r, const Vec2& v, long source) {
+    // The point's velocity is its source beam's model: PropagatedScans::velocity.
+    auto deposit = [&](long beam, const Vec2& p, double r, long source) {
       const auto b = static_cast<std::size_t>(beam);
       if (src[b] != -1 && r >= rng[b]) return;  // the nearest point of the beam wins
       rng[b] = std::min(r, out.range_max_);
       pts[b] = p;
-      vel[b] = v;
-      src[b] = source;
+      src[b] = static_cast<std::int32_t>(source);
     };
     if (k == 0) {
       // L_0 is the input scan, bit for bit: every moving point is still in its own beam.
       for (std::size_t i : moving) {
         const auto b = static_cast<long>(i);
-        deposit(b, scan.point(i), scan.range(i), dyn[i].velocity, b);
+        deposit(b, scan.point(i), scan.range(i), b);
       }
       continue;
     }
@@ -241,7 +239,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
         const double on = cross(a, u) / den;     // segment parameter
         if (on < -1e-9 || on > 1.0 + 1e-9 || !(along > 0.0) || along >= out.range_max_) continue;
         const std::size_t src_beam = on <= 0.5 ? i : j;
-        deposit(b, along * u, along, dyn[src_beam].velocity, static_cast<long>(src_beam));
+        deposit(b, along * u, along, static_cast<long>(src_beam));
       }
     }
     // Then the points themselves, where no surface crossed their beam (isolated points, run
@@ -250,7 +248,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
       if (land[i].beam < 0) continue;  // left the field of view or the range
       const auto b = static_cast<std::size_t>(land[i].beam);
       if (in_surface[i] && src[b] != base_source[b]) continue;
-      deposit(land[i].beam, land[i].at, land[i].at.norm(), dyn[i].velocity, static_cast<long>(i));
+      deposit(land[i].beam, land[i].at, land[i].at.norm(), static_cast<long>(i));
     }
   }
   return out;

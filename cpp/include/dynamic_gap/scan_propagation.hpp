@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "dynamic_gap/gap.hpp"
@@ -83,8 +84,10 @@ class PropagatedScans {
   ///        surface segment (see propagate_scan), the nearer of the segment's two ends.
   long source(std::size_t k, std::size_t beam) const { return source_[k * beam_count_ + beam]; }
   /// @brief World velocity of the obstacle point in the beam at t_k (m/s; zero if static).
+  ///        Every point carries the model of the beam it came from (zero for a static beam).
   Vec2 velocity(std::size_t k, std::size_t beam) const {
-    return velocity_[k * beam_count_ + beam];
+    const long src = source(k, beam);
+    return src < 0 ? Vec2::Zero() : dynamics_[static_cast<std::size_t>(src)].velocity;
   }
   /// @brief The scan dynamics (L-dot) the scans were built from.
   const std::vector<BeamDynamics>& dynamics() const { return dynamics_; }
@@ -112,11 +115,12 @@ class PropagatedScans {
   bool full_circle_ = false;
   std::vector<double> times_;
   // L_k beam b at [k * beams() + b]: one block per quantity, not a vector per scan (the
-  // 4 (K + 1) allocations per cycle and their page faults were a tenth of the cycle).
+  // 4 (K + 1) allocations per cycle and their page faults were a tenth of the cycle), and
+  // 28 bytes per beam and step (velocities come from the source beam's model, sources are
+  // 32 bit), so that 2048 beams x 11 steps stay within the caches.
   std::vector<double> ranges_;
   std::vector<Vec2> points_;
-  std::vector<Vec2> velocity_;
-  std::vector<long> source_;
+  std::vector<std::int32_t> source_;
   std::vector<BeamDynamics> dynamics_;
   std::shared_ptr<const BeamTable> table_;
 };
