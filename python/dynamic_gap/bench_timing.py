@@ -16,7 +16,7 @@ Scenes: the Factory with 15 agents (dgap+, holonomic, start 0 to goal 0), the ca
 scenarios, and a wall ring with N notches (2 N + 2 gaps: a scene whose gap count is set;
 N = 3 gives about 6 gaps, the paper's 5.8). Sweeps: beams 256-2048 and agents 0-15 (Factory,
 re-simulated), horizon 1-10 s (the Factory recording replayed with another horizon) and
-gaps (the ring with 0-15 notches, about 1.5-30 gaps).
+gaps (the ring with 1-15 notches, about 3.5-30 gaps).
 
 Writes JSON ``{"scan_stage_us": {"median", "p95"}, "plan_cycle_us": {"median", "p95"},
 "gaps_mean", "beams", "horizon_s", "stages": {stage: {"median", "p95"}}, "scenes": {...},
@@ -303,7 +303,7 @@ def make_plan(args) -> Plan:
     if args.quick:
         p = Plan(30, 1, 20, 10, (256, 1024), (1, 4), (2.0, 5.0), (0, 15), 15, CANONICAL[:1])
     else:
-        p = Plan(300, 3, 150, 40, (256, 512, 1024, 2048), (0, 1, 2, 4, 6, 9, 12, 15),
+        p = Plan(300, 3, 150, 40, (256, 512, 1024, 2048), (1, 2, 4, 6, 9, 12, 15),
                  (1.0, 2.5, 5.0, 7.5, 10.0), (0, 5, 10, 15), 100, CANONICAL)
     return Plan(**{**p.__dict__, "cycles": args.cycles or p.cycles, "repeats": args.repeats or p.repeats})
 
