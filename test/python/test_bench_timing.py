@@ -5,7 +5,6 @@ import json
 import math
 
 import pytest
-
 from dynamic_gap.__main__ import main
 from dynamic_gap.bench_timing import STAGES, ring_scene, summarize
 
@@ -53,7 +52,8 @@ def test_bench_timing_quick(tmp_path):
 def test_ring_scene_has_the_notches_asked_for():
     for notches in (0, 1, 8):
         scene = ring_scene(notches)
-        backs = [w for w in scene.walls if abs(math.hypot(*w.start) - 3.5) < 1e-9 and abs(math.hypot(*w.end) - 3.5) < 1e-9]
+        backs = [w for w in scene.walls
+                 if abs(math.hypot(*w.start) - 3.5) < 1e-9 and abs(math.hypot(*w.end) - 3.5) < 1e-9]
         assert len(backs) == notches and len(scene.discs) == 1
 
 
