@@ -65,8 +65,8 @@ Trajectory random_trajectory(std::mt19937& rng, double horizon) {
 }
 
 /// eq. traj_cost and the social term by brute force: every beam of the scan of each pose.
-TrajectoryCost reference_cost(const PropagatedScans& scans, const Trajectory& t, const Vec2& waypoint,
-                              const ScoringConfig& c) {
+TrajectoryCost reference_cost(const PropagatedScans& scans, const Trajectory& t,
+                              const Vec2& waypoint, const ScoringConfig& c) {
   TrajectoryCost cost;
   const auto& pts = t.points;
   cost.terminal = c.terminal_weight * (pts.back().position - waypoint).norm();
@@ -131,7 +131,9 @@ TEST(SpeedupReference, ScorerMatchesBruteForceOverEveryBeam) {
     scorer.prepare(scans, waypoint);
     for (int j = 0; j < 25; ++j) {
       const Trajectory t = random_trajectory(rng, pc.horizon);
-      for (const auto& p : t.points) near_poses += p.time > 0.0 && p.position.norm() <= c.max_distance;
+      for (const auto& p : t.points) {
+        near_poses += p.time > 0.0 && p.position.norm() <= c.max_distance;
+      }
       const TrajectoryCost got = scorer.score(t);
       const TrajectoryCost want = reference_cost(scans, t, waypoint, c);
       expect_same(got.terminal, want.terminal);
@@ -158,7 +160,8 @@ TEST(SpeedupReference, ScanPointsAndBearingsMatchSinCosPerBeam) {
     const LaserScan raw = random_scan(rng, trial % 2 == 0 ? 512 : 257, trial % 3 != 0);
     const PolarScan scan(raw);
     for (std::size_t i = 0; i < scan.size(); ++i) {
-      const double bearing = wrap_angle(raw.angle_min + static_cast<double>(i) * raw.angle_increment);
+      const double bearing =
+          wrap_angle(raw.angle_min + static_cast<double>(i) * raw.angle_increment);
       ASSERT_EQ(scan.bearing(i), bearing);
       const Vec2 p = polar_point(scan.range(i), bearing);
       ASSERT_EQ(scan.point(i).x(), p.x());
