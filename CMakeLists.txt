@@ -11,6 +11,11 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
+# sim_node (the simulator as a ROS node) and the launch files: `rosrun dynamic_gap sim_node`,
+# `roslaunch dynamic_gap sim.launch` after sourcing install/setup.sh.
+catkin_install_python(PROGRAMS nodes/sim_node DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch_configs DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 # The ROS-free core (cpp/ has its own CMakeLists and builds alone too).
 add_subdirectory(cpp)
 
@@ -36,4 +41,8 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test/python -p no:cacheprovider --junitxml=${_pytest_xml}"
     DEPENDENCIES _core
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # sim_node alone (scripted command), then end-to-end: sim_node + dynamic_gap_node through a crossing.
+  find_package(rostest REQUIRED)
+  add_rostest(test/ros/sim_scripted.test DEPENDENCIES _core)
+  add_rostest(test/ros/sim_crossing.test DEPENDENCIES _core)
 endif()

@@ -17,6 +17,9 @@ PACKAGES=(
   ros-base-dev libtf2-ros-dev libtf2-geometry-msgs-dev liblaser-geometry-dev
   python3-rospy python3-rostest python3-rosunit python3-roslaunch rosbash
   python3-dynamic-reconfigure python3-tf2-ros
+  # sim_node, launch files, rostest end-to-end (rospy message classes, RViz)
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
+  python3-visualization-msgs python3-rosgraph-msgs python3-tf2-msgs python3-rostopic rviz
   # Python side: tests, tooling, plots
   python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib python3-yaml
 )

@@ -1,8 +1,13 @@
 #!/usr/bin/env python3
 """Summarises the JUnit XML files that `colcon test` left, and fails the run when a suite
 is missing, ran no test, or had a failure. Skipped tests are counted apart, never as passed.
+
+The suites expected are the ones CMake registered: every result file named in the build's
+CTestTestfile.cmake (gtest, pytest, each add_rostest) must exist, so a rostest that never
+started (a launch error, a node missing) is a failure, not an absence.
 """
 
+import re
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -18,6 +23,17 @@ def suite_counts(path):
     return totals
 
 
+def registered_results(results_dir):
+    """Result files the build registered with ctest (catkin's run_tests.py writes each),
+    read from the CTestTestfile.cmake files of the build directory two levels above."""
+    build = Path(results_dir).resolve().parents[1]
+    name = re.escape(Path(results_dir).name)
+    found = set()
+    for ctest in build.rglob("CTestTestfile.cmake"):
+        found |= set(re.findall(rf'test_results/{name}/([^"/\s]+\.xml)"', ctest.read_text()))
+    return found
+
+
 def main(results_dir):
     files = sorted(Path(results_dir).glob("*.xml"))
     if not files:
@@ -25,6 +41,9 @@ def main(results_dir):
         return 1
     passed = failed = skipped = 0
     ok = True
+    for missing in sorted(registered_results(results_dir) - {f.name for f in files}):
+        print(f"{missing:40s}  <- registered but no result: that suite did not run")
+        ok = False
     kinds = set()
     for f in files:
         c = suite_counts(f)

@@ -1,0 +1,147 @@
+"""launch_configs/: every YAML that a launch file loads into the planner (dynamic_gap_node or
+the move_base plugin) is validated against the core config, with the same dotted names as
+C++ and Python; every YAML there is loaded by some launch file (none escapes the check)."""
+
+from pathlib import Path
+
+import dynamic_gap as dg
+import pytest
+import yaml
+from dynamic_gap.ros.launch_files import PLUGIN_NAMESPACE, loaded_yaml, planner_params
+from dynamic_gap.ros.planner_params import validate_planner_params, validate_planner_yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+LAUNCH_DIR = ROOT / "launch_configs"
+LAUNCH_FILES = sorted(LAUNCH_DIR.rglob("*.launch"))
+ALL_YAML = sorted(LAUNCH_DIR.rglob("*.yaml"))
+
+
+def planner_loads():
+    return [p for launch in LAUNCH_FILES for p in planner_params(launch, ROOT)]
+
+
+def test_the_launch_directories_exist_and_give_both_planners_parameters():
+    assert {p.parent.name for p in LAUNCH_FILES} >= {"sim", "turtlebot2"}
+    kinds = {p.kind for p in planner_loads() if p.yaml is not None}
+    assert kinds == {"node", "plugin"}
+
+
+@pytest.mark.parametrize("load", [p for p in planner_loads() if p.yaml is not None],
+                         ids=lambda p: str(p.yaml.relative_to(ROOT)))
+def test_planner_yaml_is_valid_for_the_core_config(load):
+    assert load.yaml.is_file(), f"{load.launch}: loads {load.yaml}, which does not exist"
+    assert load.ns == "", f"{load.launch}: {load.yaml} loaded below the planner's namespace root ({load.ns})"
+    config = validate_planner_yaml(load.yaml, load.kind)  # raises InvalidConfig naming file and key
+    assert isinstance(config, dg.PlannerConfig)
+
+
+@pytest.mark.parametrize("load", [p for p in planner_loads() if p.param is not None],
+                         ids=lambda p: f"{p.launch.name}:{p.param}")
+def test_planner_param_tags_name_real_parameters(load):
+    dotted = load.param.replace("/", ".")
+    value = load.value
+    if value is not None and value.startswith("$(eval"):
+        # an expression of launch arguments (the robot argument): check every value it gives
+        import xml.etree.ElementTree as ET
+
+        from dynamic_gap.sim.robot import MODELS
+
+        defaults = {a.get("name"): a.get("default") for a in ET.parse(load.launch).getroot().iter("arg")}
+        body = value[len("$(eval "):-1]
+        candidates = []
+        for model in MODELS:
+            env = {**defaults, "robot": model}
+            candidates.append(eval(body, {"arg": env.__getitem__, **env}))  # noqa: S307 (our own launch file)
+        assert len(set(candidates)) == len(MODELS), f"{load.param}: {value} does not follow the robot argument"
+    else:
+        candidates = [yaml.safe_load(value)]
+    assert candidates, f"{load.launch}: {load.param} has no value to check"
+    for v in candidates:
+        validate_planner_params({dotted: v}, load.kind)
+
+
+def test_every_yaml_in_launch_configs_is_loaded_by_a_launch_file():
+    loaded = {p.resolve() for launch in LAUNCH_FILES for p in loaded_yaml(launch, ROOT)}
+    orphans = [str(p.relative_to(ROOT)) for p in ALL_YAML if p.resolve() not in loaded]
+    assert not orphans, f"YAML files no launch file loads (so never validated): {orphans}"
+
+
+def _keys(data, prefix=""):
+    if isinstance(data, dict):
+        for k, v in data.items():
+            yield f"{prefix}{k}"
+            yield from _keys(v, f"{prefix}{k}.")
+
+
+def test_no_planner_parameters_hide_in_other_yaml():
+    planner_files = {p.yaml.resolve() for p in planner_loads() if p.yaml is not None}
+    for path in ALL_YAML:
+        if path.resolve() in planner_files:
+            continue
+        keys = list(_keys(yaml.safe_load(path.read_text()) or {}))
+        hidden = [k for k in keys if k.split(".")[-1] == PLUGIN_NAMESPACE]
+        assert not hidden, f"{path}: planner parameters under {hidden} escape validation; move them to the plugin YAML"
+
+
+# ---------------------------------------------------------------- the validator can fail
+def write(tmp_path, text):
+    p = tmp_path / "planner.yaml"
+    p.write_text(text)
+    return p
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("robot:\n  radus: 0.2\n", r"planner.yaml: unknown parameter 'robot.radus'"),
+        ("robot:\n  radius: -0.2\n", r"planner.yaml: robot.radius must be"),
+        ("robot:\n  model: tank\n", r"planner.yaml: robot.model must be one of holonomic, differential_drive"),
+        ("mode: fastest\n", r"planner.yaml: mode must be one of dgap\+, dgap\+social, dgap, static-gap \(got 'fastest'\)"),
+        ("scan_timeout: 0\n", r"planner.yaml: scan_timeout must be a finite number > 0 \(got 0\)"),
+        ("base_frame: ''\n", r"planner.yaml: base_frame must be a non-empty frame name"),
+        ("markers:\n  gaps: 1\n", r"planner.yaml: markers.gaps must be true or false \(got 1\)"),
+        ("horizon: 5\n", r"planner.yaml: 'horizon' is a group of parameters"),
+        ("- 1\n", r"planner.yaml: the top level must be a mapping"),
+    ],
+)
+def test_bad_planner_yaml_names_the_file_and_the_key(tmp_path, text, message):
+    with pytest.raises(dg.InvalidConfig, match=message):
+        validate_planner_yaml(write(tmp_path, text), "node")
+
+
+def test_plan_rate_belongs_to_the_node_only(tmp_path):
+    path = write(tmp_path, "plan_rate: 10.0\n")
+    assert validate_planner_yaml(path, "node") is not None
+    with pytest.raises(dg.InvalidConfig, match="plan_rate is a dynamic_gap_node parameter"):
+        validate_planner_yaml(path, "plugin")
+
+
+def test_values_reach_the_config():
+    c = validate_planner_params({"mode": "dgap", "robot": {"radius": 0.17, "model": "differential_drive"},
+                                 "horizon.horizon": 4.0, "base_frame": "base_footprint"}, "plugin")
+    assert c.mode == dg.PlannerMode.DYNAMIC_GAP
+    assert c.robot.radius == 0.17 and c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
+    assert c.horizon.horizon == 4.0
+
+
+# ---------------------------------------------------------------- what the TurtleBot2 deployment must be
+def test_turtlebot2_plugin_yaml_is_the_kobuki_deployment():
+    loads = [p for p in planner_loads() if p.kind == "plugin" and p.yaml is not None]
+    assert len(loads) == 1
+    c = validate_planner_yaml(loads[0].yaml, "plugin")
+    assert 0.15 <= c.robot.radius <= 0.2
+    assert c.robot.max_linear_velocity == 0.4 and c.robot.max_angular_velocity == 0.8
+    assert c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
+
+
+def test_turtlebot2_move_base_uses_the_plugin_and_drives_the_kobuki():
+    import xml.etree.ElementTree as ET
+
+    launch = LAUNCH_DIR / "turtlebot2" / "move_base.launch"
+    node = next(n for n in ET.parse(launch).getroot().iter("node") if n.get("type") == "move_base")
+    remaps = {r.get("from"): r.get("to") for r in node.iter("remap")}
+    args = {a.get("name"): a.get("default") for a in ET.parse(launch).getroot().iter("arg")}
+    assert remaps["cmd_vel"] == "$(arg cmd_vel_topic)" and args["cmd_vel_topic"] == "/mobile_base/commands/velocity"
+    params = yaml.safe_load((LAUNCH_DIR / "turtlebot2" / "move_base_params.yaml").read_text())
+    assert params["base_local_planner"] == "dynamic_gap/DynamicGapPlanner"
+    assert params["base_global_planner"] in ("navfn/NavfnROS", "global_planner/GlobalPlanner")
