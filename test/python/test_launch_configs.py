@@ -96,7 +96,8 @@ def write(tmp_path, text):
         ("robot:\n  radus: 0.2\n", r"planner.yaml: unknown parameter 'robot.radus'"),
         ("robot:\n  radius: -0.2\n", r"planner.yaml: robot.radius must be"),
         ("robot:\n  model: tank\n", r"planner.yaml: robot.model must be one of holonomic, differential_drive"),
-        ("mode: fastest\n", r"planner.yaml: mode must be one of dgap\+, dgap\+social, dgap, static-gap \(got 'fastest'\)"),
+        ("mode: fastest\n", r"planner.yaml: mode must be one of dgap\+, dgap\+social, dgap, static-gap "
+                             r"\(got 'fastest'\)"),
         ("scan_timeout: 0\n", r"planner.yaml: scan_timeout must be a finite number > 0 \(got 0\)"),
         ("base_frame: ''\n", r"planner.yaml: base_frame must be a non-empty frame name"),
         ("markers:\n  gaps: 1\n", r"planner.yaml: markers.gaps must be true or false \(got 1\)"),

@@ -23,7 +23,7 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
 from dynamic_gap.ros import messages as msg
-from dynamic_gap.ros.sim_loop import SimLoop, SimSettings, SimSettingsError
+from dynamic_gap.ros.sim_loop import Pacer, SimLoop, SimSettings, SimSettingsError
 
 #: Seconds between "waiting for a cmd_vel publisher" messages.
 WAIT_LOG_PERIOD = 5.0
@@ -114,8 +114,6 @@ class SimNode:
         return not rospy.is_shutdown()
 
     def spin(self) -> None:
-        from dynamic_gap.ros.sim_loop import Pacer
-
         s = self.s
         self.publish_static()
         if s.wait_for_planner and not self.wait_for_planner():
@@ -124,6 +122,7 @@ class SimNode:
                       self.loop.scenario.name, s.trial, s.robot, len(self.loop.sim.agents), s.step,
                       s.real_time_factor)
         pacer = Pacer(s.real_time_factor, wallclock.monotonic())
+        reported_lag = 0
         while not rospy.is_shutdown():
             with self._lock:
                 tick = self.loop.advance()
@@ -131,8 +130,9 @@ class SimNode:
             if delay > 0.0:
                 wallclock.sleep(delay)
             self.publish_tick(tick)
-            if pacer.lagging and tick.scan_due and tick.steps % (self.loop.scan_every * 100) == 0:
-                rospy.logwarn_throttle(10.0, "sim_node: slower than real_time_factor %g (%d restarts of the pace)",
+            if pacer.lagging > reported_lag:
+                reported_lag = pacer.lagging
+                rospy.logwarn_throttle(10.0, "sim_node: cannot keep real_time_factor %g (%d stalls so far)",
                                        s.real_time_factor, pacer.lagging)
 
 
