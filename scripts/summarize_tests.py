@@ -23,6 +23,9 @@ def suite_counts(path):
     return totals
 
 
+ROSUNIT_PREFIX = "rosunit-"
+
+
 def registered_results(results_dir):
     """Result files the build registered with ctest (catkin's run_tests.py writes each),
     read from the CTestTestfile.cmake files of the build directory two levels above."""
@@ -49,13 +52,17 @@ def main(results_dir):
         c = suite_counts(f)
         bad = c["failures"] + c["errors"]
         good = c["tests"] - bad - c["skipped"]
-        passed, failed, skipped = passed + good, failed + bad, skipped + c["skipped"]
-        kinds.add(f.name.split("-")[0])
-        flag = ""
+        # rostest writes rostest-<file>.xml (one test per <test> node: counted) and, for each
+        # test node, rosunit-<test-name>.xml with its test cases: shown, not counted twice
+        inner = f.name.startswith(ROSUNIT_PREFIX)
+        if not inner:
+            passed, failed, skipped = passed + good, failed + bad, skipped + c["skipped"]
+            kinds.add(f.name.split("-")[0])
+        flag = "  (inside a rostest, not counted)" if inner else ""
         if c["tests"] == 0:
-            flag, ok = "  <- ran no test", False
+            flag, ok = flag + "  <- ran no test", False
         elif bad:
-            flag, ok = "  <- failures", False
+            flag, ok = flag + "  <- failures", False
         print(f"{f.name:40s} {c['tests']:5d} tests {bad:3d} failed {c['skipped']:3d} skipped{flag}")
     for needed in ("gtest", "pytest"):
         if needed not in kinds:
