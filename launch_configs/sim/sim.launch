@@ -1,8 +1,8 @@
 <!--
   The built-in simulator, the standalone planner and RViz on one scenario, all on simulated time:
 
-    roslaunch dynamic_gap sim.launch                       # intersection: two agents cross the robot's path
-    roslaunch dynamic_gap sim.launch scenario:=closing_reopening robot:=diffdrive rviz:=false
+    roslaunch dynamic_gap sim.launch                       # intersection, TurtleBot-like diff drive
+    roslaunch dynamic_gap sim.launch scenario:=closing_reopening robot:=holonomic rviz:=false
 
   sim_node publishes /clock, scan, odom, tf, the trial's goal (sim/goal) and global path (sim/plan);
   dynamic_gap_node takes them (its move_base_simple/goal and plan are remapped) and publishes cmd_vel.
@@ -10,7 +10,7 @@
 <launch>
   <arg name="scenario" default="intersection" doc="a scenario name (python/dynamic_gap/scenarios) or a YAML path"/>
   <arg name="trial" default="0" doc="index of the scenario's start/goal pair"/>
-  <arg name="robot" default="holonomic" doc="holonomic | diffdrive (simulator and planner alike)"/>
+  <arg name="robot" default="diffdrive" doc="diffdrive (the TurtleBot) | holonomic, for the simulator and the planner alike"/>
   <arg name="agents" default="true" doc="false: the scenario without its agents"/>
   <arg name="seed" default="0"/>
   <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 = as fast as possible"/>
