@@ -42,6 +42,8 @@ class SimSettings:
     cmd_timeout: float = 0.5        # s without cmd_vel -> zero command
     goal_tolerance: float = 0.3     # m (looser than the planner's goal.xy_tolerance 0.2)
     wait_for_planner: bool = False  # keep time at 0 until cmd_vel has a publisher
+    lockstep: bool = False          # after each scan, wait for the next cmd_vel before stepping on
+    lockstep_timeout: float = 1.0   # wall s to wait for it; then step on (the command is held or zero)
     publish_plan: bool = True       # sim/plan: the scenario's global path for the trial
     odom_frame: str = "odom"
     base_frame: str = "base_link"
@@ -70,7 +72,7 @@ class SimSettings:
             bad("robot", f"must be one of {', '.join(MODELS)}")
         if self.trial < 0:
             bad("trial", "must be >= 0")
-        for name in ("step", "scan_rate", "odom_rate", "cmd_timeout", "goal_tolerance"):
+        for name in ("step", "scan_rate", "odom_rate", "cmd_timeout", "goal_tolerance", "lockstep_timeout"):
             if not (math.isfinite(getattr(self, name)) and getattr(self, name) > 0.0):
                 bad(name, "must be finite and > 0")
         if not (math.isfinite(self.real_time_factor) and self.real_time_factor >= 0.0):

@@ -5,6 +5,12 @@ The node owns the clock: it publishes /clock after every physics step, so every 
 launched with use_sim_time runs on simulated time, at `~real_time_factor` times wall time.
 The loop is single-threaded; only the cmd_vel callback runs in rospy's threads, and it
 just stores the command under a lock, so a step always uses one consistent command.
+
+With ``~lockstep`` the simulator stops after each scan until the next cmd_vel arrives (or
+``~lockstep_timeout`` wall seconds pass): the command then acts from the scan's time on, as in
+the benchmarks' synchronous loop, whatever the machine's load. Without it (the default, like a
+real robot) commands arrive when they arrive, 1-4 physics steps after their scan here
+(benchmarks/command_latency.py measures what that does to the planner).
 """
 
 from __future__ import annotations
@@ -40,6 +46,7 @@ class SimNode:
         self.s = settings
         self.loop = SimLoop(settings)
         self._lock = threading.Lock()
+        self._new_command = threading.Event()
         latched = {"queue_size": 1, "latch": True}
         self.pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
         self.pub_scan = rospy.Publisher("scan", LaserScan, queue_size=5)
@@ -60,6 +67,7 @@ class SimNode:
     def _on_cmd_vel(self, m: Twist) -> None:
         with self._lock:
             self.loop.command(m.linear.x, m.linear.y, m.angular.z)
+        self._new_command.set()
 
     # ------------------------------------------------------------------ output
     def publish_static(self) -> None:
@@ -129,8 +137,13 @@ class SimNode:
             delay = pacer.delay(self.loop.time, wallclock.monotonic())
             if delay > 0.0:
                 wallclock.sleep(delay)
+            if s.lockstep and tick.scan_due:
+                self._new_command.clear()
             self.publish_tick(tick)
-            if pacer.lagging > reported_lag:
+            if s.lockstep and tick.scan_due and not self._new_command.wait(s.lockstep_timeout):
+                rospy.logwarn_throttle(10.0, "sim_node: no cmd_vel within %g s of the scan at t = %.2f s (lockstep)",
+                                       s.lockstep_timeout, self.loop.time)
+            if pacer.lagging > reported_lag and not s.lockstep:  # lockstep waits: the pace restarts
                 reported_lag = pacer.lagging
                 rospy.logwarn_throttle(10.0, "sim_node: cannot keep real_time_factor %g (%d stalls so far)",
                                        s.real_time_factor, pacer.lagging)
