@@ -158,6 +158,7 @@ Planner::Planner(const PlannerConfig& config)
 void Planner::reset() {
   perception_.reset();
   current_.reset();
+  perceived_.reset();
 }
 
 std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceived,
@@ -306,51 +307,82 @@ bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
 }
 
 PlannerOutput Planner::update(const PlannerInput& in) {
-  Stopwatch total;
+  perceive(in.scan, in.ego, in.time);
+  return plan(in.odom_pose, in.path, in.time);
+}
+
+const PerceptionOutput& Planner::perceive(const LaserScan& scan, const EgoMotion& ego, double time) {
+  Stopwatch watch;
   try {
-    PlannerOutput out = plan(in);
-    out.timings.total = total.lap();
-    return out;
+    perceived_ = perception_.update({scan, ego, time});
+  } catch (const InvalidInput& e) {
+    perceived_ = PerceptionOutput{};
+    perceived_->status = Status::NoSafeTrajectory;
+    perceived_->reason = std::string("a planning stage rejected its input: ") + e.what();
+  }
+  perception_ms_ = watch.lap();
+  perceived_ego_ = ego;
+  perceived_time_ = time;
+  if (perceived_->status != Status::Ok) current_.reset();
+  return *perceived_;
+}
+
+PlannerOutput Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time) {
+  Stopwatch total;
+  PlannerOutput out;
+  if (!perceived_) {
+    return stopped(std::move(out), Status::InvalidScan, "no scan perceived yet (perceive() before plan())");
+  }
+  if (perceived_->status == Status::Ok && !(std::isfinite(time) && time >= perceived_time_)) {
+    std::ostringstream rule;
+    rule << "finite and >= the latest scan's time " << perceived_time_;
+    return stopped(std::move(out), Status::InvalidTime, detail::describe("plan time", rule.str(), time));
+  }
+  try {
+    out = plan_on(*perceived_, perceived_ego_, odom_pose, path, time);
   } catch (const InvalidInput& e) {
     // A stage refused data that passed the checks above (degenerate geometry): stop rather
     // than act on it, and say which check fired.
     current_.reset();
-    return stopped(PlannerOutput{}, Status::NoSafeTrajectory,
-                   std::string("a planning stage rejected its input: ") + e.what());
+    out = stopped(PlannerOutput{}, Status::NoSafeTrajectory,
+                  std::string("a planning stage rejected its input: ") + e.what());
   }
+  out.timings.perception = perception_ms_;
+  out.timings.total = perception_ms_ + total.lap();
+  return out;
 }
 
-PlannerOutput Planner::plan(const PlannerInput& in) {
+PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& ego,
+                               const Pose2& odom_pose, const std::vector<Vec2>& path, double time) {
   Stopwatch watch;
   PlannerOutput out;
-  const PerceptionOutput perceived = perception_.update({in.scan, in.ego, in.time});
-  out.timings.perception = watch.lap();
   if (perceived.status != Status::Ok) {
     current_.reset();
     return stopped(std::move(out), perceived.status, perceived.reason);
   }
+  out.raw_gaps = perceived.raw_gaps;
   out.gaps = perceived.gaps;
   out.ungaps = perceived.ungaps;
-  if (!in.odom_pose.position.allFinite() || !std::isfinite(in.odom_pose.yaw)) {
+  if (!odom_pose.position.allFinite() || !std::isfinite(odom_pose.yaw)) {
     current_.reset();
     return stopped(std::move(out), Status::InvalidEgoMotion,
-                   detail::describe("odom_pose", "finite", in.odom_pose.position.transpose()));
+                   detail::describe("odom_pose", "finite", odom_pose.position.transpose()));
   }
-  if (in.path.empty()) return stopped(std::move(out), Status::NoPath, "no global path or goal");
-  for (const Vec2& p : in.path) {
+  if (path.empty()) return stopped(std::move(out), Status::NoPath, "no global path or goal");
+  for (const Vec2& p : path) {
     if (!p.allFinite()) {
       return stopped(std::move(out), Status::NoPath,
                      detail::describe("path point", "finite", p.transpose()));
     }
   }
-  if (in.path.back().norm() <= config_.goal.xy_tolerance) {
+  if (path.back().norm() <= config_.goal.xy_tolerance) {
     current_.reset();
     std::ostringstream os;
-    os << "goal " << in.path.back().norm() << " m away, within goal.xy_tolerance = "
+    os << "goal " << path.back().norm() << " m away, within goal.xy_tolerance = "
        << config_.goal.xy_tolerance << " m";
     return stopped(std::move(out), Status::GoalReached, os.str());
   }
-  out.waypoint = local_waypoint(in.path, config_.goal.waypoint_distance);
+  out.waypoint = local_waypoint(path, config_.goal.waypoint_distance);
 
   std::vector<std::array<long, 2>> ids;
   out.candidates = make_candidates(perceived, out, out.waypoint, ids);
@@ -373,12 +405,12 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
   std::optional<CurrentTrajectory> current;
   Trajectory current_now;
   if (current_) {
-    current_now = in_current_frame(*current_, in.odom_pose, in.time);
+    current_now = in_current_frame(*current_, odom_pose, time);
     CurrentTrajectory c;
     c.trajectory = current_->trajectory;
-    c.elapsed = in.time - current_->planned_at;
+    c.elapsed = time - current_->planned_at;
     const Mat2 to_planning = rotation(-current_->origin.yaw);
-    c.robot_position = to_planning * (in.odom_pose.position - current_->origin.position);
+    c.robot_position = to_planning * (odom_pose.position - current_->origin.position);
     c.cost = current_now.points.size() > 1 ? scorer_.score(current_now).total
                                            : std::numeric_limits<double>::infinity();
     c.feasible = still_feasible(*current_, out);
@@ -406,15 +438,15 @@ PlannerOutput Planner::plan(const PlannerInput& in) {
       return stopped(std::move(out), Status::NoSafeTrajectory, os.str());
     }
     const std::size_t b = static_cast<std::size_t>(chosen);
-    current_ = Tracked{out.candidates[b], in.odom_pose, in.time, ids[b]};
-    current_now = in_current_frame(*current_, in.odom_pose, in.time);
+    current_ = Tracked{out.candidates[b], odom_pose, time, ids[b]};
+    current_now = in_current_frame(*current_, odom_pose, time);
     out.switched = true;
   }
   out.chosen = current_now;
 
   RobotState state;
-  state.velocity = in.ego.linear_velocity;
-  state.angular_velocity = in.ego.angular_velocity;
+  state.velocity = ego.linear_velocity;
+  state.angular_velocity = ego.angular_velocity;
   const Command raw = track(out.chosen, 0.0, state, config_.control);
   const ProjectionResult safe =
       project_command(raw, obstacle_points(*perceived.scan), config_.robot.model, config_.projection);

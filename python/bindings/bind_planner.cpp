@@ -93,6 +93,7 @@ void bind_planner(py::module_& m) {
       .def_readonly("switch_decision", &PlannerOutput::switch_decision)
       .def_readonly("candidates", &PlannerOutput::candidates)
       .def_readonly("costs", &PlannerOutput::costs)
+      .def_readonly("raw_gaps", &PlannerOutput::raw_gaps)
       .def_readonly("gaps", &PlannerOutput::gaps)
       .def_readonly("ungaps", &PlannerOutput::ungaps)
       .def_readonly("manipulated", &PlannerOutput::manipulated)
@@ -105,6 +106,12 @@ void bind_planner(py::module_& m) {
   py::class_<Planner>(m, "Planner", "The Dynamic Gap planner: scan, odometry and path in, command out.")
       .def(py::init<const PlannerConfig&>(), py::arg("config") = PlannerConfig{})
       .def("update", &Planner::update, py::arg("input"))
+      .def("perceive", &Planner::perceive, py::arg("scan"), py::arg("ego") = EgoMotion{},
+           py::arg("time") = 0.0, py::return_value_policy::copy,
+           "The scan stage alone; its result is kept for plan().")
+      .def("plan", &Planner::plan, py::arg("odom_pose"), py::arg("path"), py::arg("time"),
+           "Planning on the latest perceive() result (the robot at `time`).")
+      .def_property_readonly("perceived", &Planner::perceived)
       .def("reset", &Planner::reset)
       .def_property_readonly("config", &Planner::config);
 }

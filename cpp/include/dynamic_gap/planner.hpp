@@ -119,6 +119,7 @@ struct PlannerOutput {
   SwitchDecision switch_decision;
   std::vector<Trajectory> candidates; ///< candidate trajectories (current robot frame)
   std::vector<TrajectoryCost> costs;  ///< one per candidate
+  std::vector<Gap> raw_gaps;          ///< detected before simplification (untracked)
   std::vector<Gap> gaps;              ///< simplified, tracked gaps
   std::vector<Ungap> ungaps;
   std::vector<ManipulatedGap> manipulated;
@@ -133,10 +134,25 @@ struct PlannerOutput {
 class Planner {
  public:
   explicit Planner(const PlannerConfig& config = {});
-  /// @brief One cycle. Never throws on bad input: a non-Ok status with a reason and a zero
-  ///        command. Throws InvalidConfig only from the constructor.
+  /// @brief One cycle: perceive() then plan() at the same time. Never throws on bad input: a
+  ///        non-Ok status with a reason and a zero command. Throws InvalidConfig only from
+  ///        the constructor.
   PlannerOutput update(const PlannerInput& input);
-  /// @brief Forgets tracks and the tracked trajectory.
+
+  /// @brief The scan stage alone (gaps, tracks, ungaps), for callers that perceive at the
+  ///        scan rate and plan more slowly (the ROS node). The result is kept for plan();
+  ///        a non-Ok result also drops the tracked trajectory, as update() does. Never throws.
+  const PerceptionOutput& perceive(const LaserScan& scan, const EgoMotion& ego, double time);
+  /// @brief Planning on the latest perceive() result. `odom_pose` and `path` describe the
+  ///        robot at `time`, which must not precede the latest scan's time; the gaps are
+  ///        used as that scan saw them (no extrapolation), so callers that want no latency
+  ///        error pass the scan's time and the odometry pose at it. The tracking controller
+  ///        starts from the ego twist given to perceive(). Never throws.
+  PlannerOutput plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time);
+  /// @brief The latest perceive() result, if any.
+  const std::optional<PerceptionOutput>& perceived() const { return perceived_; }
+
+  /// @brief Forgets tracks, the latest perception and the tracked trajectory.
   void reset();
   const PlannerConfig& config() const { return config_; }
 
@@ -148,7 +164,8 @@ class Planner {
     std::array<long, 2> track_ids{-1, -1};  ///< gap (or ungap) point tracks it was built for
   };
 
-  PlannerOutput plan(const PlannerInput& input);
+  PlannerOutput plan_on(const PerceptionOutput& perceived, const EgoMotion& ego,
+                        const Pose2& odom_pose, const std::vector<Vec2>& path, double time);
   std::vector<Trajectory> make_candidates(const PerceptionOutput& perceived,
                                           PlannerOutput& out, const Vec2& waypoint,
                                           std::vector<std::array<long, 2>>& ids);
@@ -162,6 +179,10 @@ class Planner {
   GapPerception perception_;
   TrajectoryScorer scorer_;
   std::optional<Tracked> current_;
+  std::optional<PerceptionOutput> perceived_;  ///< latest perceive() result
+  EgoMotion perceived_ego_;
+  double perceived_time_ = 0.0;
+  double perception_ms_ = 0.0;
 };
 
 }  // namespace dynamic_gap
