@@ -7,9 +7,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-find_package(catkin REQUIRED)
+# ROS 1 layer (ros/, plugins/): all from Debian's ROS packages. nav_core is optional and
+# looked up in plugins/CMakeLists.txt.
+set(DYNAMIC_GAP_ROS_COMPONENTS roscpp sensor_msgs nav_msgs geometry_msgs visualization_msgs std_msgs
+    tf2 tf2_ros dynamic_reconfigure xmlrpcpp)
+find_package(catkin REQUIRED COMPONENTS ${DYNAMIC_GAP_ROS_COMPONENTS})
 catkin_python_setup()
-catkin_package()
+generate_dynamic_reconfigure_options(cfg/DynamicGap.cfg)
+catkin_package(CATKIN_DEPENDS ${DYNAMIC_GAP_ROS_COMPONENTS})
 
 # The ROS-free core (cpp/ has its own CMakeLists and builds alone too).
 add_subdirectory(cpp)
@@ -25,6 +30,11 @@ set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
+# ROS 1: adapter library + dynamic_gap_node (ros/), the move_base plugin when nav_core is
+# found (plugins/).
+add_subdirectory(ros)
+add_subdirectory(plugins)
+
 if(CATKIN_ENABLE_TESTING)
   # gtests of the core (catkin_add_gtest inside).
   add_subdirectory(test/cpp)
@@ -36,4 +46,7 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test/python -p no:cacheprovider --junitxml=${_pytest_xml}"
     DEPENDENCIES _core
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # ROS layer: adapter gtests (no master), the node's bad-input rostest, the plugin rostest
+  # (a skipped result when nav_core is absent).
+  add_subdirectory(test/ros_adapter)
 endif()

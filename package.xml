@@ -18,7 +18,29 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
+  <!-- ROS 1 layer (ros/, plugins/): dynamic_gap_node and the move_base plugin -->
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>xmlrpcpp</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>pluginlib</depend>
+  <!-- optional: the plugin is built only when nav_core is found (Debian has none) -->
+  <build_depend>nav_core</build_depend>
+  <exec_depend>nav_core</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-scipy</test_depend>
+
+  <export>
+    <nav_core plugin="${prefix}/plugins/dynamic_gap_plugin.xml"/>
+  </export>
 </package>

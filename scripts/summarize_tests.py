@@ -18,6 +18,11 @@ def suite_counts(path):
     return totals
 
 
+def skip_reasons(path):
+    """The message of every skipped test case, so a skip says why (e.g. a missing dependency)."""
+    return [el.get("message", "") for el in ET.parse(path).getroot().iter("skipped")]
+
+
 def main(results_dir):
     files = sorted(Path(results_dir).glob("*.xml"))
     if not files:
@@ -38,6 +43,8 @@ def main(results_dir):
         elif bad:
             flag, ok = "  <- failures", False
         print(f"{f.name:40s} {c['tests']:5d} tests {bad:3d} failed {c['skipped']:3d} skipped{flag}")
+        for reason in skip_reasons(f):
+            print(f"    skipped: {reason}")
     for needed in ("gtest", "pytest"):
         if needed not in kinds:
             print(f"no {needed} results: that suite did not run")

@@ -1,0 +1,60 @@
+/// @file planning_cycle.hpp
+/// @brief One planning thread's work, shared by the node and the move_base plugin:
+///        perceive every waiting scan (with the odometry at its stamp), then plan on the
+///        newest perception with the path in that scan's robot frame.
+///
+/// Not thread-safe by design: exactly one thread (the node's planning thread, or move_base's
+/// controller thread for the plugin) calls it; callbacks only feed the SnapshotBuffer.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "dynamic_gap/planner.hpp"
+#include "dynamic_gap_ros/snapshot_buffer.hpp"
+
+namespace dynamic_gap_ros {
+
+/// @brief What one planning cycle decided.
+struct CycleResult {
+  bool planned = false;                ///< false: refused before planning (missing or stale data)
+  std::string reason;                  ///< the refusal, or the planner's reason
+  dynamic_gap::PlannerOutput output;   ///< when planned
+  dynamic_gap::Command command;        ///< zero unless planned with status Ok
+  double scan_stamp = 0.0;             ///< the scan planned on (s)
+  dynamic_gap::Pose2 pose;             ///< odometry pose at that scan (robot frame origin)
+  /// True when the command is safe to send (planned and Ok, or the goal reached: zero).
+  bool ok() const { return planned && (output.status == dynamic_gap::Status::Ok ||
+                                        output.status == dynamic_gap::Status::GoalReached); }
+  bool goal_reached() const { return planned && output.status == dynamic_gap::Status::GoalReached; }
+  /// "status: reason" for logs and the ~status topic.
+  std::string summary() const;
+};
+
+class PlanningCycle {
+ public:
+  PlanningCycle(const dynamic_gap::PlannerConfig& config, SnapshotBuffer& buffer);
+
+  /// @brief Runs perception on every scan waiting in the buffer, oldest first; returns how
+  ///        many were perceived (a scan without odometry at its stamp is skipped and noted).
+  std::size_t perceive_pending();
+  /// @brief Plans at `now` (s) on the newest perception. Refuses, with a zero command and a
+  ///        reason, when the newest scan or odometry is stale, or nothing was perceived yet.
+  CycleResult plan(double now);
+  /// @brief Replaces the planner by one with a new (already validated) configuration; tracks
+  ///        restart, as after a relocalisation. Throws InvalidConfig if it is invalid.
+  void reconfigure(const dynamic_gap::PlannerConfig& config);
+  const dynamic_gap::PlannerConfig& config() const { return planner_.config(); }
+  /// @brief The latest perceived scan (base frame), for markers.
+  const std::optional<StampedScan>& perceived_scan() const { return perceived_scan_; }
+
+ private:
+  SnapshotBuffer& buffer_;
+  dynamic_gap::Planner planner_;
+  std::optional<StampedScan> perceived_scan_;
+  OdometrySample perceived_odom_;
+  std::string skipped_;  ///< why the last skipped scan was not perceived
+};
+
+}  // namespace dynamic_gap_ros

@@ -1,0 +1,88 @@
+#include "dynamic_gap_ros/node.hpp"
+
+#include <geometry_msgs/Twist.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/String.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "dynamic_gap_ros/markers.hpp"
+
+namespace dynamic_gap_ros {
+
+DynamicGapNode::DynamicGapNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh),
+      private_nh_(private_nh),
+      params_(load_parameters(private_nh_)),
+      tf_listener_(tf_),
+      buffer_(params_.ros.scan_timeout, params_.ros.odom_timeout),
+      cycle_(params_.planner, buffer_) {
+  for (const std::string& name : params_.ignored) {
+    ROS_WARN("dynamic_gap: parameter %s/%s is not one of ours; ignored", private_nh_.getNamespace().c_str(),
+             name.c_str());
+  }
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  status_pub_ = private_nh_.advertise<std_msgs::String>("status", 10);
+  goal_reached_pub_ = private_nh_.advertise<std_msgs::Bool>("goal_reached", 1, /*latch=*/true);
+  markers_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  inputs_ = std::make_unique<InputSubscriber>(nh_, tf_, buffer_, params_.ros, /*with_goal=*/true);
+  reconfigure_ = std::make_unique<Reconfigurator>(private_nh_, params_.planner);
+  ROS_INFO("dynamic_gap: mode %s, planning at %.1f Hz in frame %s (odometry frame %s)",
+           dynamic_gap::mode_name(params_.planner.mode).c_str(), params_.ros.plan_rate,
+           params_.ros.base_frame.c_str(), params_.ros.odom_frame.c_str());
+}
+
+DynamicGapNode::~DynamicGapNode() { stop(); }
+
+void DynamicGapNode::start() {
+  running_ = true;
+  thread_ = std::thread([this] { planning_loop(); });
+}
+
+void DynamicGapNode::stop() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void DynamicGapNode::planning_loop() {
+  ros::Rate rate(params_.ros.plan_rate);
+  while (running_ && ros::ok()) {
+    if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) {
+      cycle_.reconfigure(*changed);
+    }
+    cycle_.perceive_pending();
+    publish(cycle_.plan(ros::Time::now().toSec()));
+    rate.sleep();
+  }
+}
+
+void DynamicGapNode::publish(const CycleResult& result) {
+  geometry_msgs::Twist cmd;  // zero unless the planner found a safe command
+  if (result.planned && result.output.status == dynamic_gap::Status::Ok) {
+    cmd.linear.x = result.command.linear_velocity.x();
+    cmd.linear.y = result.command.linear_velocity.y();
+    cmd.angular.z = result.command.angular_velocity;
+  } else if (result.goal_reached()) {
+    ROS_INFO_THROTTLE(5.0, "dynamic_gap: goal reached: %s", result.reason.c_str());
+  } else {
+    ROS_WARN_THROTTLE(1.0, "dynamic_gap: stopping (zero cmd_vel): %s", result.summary().c_str());
+  }
+  cmd_pub_.publish(cmd);
+
+  std_msgs::String status;
+  status.data = result.summary();
+  status_pub_.publish(status);
+
+  if (!goal_reached_ || *goal_reached_ != result.goal_reached()) {
+    goal_reached_ = result.goal_reached();
+    std_msgs::Bool reached;
+    reached.data = *goal_reached_;
+    goal_reached_pub_.publish(reached);
+  }
+  // Markers only for a listener: building them is not free and nobody may be looking.
+  if (result.planned && params_.ros.markers.enabled && markers_pub_.getNumSubscribers() > 0) {
+    markers_pub_.publish(build_markers(result.output, params_.ros.markers, params_.ros.base_frame,
+                                       ros::Time(result.scan_stamp)));
+  }
+}
+
+}  // namespace dynamic_gap_ros

@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""rostest node for dynamic_gap_node on bad input: it plays the robot (scan, odometry, goal,
+tf) and checks, phase by phase, that the node neither crashes nor moves the robot when it
+must not, and says why in ~status and in its log (/rosout):
+
+1. scans and a goal but no odometry: zero cmd_vel, reason "no odometry received yet";
+2. NaN-only scans (odometry now present): zero cmd_vel, status no_safe_trajectory;
+3. a goal behind a wall across the robot's path (0.6 m ahead, 6 m wide): every command
+   finite and within the robot's limits, and the node still publishing.
+The laser is mounted 0.1 m ahead of the base and turned by 90 degrees (static tf), so the
+node's scan transform is exercised too.
+"""
+
+import math
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+import tf2_ros
+from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Log
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
+
+BEAMS = 360
+LASER_X, LASER_YAW = 0.1, math.pi / 2
+MAX_V, MAX_W = 0.4, 0.8  # the node's defaults (robot.max_linear_velocity, max_angular_velocity)
+WALL_X = 0.6  # phase 3: a wall x = 0.6 m ahead of the base, from y = -3 to 3
+
+
+def wall_range(theta_laser):
+    """Laser range to the wall x = WALL_X (base frame) for a laser beam at theta (laser frame)."""
+    heading = theta_laser + LASER_YAW  # beam direction in the base frame
+    dx = math.cos(heading)
+    if dx < 1e-6:
+        return math.inf
+    r = (WALL_X - LASER_X) / dx
+    y = r * math.sin(heading)
+    return r if abs(y) <= 3.0 else math.inf
+
+
+class BadInputTest(unittest.TestCase):
+    def setUp(self):
+        self.lock = threading.Lock()
+        self.cmds = []
+        self.statuses = []
+        self.logs = []
+        rospy.Subscriber("cmd_vel", Twist, self.keep(self.cmds))
+        rospy.Subscriber("dynamic_gap_node/status", String, self.keep(self.statuses))
+        rospy.Subscriber("/rosout", Log, self.keep(self.logs))
+        self.scan_pub = rospy.Publisher("scan", LaserScan, queue_size=1)
+        self.odom_pub = rospy.Publisher("odom", Odometry, queue_size=1)
+        self.goal_pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.frame_id, t.child_frame_id = "base_link", "laser"
+        t.transform.translation.x = LASER_X
+        t.transform.rotation.z, t.transform.rotation.w = math.sin(LASER_YAW / 2), math.cos(LASER_YAW / 2)
+        self.static_tf.sendTransform(t)
+
+    def keep(self, store):
+        def callback(msg):
+            with self.lock:
+                store.append(msg)
+
+        return callback
+
+    def clear(self):
+        with self.lock:
+            self.cmds.clear()
+            self.statuses.clear()
+
+    def scan(self, ranges):
+        s = LaserScan()
+        s.header.stamp, s.header.frame_id = rospy.Time.now(), "laser"
+        s.angle_min, s.angle_increment = -math.pi, 2 * math.pi / BEAMS
+        s.angle_max = s.angle_min + (BEAMS - 1) * s.angle_increment
+        s.range_min, s.range_max = 0.05, 5.0
+        s.ranges = ranges
+        self.scan_pub.publish(s)
+
+    def odom(self):
+        o = Odometry()
+        o.header.stamp, o.header.frame_id, o.child_frame_id = rospy.Time.now(), "odom", "base_link"
+        o.pose.pose.orientation.w = 1.0
+        self.odom_pub.publish(o)
+
+    def goal(self, x, y):
+        g = PoseStamped()
+        g.header.stamp, g.header.frame_id = rospy.Time.now(), "odom"
+        g.pose.position.x, g.pose.position.y = x, y
+        g.pose.orientation.w = 1.0
+        self.goal_pub.publish(g)
+
+    def run_phase(self, seconds, ranges, with_odom):
+        end = time.time() + seconds
+        while time.time() < end and not rospy.is_shutdown():
+            if with_odom:
+                self.odom()
+            self.scan(ranges)
+            time.sleep(0.05)
+
+    def wait_for_node(self):
+        deadline = time.time() + 30.0
+        while time.time() < deadline and not self.statuses:
+            time.sleep(0.1)
+        self.assertTrue(self.statuses, "dynamic_gap_node published no ~status within 30 s")
+
+    def node_warnings(self):
+        with self.lock:
+            return [m.msg for m in self.logs if m.name.endswith("dynamic_gap_node") and m.level >= Log.WARN]
+
+    def test_bad_input(self):
+        self.wait_for_node()
+        free = [math.inf] * BEAMS
+
+        # 1. No odometry at all.
+        self.goal(3.0, 0.0)
+        self.clear()
+        self.run_phase(2.0, free, with_odom=False)
+        with self.lock:
+            cmds, statuses = list(self.cmds), [s.data for s in self.statuses]
+        self.assertGreater(len(cmds), 5, "the node stopped publishing cmd_vel without odometry")
+        self.assertTrue(all(c.linear.x == c.linear.y == c.angular.z == 0.0 for c in cmds), "moved without odometry")
+        self.assertIn("refused: no odometry received yet", statuses)
+        self.assertTrue(any("no odometry received yet" in w for w in self.node_warnings()),
+                        "no warning naming the missing odometry in the node's log")
+
+        # 2. NaN-only scans.
+        self.clear()
+        self.run_phase(2.0, [math.nan] * BEAMS, with_odom=True)
+        with self.lock:
+            cmds, statuses = list(self.cmds), [s.data for s in self.statuses]
+        self.assertGreater(len(cmds), 5)
+        self.assertTrue(all(c.linear.x == c.linear.y == c.angular.z == 0.0 for c in cmds), "moved on a NaN-only scan")
+        self.assertTrue(any(s.startswith("no_safe_trajectory") for s in statuses), statuses[-3:])
+        self.assertTrue(any("no_safe_trajectory" in w for w in self.node_warnings()))
+
+        # 3. Goal behind a wall across the path.
+        self.goal(3.0, 0.0)
+        self.clear()
+        self.run_phase(3.0, [wall_range(-math.pi + i * 2 * math.pi / BEAMS) for i in range(BEAMS)], with_odom=True)
+        with self.lock:
+            cmds, statuses = list(self.cmds), list(self.statuses)
+        self.assertGreater(len(cmds), 10, "the node stopped publishing (crashed?) with a goal behind a wall")
+        self.assertGreater(len(statuses), 10)
+        for c in cmds:
+            v = math.hypot(c.linear.x, c.linear.y)
+            self.assertTrue(math.isfinite(v) and math.isfinite(c.angular.z), c)
+            self.assertLessEqual(v, MAX_V + 1e-6, c)
+            self.assertLessEqual(abs(c.angular.z), MAX_W + 1e-6, c)
+        rospy.loginfo("goal behind a wall: %d commands, last status: %s", len(cmds), statuses[-1].data)
+
+
+if __name__ == "__main__":
+    rospy.init_node("node_bad_input_test")
+    rostest.rosrun("dynamic_gap", "node_bad_input", BadInputTest)

@@ -1,0 +1,30 @@
+# Tests of the ROS layer. gtests of the adapter (catkin_add_gtest: no master needed), the
+# node's bad-input rostest, and the plugin's rostest (or, without nav_core, a result file
+# that reports it skipped, so the summary shows it as skipped, never as passed).
+find_package(GTest REQUIRED)
+file(GLOB DYNAMIC_GAP_ROS_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.cpp)
+foreach(src ${DYNAMIC_GAP_ROS_GTESTS})
+  get_filename_component(name ${src} NAME_WE)
+  catkin_add_gtest(ros_${name} ${src})
+  target_link_libraries(ros_${name} dynamic_gap_ros GTest::gtest_main)
+  target_include_directories(ros_${name} PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../cpp)
+endforeach()
+
+find_package(rostest REQUIRED)
+# dynamic_gap_node on bad input (test/ros/node_bad_input*).
+add_rostest(${CMAKE_CURRENT_LIST_DIR}/../ros/node_bad_input.test DEPENDENCIES dynamic_gap_node)
+
+# The plugin through pluginlib and computeVelocityCommands on a recorded scan, when nav_core
+# is present. Without it the test cannot run: a JUnit file with one skipped test (and the
+# reason) takes its place, so the summary counts a skip, never a pass.
+if(DYNAMIC_GAP_HAVE_NAV_CORE)
+  add_rostest_gtest(ros_plugin_load ${CMAKE_CURRENT_LIST_DIR}/../ros/plugin_load.test
+                    ${CMAKE_CURRENT_LIST_DIR}/../ros/plugin_load_test.cpp)
+  target_link_libraries(ros_plugin_load dynamic_gap_ros ${catkin_LIBRARIES} ${pluginlib_LIBRARIES})
+  target_include_directories(ros_plugin_load SYSTEM PRIVATE ${nav_core_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS})
+  add_dependencies(ros_plugin_load dynamic_gap_planner)
+else()
+  set(_skip_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rostest-plugin_load_skipped.xml)
+  catkin_run_tests_target(rostest plugin_load_skipped rostest-plugin_load_skipped.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/../ros/plugin_load_skipped.py ${_skip_xml}")
+endif()
