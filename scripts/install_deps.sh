@@ -17,6 +17,10 @@ PACKAGES=(
   ros-base-dev libtf2-ros-dev libtf2-geometry-msgs-dev liblaser-geometry-dev
   python3-rospy python3-rostest python3-rosunit python3-roslaunch rosbash
   python3-dynamic-reconfigure python3-tf2-ros
+  # ROS layer in C++ (ros/, plugins/): dynamic_gap_node, the move_base plugin, their tests
+  libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
+  libstd-msgs-dev libxmlrpcpp-dev libdynamic-reconfigure-config-init-mutex-dev pluginlib-dev librostest-dev
+  python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-rosgraph-msgs
   # Python side: tests, tooling, plots
   python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib python3-yaml
 )

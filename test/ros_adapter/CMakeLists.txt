@@ -11,7 +11,10 @@ foreach(src ${DYNAMIC_GAP_ROS_GTESTS})
 endforeach()
 
 find_package(rostest REQUIRED)
-# dynamic_gap_node on bad input (test/ros/node_bad_input*).
+# dynamic_gap_node on bad input (test/ros/node_bad_input*). roslaunch finds a test node only
+# among the package's installed executables, so the test script is installed with them.
+catkin_install_python(PROGRAMS ${CMAKE_CURRENT_LIST_DIR}/../ros/node_bad_input_test.py
+                      DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 add_rostest(${CMAKE_CURRENT_LIST_DIR}/../ros/node_bad_input.test DEPENDENCIES dynamic_gap_node)
 
 # The plugin through pluginlib and computeVelocityCommands on a recorded scan, when nav_core
