@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -45,6 +46,7 @@ void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costma
   reconfigure_ = std::make_unique<Reconfigurator>(private_nh, params_->planner);
   markers_pub_ = private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1);
   status_pub_ = private_nh.advertise<std_msgs::String>("status", 10);
+  goal_reached_pub_ = private_nh.advertise<std_msgs::Bool>("goal_reached", 1, /*latch=*/true);
   ROS_INFO("dynamic_gap: %s initialized (mode %s, frames %s / %s)", name.c_str(),
            dynamic_gap::mode_name(params_->planner.mode).c_str(), params_->ros.base_frame.c_str(),
            params_->ros.odom_frame.c_str());
@@ -55,7 +57,7 @@ bool DynamicGapPlanner::setPlan(const std::vector<geometry_msgs::PoseStamped>& p
     ROS_ERROR_THROTTLE(1.0, "dynamic_gap: setPlan before a successful initialize: %s", init_error_.c_str());
     return false;
   }
-  goal_reached_ = false;
+  set_goal_reached(false);
   std::string error;
   const std::string frame = plan.empty() ? "" : plan.front().header.frame_id;
   // The plan is placed in the odometry frame at the newest transform: the global frame's
@@ -86,7 +88,7 @@ bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
         build_markers(result.output, params_->ros.markers, params_->ros.base_frame, ros::Time(result.scan_stamp)));
   }
   if (!result.ok()) {
-    goal_reached_ = false;
+    set_goal_reached(false);
     return refuse(cmd_vel, result.summary());
   }
   std_msgs::String status;
@@ -99,11 +101,11 @@ bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
     // planner assumes.
     const std::optional<double> goal_yaw = inputs_->goal_yaw();
     const double error = goal_yaw ? dynamic_gap::wrap_angle(*goal_yaw - result.pose.yaw) : 0.0;
-    goal_reached_ = std::abs(error) <= params_->ros.yaw_goal_tolerance;
+    set_goal_reached(std::abs(error) <= params_->ros.yaw_goal_tolerance);
     if (!goal_reached_) cmd_vel.angular.z = align_rate(error, cycle_->config().robot.max_angular_velocity);
     return true;
   }
-  goal_reached_ = false;
+  set_goal_reached(false);
   cmd_vel.linear.x = result.command.linear_velocity.x();
   cmd_vel.linear.y = result.command.linear_velocity.y();
   cmd_vel.angular.z = result.command.angular_velocity;
@@ -111,5 +113,14 @@ bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
 }
 
 bool DynamicGapPlanner::isGoalReached() { return goal_reached_; }
+
+void DynamicGapPlanner::set_goal_reached(bool reached) {
+  goal_reached_ = reached;
+  if (published_goal_reached_ == reached) return;
+  published_goal_reached_ = reached;
+  std_msgs::Bool msg;
+  msg.data = reached;
+  goal_reached_pub_.publish(msg);
+}
 
 }  // namespace dynamic_gap_ros

@@ -54,8 +54,12 @@ class DynamicGapPlanner : public nav_core::BaseLocalPlanner {
   std::unique_ptr<PlanningCycle> cycle_;
   std::unique_ptr<InputSubscriber> inputs_;
   std::unique_ptr<Reconfigurator> reconfigure_;
-  ros::Publisher markers_pub_, status_pub_;
+  /// Publishes ~goal_reached when it changes (latched), as the node does.
+  void set_goal_reached(bool reached);
+
+  ros::Publisher markers_pub_, status_pub_, goal_reached_pub_;
   bool goal_reached_ = false;
+  std::optional<bool> published_goal_reached_;
 };
 
 }  // namespace dynamic_gap_ros

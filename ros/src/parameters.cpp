@@ -1,5 +1,6 @@
 #include "dynamic_gap_ros/parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -182,8 +183,12 @@ LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& pre
   }
   std::map<std::string, const ParameterInfo*> core;
   std::set<std::string> groups;  // first components that belong to us: typos inside are errors
+  std::set<std::string> flat;    // dynamic_reconfigure's names (dots as underscores): its own copies
   for (const ParameterInfo& row : parameter_table()) {
     core[row.name] = &row;
+    std::string f = row.name;
+    std::replace(f.begin(), f.end(), '.', '_');
+    flat.insert(f);
     const auto dot = row.name.find('.');
     if (dot != std::string::npos) groups.insert(row.name.substr(0, dot));
   }
@@ -197,7 +202,7 @@ LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& pre
       s->second(out.ros, prefix, name, value);
     } else if (groups.count(name.substr(0, name.find('.'))) || core.count(name.substr(0, name.find('.')))) {
       throw ParameterError("unknown parameter '" + prefix + name + "' (a typo? see the README's parameter table)");
-    } else {
+    } else if (!flat.count(name)) {  // the reconfigure server's copies are not ours to read
       out.ignored.push_back(name);
     }
   }

@@ -13,21 +13,22 @@ endforeach()
 find_package(rostest REQUIRED)
 # dynamic_gap_node on bad input (test/ros/node_bad_input*). roslaunch finds a test node only
 # among the package's installed executables, so the test script is installed with them.
-catkin_install_python(PROGRAMS ${CMAKE_CURRENT_LIST_DIR}/../ros/node_bad_input_test.py
+catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/test/ros/node_bad_input_test.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-add_rostest(${CMAKE_CURRENT_LIST_DIR}/../ros/node_bad_input.test DEPENDENCIES dynamic_gap_node)
+# (Paths from PROJECT_SOURCE_DIR, so the result is named after test/ros/node_bad_input.test.)
+add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_bad_input.test DEPENDENCIES dynamic_gap_node)
 
 # The plugin through pluginlib and computeVelocityCommands on a recorded scan, when nav_core
 # is present. Without it the test cannot run: a JUnit file with one skipped test (and the
 # reason) takes its place, so the summary counts a skip, never a pass.
 if(DYNAMIC_GAP_HAVE_NAV_CORE)
-  add_rostest_gtest(ros_plugin_load ${CMAKE_CURRENT_LIST_DIR}/../ros/plugin_load.test
-                    ${CMAKE_CURRENT_LIST_DIR}/../ros/plugin_load_test.cpp)
+  add_rostest_gtest(ros_plugin_load ${PROJECT_SOURCE_DIR}/test/ros/plugin_load.test
+                    ${PROJECT_SOURCE_DIR}/test/ros/plugin_load_test.cpp)
   target_link_libraries(ros_plugin_load dynamic_gap_ros ${catkin_LIBRARIES} ${pluginlib_LIBRARIES})
   target_include_directories(ros_plugin_load SYSTEM PRIVATE ${nav_core_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS})
   add_dependencies(ros_plugin_load dynamic_gap_planner)
 else()
   set(_skip_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rostest-plugin_load_skipped.xml)
   catkin_run_tests_target(rostest plugin_load_skipped rostest-plugin_load_skipped.xml
-    COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/../ros/plugin_load_skipped.py ${_skip_xml}")
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/ros/plugin_load_skipped.py ${_skip_xml}")
 endif()

@@ -109,7 +109,10 @@ TEST(Parameters, TyposInOurGroupsAreErrorsOtherNamesAreReported) {
   t["robot_max_linear_velocity"] = 0.3;  // a dynamic_reconfigure name left on the server
   t["some_tool"]["setting"] = 1;
   const LoadedParameters p = load_parameters(t, "~");
-  EXPECT_EQ(p.ignored, (std::vector<std::string>{"robot_max_linear_velocity", "some_tool.setting"}));
+  // The reconfigure server's own copy is silently left alone (it does not set the value);
+  // a name that is nobody's is reported.
+  EXPECT_EQ(p.ignored, (std::vector<std::string>{"some_tool.setting"}));
+  EXPECT_EQ(p.planner.robot.max_linear_velocity, dynamic_gap::PlannerConfig{}.robot.max_linear_velocity);
 }
 
 TEST(ParameterTable, EveryRowReachesItsOwnFieldOnce) {

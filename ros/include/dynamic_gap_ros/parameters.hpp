@@ -7,7 +7,8 @@
 /// the core's); a value of the wrong type, an unknown name inside a known group (a typo such
 /// as robot.radus) and a value the core's validate() rejects all throw ParameterError naming
 /// the parameter and the value. Unknown top-level names are reported back, not rejected:
-/// the namespace is shared with dynamic_reconfigure and launch tooling.
+/// the namespace is shared with dynamic_reconfigure (whose flat copies, robot_radius for
+/// robot.radius, are skipped silently) and launch tooling.
 #pragma once
 
 #include <stdexcept>
