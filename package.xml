@@ -17,20 +17,36 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <!-- sim_node and the launch files -->
+  <!-- sim_node and the launch files (the message packages are the ROS layer's depends below) -->
   <exec_depend>rospy</exec_depend>
   <exec_depend>roslaunch</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>rviz</exec_depend>
 
+  <!-- ROS 1 layer (ros/, plugins/): dynamic_gap_node and the move_base plugin -->
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>xmlrpcpp</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>pluginlib</depend>
+  <!-- optional: the plugin is built only when nav_core is found (Debian has none) -->
+  <build_depend>nav_core</build_depend>
+  <exec_depend>nav_core</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-scipy</test_depend>
-  <test_depend>rostest</test_depend>
+
+  <export>
+    <nav_core plugin="${prefix}/plugins/dynamic_gap_plugin.xml"/>
+  </export>
 </package>

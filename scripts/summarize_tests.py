@@ -37,6 +37,11 @@ def registered_results(results_dir):
     return found
 
 
+def skip_reasons(path):
+    """The message of every skipped test case, so a skip says why (e.g. a missing dependency)."""
+    return [el.get("message", "") for el in ET.parse(path).getroot().iter("skipped")]
+
+
 def main(results_dir):
     files = sorted(Path(results_dir).glob("*.xml"))
     if not files:
@@ -64,6 +69,8 @@ def main(results_dir):
         elif bad:
             flag, ok = flag + "  <- failures", False
         print(f"{f.name:40s} {c['tests']:5d} tests {bad:3d} failed {c['skipped']:3d} skipped{flag}")
+        for reason in skip_reasons(f):
+            print(f"    skipped: {reason}")
     for needed in ("gtest", "pytest"):
         if needed not in kinds:
             print(f"no {needed} results: that suite did not run")
