@@ -44,14 +44,31 @@ void DynamicGapNode::stop() {
 }
 
 void DynamicGapNode::planning_loop() {
-  ros::Rate rate(params_.ros.plan_rate);
+  // A cycle starts right after a scan arrives, at most plan_rate times per second (ROS time),
+  // and also after one period without any scan, so that a silent laser still yields a zero
+  // command and a reason. Starting on a fixed timer instead would add up to a whole period
+  // between a scan and its command. The margin lets a scan that arrives a little early
+  // (jitter) start its cycle rather than wait for the next one.
+  const double period = 1.0 / params_.ros.plan_rate;
+  constexpr double kEarlyMargin = 0.2;  // fraction of a period
+  // The first cycle runs at once: under use_sim_time the clock may wait for our first
+  // command (a simulator that starts when the planner is up).
+  std::optional<ros::Time> last_plan;
   while (running_ && ros::ok()) {
+    const bool scan_waiting = buffer_.wait_for_scan(std::chrono::milliseconds(5));
+    const ros::Time now = ros::Time::now();
+    const double since = last_plan ? (now - *last_plan).toSec() : period;
+    const bool due = scan_waiting ? since >= (1.0 - kEarlyMargin) * period : since >= period;
+    if (!due && since >= 0.0) {  // (a clock that jumped back, e.g. a restarted bag: plan now)
+      if (scan_waiting) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    last_plan = now;
     if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) {
       cycle_.reconfigure(*changed);
     }
     cycle_.perceive_pending();
-    publish(cycle_.plan(ros::Time::now().toSec()));
-    rate.sleep();
+    publish(cycle_.plan(now.toSec()));
   }
 }
 

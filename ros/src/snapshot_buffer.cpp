@@ -36,18 +36,26 @@ void SnapshotBuffer::set_timeouts(double scan_timeout, double odom_timeout) {
 }
 
 bool SnapshotBuffer::offer_scan(StampedScan scan) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!std::isfinite(scan.stamp) || (last_scan_stamp_ && scan.stamp <= *last_scan_stamp_)) {
-    ++out_of_order_;
-    return false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!std::isfinite(scan.stamp) || (last_scan_stamp_ && scan.stamp <= *last_scan_stamp_)) {
+      ++out_of_order_;
+      return false;
+    }
+    last_scan_stamp_ = scan.stamp;
+    pending_.push_back(std::move(scan));
+    while (pending_.size() > kMaxPendingScans) {
+      pending_.pop_front();
+      ++overflow_;
+    }
   }
-  last_scan_stamp_ = scan.stamp;
-  pending_.push_back(std::move(scan));
-  while (pending_.size() > kMaxPendingScans) {
-    pending_.pop_front();
-    ++overflow_;
-  }
+  scan_arrived_.notify_all();
   return true;
+}
+
+bool SnapshotBuffer::wait_for_scan(std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return scan_arrived_.wait_for(lock, timeout, [this] { return !pending_.empty(); });
 }
 
 bool SnapshotBuffer::offer_odometry(StampedOdometry odom) {

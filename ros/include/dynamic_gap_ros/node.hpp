@@ -3,11 +3,12 @@
 ///
 /// Threads: roscpp's spinner runs the message callbacks (InputSubscriber) and the
 /// dynamic_reconfigure callback; each only copies data under a short lock. One planning
-/// thread, started by run(), owns the planner: at plan_rate (ROS time, so use_sim_time
-/// works) it applies a pending reconfiguration, perceives every scan that arrived since the
-/// previous cycle (in stamp order, each with the odometry at its stamp), plans once on the
-/// newest perception and publishes. A slow cycle therefore delays the next cycle, never a
-/// callback.
+/// thread, started by start(), owns the planner: right after a scan arrives (at most
+/// plan_rate cycles per second of ROS time, so use_sim_time works; after one period without
+/// a scan as well) it applies a pending reconfiguration, perceives every scan that arrived
+/// since the previous cycle (in stamp order, each with the odometry at its stamp), plans
+/// once on the newest perception and publishes. A slow cycle therefore delays the next
+/// cycle, never a callback.
 #pragma once
 
 #include <atomic>

@@ -8,6 +8,8 @@
 /// Stamps that do not advance (a bag looping, two publishers) are dropped and counted.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <mutex>
@@ -66,6 +68,10 @@ class SnapshotBuffer {
 
   /// @brief Moves out the scans waiting for perception, oldest first.
   std::vector<StampedScan> take_scans();
+  /// @brief Waits (wall time) until a scan is waiting for perception or `timeout` passed;
+  ///        true when one is waiting. Lets the planning thread start a cycle right after a
+  ///        scan instead of on a fixed timer, which would add up to one period of latency.
+  bool wait_for_scan(std::chrono::milliseconds timeout);
   /// @brief Odometry at `stamp`: interpolated between the samples around it, or the newest
   ///        sample when the stamp is newer, refused when that sample is older than
   ///        odom_timeout before the stamp or none was received.
@@ -82,6 +88,7 @@ class SnapshotBuffer {
 
  private:
   mutable std::mutex mutex_;
+  std::condition_variable scan_arrived_;
   double scan_timeout_, odom_timeout_;
   std::deque<StampedScan> pending_;
   std::optional<double> last_scan_stamp_;
