@@ -157,7 +157,7 @@ const std::vector<RosParameterInfo>& ros_parameter_table() {
       {"odom_frame", "string", "odom", "", "odometry frame: goals and paths are kept in it (tf)"},
       {"scan_timeout", "double", "0.5", "s", "a scan older than this stops the robot (zero command, reason logged)"},
       {"odom_timeout", "double", "0.5", "s", "odometry older than this stops the robot"},
-      {"plan_rate", "double", "10", "Hz", "node only: planning cycles per second (perception runs on every scan)"},
+      {"plan_rate", "double", "10", "Hz", "node only: at most this many planning cycles per second, each right after a scan (every scan is perceived)"},
       {"yaw_goal_tolerance", "double", "0.2", "rad", "plugin only: isGoalReached also needs the yaw within this"},
       {"transform_tolerance", "double", "0.2", "s", "a tf lookup (laser, goal/path frame) may be this much older than the data"},
       {"markers.enabled", "bool", "true", "", "MarkerArray on ~markers (built only while subscribed)"},
