@@ -44,31 +44,32 @@ void DynamicGapNode::stop() {
 }
 
 void DynamicGapNode::planning_loop() {
-  // A cycle starts right after a scan arrives, at most plan_rate times per second (ROS time),
-  // and also after one period without any scan, so that a silent laser still yields a zero
-  // command and a reason. Starting on a fixed timer instead would add up to a whole period
-  // between a scan and its command. The margin lets a scan that arrives a little early
-  // (jitter) start its cycle rather than wait for the next one.
+  // A cycle starts right after a scan arrives, on a nominal schedule of plan_rate cycles per
+  // second of ROS time, and also when a whole period passes without any scan, so that a
+  // silent laser still yields a zero command and a reason. Starting on a fixed timer instead
+  // would add up to a whole period between a scan and its command. A scan up to kEarlyMargin
+  // of a period ahead of schedule (jitter) starts the cycle; the schedule then advances by a
+  // period, so on average there are never more than plan_rate cycles per second.
   const double period = 1.0 / params_.ros.plan_rate;
   constexpr double kEarlyMargin = 0.2;  // fraction of a period
   // The first cycle runs at once: under use_sim_time the clock may wait for our first
   // command (a simulator that starts when the planner is up).
-  std::optional<ros::Time> last_plan;
+  std::optional<double> next;  // nominal start of the next cycle (s, ROS time)
   while (running_ && ros::ok()) {
     const bool scan_waiting = buffer_.wait_for_scan(std::chrono::milliseconds(5));
-    const ros::Time now = ros::Time::now();
-    const double since = last_plan ? (now - *last_plan).toSec() : period;
-    const bool due = scan_waiting ? since >= (1.0 - kEarlyMargin) * period : since >= period;
-    if (!due && since >= 0.0) {  // (a clock that jumped back, e.g. a restarted bag: plan now)
+    const double now = ros::Time::now().toSec();
+    if (next && now < *next - 2.0 * period) next.reset();  // the clock jumped back (a restarted bag)
+    const bool due = !next || (scan_waiting ? now >= *next - kEarlyMargin * period : now >= *next);
+    if (!due) {
       if (scan_waiting) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       continue;
     }
-    last_plan = now;
+    next = (next && now < *next + period) ? *next + period : now + period;
     if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) {
       cycle_.reconfigure(*changed);
     }
     cycle_.perceive_pending();
-    publish(cycle_.plan(now.toSec()));
+    publish(cycle_.plan(now));
   }
 }
 
