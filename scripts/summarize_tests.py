@@ -1,8 +1,13 @@
 #!/usr/bin/env python3
 """Summarises the JUnit XML files that `colcon test` left, and fails the run when a suite
 is missing, ran no test, or had a failure. Skipped tests are counted apart, never as passed.
+
+The suites expected are the ones CMake registered: every result file named in the build's
+CTestTestfile.cmake (gtest, pytest, each add_rostest) must exist, so a rostest that never
+started (a launch error, a node missing) is a failure, not an absence.
 """
 
+import re
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -18,6 +23,25 @@ def suite_counts(path):
     return totals
 
 
+ROSUNIT_PREFIX = "rosunit-"
+
+
+def registered_results(results_dir):
+    """Result files the build registered with ctest (catkin's run_tests.py writes each),
+    read from the CTestTestfile.cmake files of the build directory two levels above."""
+    build = Path(results_dir).resolve().parents[1]
+    name = re.escape(Path(results_dir).name)
+    found = set()
+    for ctest in build.rglob("CTestTestfile.cmake"):
+        found |= set(re.findall(rf'test_results/{name}/([^"/\s]+\.xml)"', ctest.read_text()))
+    return found
+
+
+def skip_reasons(path):
+    """The message of every skipped test case, so a skip says why (e.g. a missing dependency)."""
+    return [el.get("message", "") for el in ET.parse(path).getroot().iter("skipped")]
+
+
 def main(results_dir):
     files = sorted(Path(results_dir).glob("*.xml"))
     if not files:
@@ -25,19 +49,28 @@ def main(results_dir):
         return 1
     passed = failed = skipped = 0
     ok = True
+    for missing in sorted(registered_results(results_dir) - {f.name for f in files}):
+        print(f"{missing:40s}  <- registered but no result: that suite did not run")
+        ok = False
     kinds = set()
     for f in files:
         c = suite_counts(f)
         bad = c["failures"] + c["errors"]
         good = c["tests"] - bad - c["skipped"]
-        passed, failed, skipped = passed + good, failed + bad, skipped + c["skipped"]
-        kinds.add(f.name.split("-")[0])
-        flag = ""
+        # rostest writes rostest-<file>.xml (one test per <test> node: counted) and, for each
+        # test node, rosunit-<test-name>.xml with its test cases: shown, not counted twice
+        inner = f.name.startswith(ROSUNIT_PREFIX)
+        if not inner:
+            passed, failed, skipped = passed + good, failed + bad, skipped + c["skipped"]
+            kinds.add(f.name.split("-")[0])
+        flag = "  (inside a rostest, not counted)" if inner else ""
         if c["tests"] == 0:
-            flag, ok = "  <- ran no test", False
+            flag, ok = flag + "  <- ran no test", False
         elif bad:
-            flag, ok = "  <- failures", False
+            flag, ok = flag + "  <- failures", False
         print(f"{f.name:40s} {c['tests']:5d} tests {bad:3d} failed {c['skipped']:3d} skipped{flag}")
+        for reason in skip_reasons(f):
+            print(f"    skipped: {reason}")
     for needed in ("gtest", "pytest"):
         if needed not in kinds:
             print(f"no {needed} results: that suite did not run")
