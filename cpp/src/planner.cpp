@@ -90,17 +90,6 @@ double free_run(const PolarScan& scan, const Vec2& u, double clearance, double l
   return run;
 }
 
-/// Index of the cheapest safe cost among the candidates `take` accepts, -1 if none.
-template <typename Take>
-long best_safe_where(const std::vector<TrajectoryCost>& costs, Take take) {
-  long best = -1;
-  for (std::size_t k = 0; k < costs.size(); ++k) {
-    if (!costs[k].safe() || !take(k)) continue;
-    if (best < 0 || costs[k].total < costs[static_cast<std::size_t>(best)].total) best = static_cast<long>(k);
-  }
-  return best;
-}
-
 /// The gaps with every velocity set to zero: the static-world planner's view.
 std::vector<Gap> frozen(std::vector<Gap> gaps) {
   for (Gap& g : gaps) {
@@ -439,16 +428,8 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
 
   scorer_.prepare(scans, out.waypoint);
   out.costs = scorer_.score(out.candidates);
-  // Ungap trajectories are the fallback [paper: abstract and conclusion, "ungaps are ...
-  // planned within under circumstances in which no gaps exist"]: the best safe gap or
-  // waypoint trajectory wins over every ungap one. Scored side by side, trailing a person
-  // down a crowded corridor often won and met the next person coming the other way
-  // (Hospital, 15 agents, holonomic, seeds 0-1: 20 of 50 trials; the earlier version
-  // without ungaps 29 of 50).
-  const auto is_ungap = [&](std::size_t k) { return out.candidates[k].source == TrajectorySource::Ungap; };
-  const long best_gap = best_safe_where(out.costs, [&](std::size_t k) { return !is_ungap(k); });
-  const long best = best_gap >= 0 ? best_gap : best_safe_where(out.costs, is_ungap);
-  const bool best_safe = best >= 0;
+  const long best = TrajectoryScorer::best(out.costs);
+  const bool best_safe = best >= 0 && out.costs[static_cast<std::size_t>(best)].safe();
 
   // Event-based switching [paper: Gap Trajectory Comparison]: the tracked trajectory is
   // re-scored against this cycle's propagated scans and re-checked for feasibility.
@@ -466,13 +447,7 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     // An escape is kept while nothing else is safe (and its re-score stays safe): re-planned
     // every cycle, the best escape flipped between directions and the robot dithered in place
     // while a person walked into it.
-    // An ungap trajectory likewise gives way to a safe gap or waypoint trajectory.
-    if (current_->track_ids[0] == kEvasiveTrack) {
-      c.feasible = !best_safe;
-    } else {
-      c.feasible = still_feasible(*current_, out) &&
-                   !(current_->trajectory.source == TrajectorySource::Ungap && best_gap >= 0);
-    }
+    c.feasible = current_->track_ids[0] == kEvasiveTrack ? !best_safe : still_feasible(*current_, out);
     current = c;
   }
   out.switch_decision = decide_switch(current, config_.switching);
