@@ -428,6 +428,11 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
 
   scorer_.prepare(scans, out.waypoint);
   out.costs = scorer_.score(out.candidates);
+  // Gap, waypoint and ungap trajectories compete on cost alike. Taking ungap trajectories
+  // only when no gap one is safe (one reading of the paper's "ungaps are planned within
+  // where no gaps exist") was measured and dropped: 15 agents, dgap+, bench envs seed 0,
+  // successes of 150 trials 89 side by side vs 83 as a fallback; Hospital holonomic,
+  // seeds 0-1: 20 vs 18 of 50.
   const long best = TrajectoryScorer::best(out.costs);
   const bool best_safe = best >= 0 && out.costs[static_cast<std::size_t>(best)].safe();
 
