@@ -143,21 +143,18 @@ def test_diffdrive_passes_an_edge_beside_its_path():
     assert result.reached and result.collisions == 0
 
 
-def test_robot_backs_away_from_a_person_it_cannot_pass():
-    """A person walks at 0.3 m/s down a 1.4 m corridor toward the robot; with the inflated
-    robot (0.6 m) there is no way past. Standing still would be hit (the person does not
-    react), so the planner must escape: an evasive trajectory, and no contact for 8 s."""
+def drive_past_person(scene, person, goal_world, cycles):
+    """Closed loop at 10 Hz (holonomic, ideal odometry) toward a world goal; returns the
+    sources of the tracked trajectories, the closest robot-person surface distance and the
+    robot poses."""
     from dynamic_gap.scene import ScanGeometry, Twist, integrate_pose
 
-    walls = (Wall((-6.0, -0.7), (8.0, -0.7)), Wall((-6.0, 0.7), (8.0, 0.7)))
-    person = Disc((3.0, 0.0), 0.25, (-0.3, 0.0))
-    scene = Scene(walls=walls, discs=(person,), start=Pose())
     planner = dg.Planner(planner_config(dg.RobotModel.HOLONOMIC))
     geometry = ScanGeometry.full_circle(512)
-    pose, twist, sources, closest = Pose(), Twist(), set(), math.inf
-    for k in range(80):
+    pose, twist, sources, closest, poses = scene.start, Twist(), set(), math.inf, []
+    for k in range(cycles):
         t = 0.1 * k
-        goal = pose.to_body(np.array([[7.0, 0.0]]))[0]
+        goal = pose.to_body(np.array([goal_world]))[0]
         out = planner.update(dg.PlannerInput(scene.scan(pose, t, geometry),
                                              dg.EgoMotion([twist.vx, twist.vy], twist.omega),
                                              dg.Pose2(pose.position, pose.yaw), [goal], t))
@@ -166,8 +163,18 @@ def test_robot_backs_away_from_a_person_it_cannot_pass():
         v = np.array(out.command.linear_velocity, dtype=float)
         twist = Twist(float(v[0]), float(v[1]), float(out.command.angular_velocity))
         pose = integrate_pose(pose, twist, 0.1)
-        gap = np.linalg.norm(pose.position - person.center_at(t + 0.1)) - person.radius - 0.2
-        closest = min(closest, gap)
+        poses.append(pose)
+        closest = min(closest, np.linalg.norm(pose.position - person.center_at(t + 0.1)) - person.radius - 0.2)
+    return sources, closest, poses
+
+
+def test_robot_backs_away_from_a_person_it_cannot_pass():
+    """A person walks at 0.3 m/s down a 1.4 m corridor toward the robot; with the inflated
+    robot (0.6 m) there is no way past. Standing still would be hit (the person does not
+    react), so the planner must escape: an evasive trajectory, and no contact for 8 s."""
+    walls = (Wall((-6.0, -0.7), (8.0, -0.7)), Wall((-6.0, 0.7), (8.0, 0.7)))
+    person = Disc((3.0, 0.0), 0.25, (-0.3, 0.0))
+    sources, closest, _ = drive_past_person(Scene(walls=walls, discs=(person,), start=Pose()), person, (7.0, 0.0), 80)
     assert dg.TrajectorySource.EVASIVE in sources
     assert closest > 0.0, f"the person reached the robot (closest {closest:.3f} m)"
 
@@ -177,32 +184,15 @@ def test_robot_steps_aside_in_a_room_too_small_for_a_straight_escape():
     to leave through that door. Every straight escape that drives on to the horizon (2 m at
     0.4 m/s) ends in a wall, so only escapes that stop short of the walls are safe: the
     robot must step aside, let the person pass and never be touched."""
-    from dynamic_gap.scene import ScanGeometry, Twist, integrate_pose
-
     walls = (Wall((-1.5, -1.5), (1.5, -1.5)), Wall((-1.5, 1.5), (1.5, 1.5)), Wall((-1.5, -1.5), (-1.5, 1.5)),
              Wall((1.5, -1.5), (1.5, -0.8)), Wall((1.5, 0.8), (1.5, 1.5)))
     # The door (1.6 m) is wider than the person, so the person's edges are gap points and its
     # motion is known; in a door the person fills, there is no gap and nothing moves for the
     # planner (gap-based dynamics are known only at gap end points).
     person = Disc((3.0, 0.0), 0.25, (-0.3, 0.0))
-    start = Pose(-0.5, 0.0, 0.0)
-    scene = Scene(walls=walls, discs=(person,), start=start)
-    planner = dg.Planner(planner_config(dg.RobotModel.HOLONOMIC))
-    geometry = ScanGeometry.full_circle(512)
-    pose, twist, sources, closest, walls_closest = start, Twist(), set(), math.inf, math.inf
-    for k in range(140):
-        t = 0.1 * k
-        goal = pose.to_body(np.array([[4.0, 0.0]]))[0]
-        out = planner.update(dg.PlannerInput(scene.scan(pose, t, geometry),
-                                             dg.EgoMotion([twist.vx, twist.vy], twist.omega),
-                                             dg.Pose2(pose.position, pose.yaw), [goal], t))
-        if out.status == dg.Status.OK:
-            sources.add(out.chosen.source)
-        v = np.array(out.command.linear_velocity, dtype=float)
-        twist = Twist(float(v[0]), float(v[1]), float(out.command.angular_velocity))
-        pose = integrate_pose(pose, twist, 0.1)
-        closest = min(closest, np.linalg.norm(pose.position - person.center_at(t + 0.1)) - person.radius - 0.2)
-        walls_closest = min(walls_closest, 1.5 - 0.2 - float(np.max(np.abs(pose.position))))
+    scene = Scene(walls=walls, discs=(person,), start=Pose(-0.5, 0.0, 0.0))
+    sources, closest, poses = drive_past_person(scene, person, (4.0, 0.0), 140)
     assert dg.TrajectorySource.EVASIVE in sources
     assert closest > 0.0, f"the person reached the robot (closest {closest:.3f} m)"
-    assert walls_closest > 0.0 or pose.position[0] > 1.3, "the escape drove into a wall"
+    inside = [p for p in poses if p.position[0] < 1.3]  # before it leaves through the door
+    assert all(float(np.max(np.abs(p.position))) < 1.5 - 0.2 for p in inside), "the escape drove into a wall"
