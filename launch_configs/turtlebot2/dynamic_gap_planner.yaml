@@ -18,5 +18,7 @@ base_frame: base_footprint
 odom_frame: odom
 scan_timeout: 0.5
 odom_timeout: 0.5
+transform_tolerance: 0.2
+yaw_goal_tolerance: 0.3    # rad: isGoalReached also wants the goal's heading
 markers:
   enabled: true

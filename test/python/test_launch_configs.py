@@ -96,11 +96,13 @@ def write(tmp_path, text):
         ("robot:\n  radus: 0.2\n", r"planner.yaml: unknown parameter 'robot.radus'"),
         ("robot:\n  radius: -0.2\n", r"planner.yaml: robot.radius must be"),
         ("robot:\n  model: tank\n", r"planner.yaml: robot.model must be one of holonomic, differential_drive"),
-        ("mode: fastest\n", r"planner.yaml: mode must be one of dgap\+, dgap\+social, dgap, static-gap "
-                             r"\(got 'fastest'\)"),
+        ("mode: fastest\n", r"planner.yaml: mode must be one of dgap\+, dgap, static-gap \(got 'fastest'\)"),
         ("scan_timeout: 0\n", r"planner.yaml: scan_timeout must be a finite number > 0 \(got 0\)"),
         ("base_frame: ''\n", r"planner.yaml: base_frame must be a non-empty frame name"),
-        ("markers:\n  gaps: 1\n", r"planner.yaml: markers.gaps must be true or false \(got 1\)"),
+        ("markers:\n  tubes: 1\n", r"planner.yaml: markers.tubes must be true or false \(got 1\)"),
+        ("markers:\n  gaps: true\n", r"planner.yaml: unknown parameter 'markers.gaps' \(marker kinds: raw_gaps, "),
+        ("yaw_goal_tolerance: 0.1\n", r"planner.yaml: yaw_goal_tolerance is a move_base plugin parameter"),
+        ("transform_tolerance: -1\n", r"planner.yaml: transform_tolerance must be a finite number > 0"),
         ("horizon: 5\n", r"planner.yaml: 'horizon' is a group of parameters"),
         ("- 1\n", r"planner.yaml: the top level must be a mapping"),
     ],
@@ -123,6 +125,38 @@ def test_values_reach_the_config():
     assert c.mode == dg.PlannerMode.DYNAMIC_GAP
     assert c.robot.radius == 0.17 and c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
     assert c.horizon.horizon == 4.0
+    # the C++ loader's alias for the model
+    assert validate_planner_params({"robot.model": "diffdrive"}).robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
+    assert validate_planner_params({"mode": "static-gap"}).mode == dg.PlannerMode.STATIC_GAP
+
+
+# ---------------------------------------------------------------- the same names as the C++ node
+def cpp_parameter_table():
+    """Rows (name, type, default, unit, meaning) printed by the built dynamic_gap_parameters."""
+    import os
+    import subprocess
+
+    dirs = [ROOT / "build/dynamic_gap/devel/lib/dynamic_gap", ROOT / "install/dynamic_gap/lib/dynamic_gap"]
+    dirs += [Path(p) / "lib/dynamic_gap" for p in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep) if p]
+    exe = next((d / "dynamic_gap_parameters" for d in dirs if (d / "dynamic_gap_parameters").is_file()), None)
+    if exe is None:
+        pytest.fail(f"dynamic_gap_parameters not built (looked in {', '.join(map(str, dirs))})")
+    out = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout
+    return {row[0]: row for row in (line.split("\t") for line in out.splitlines())}
+
+
+def test_ros_layer_names_and_types_are_the_cpp_nodes():
+    from dynamic_gap.config import flatten
+    from dynamic_gap.ros import planner_params as pp
+
+    table = cpp_parameter_table()
+    core = {n for n, _ in flatten(dg.PlannerConfig())} | {"mode"}
+    cpp_ros = {n: row[1] for n, row in table.items() if n not in core}
+    ours = {**pp.ROS_LAYER, **pp.NODE_ONLY, **pp.PLUGIN_ONLY}
+    assert set(ours) == set(cpp_ros)
+    checker_of_type = {"string": "_frame", "double": "_positive", "bool": "_flag"}
+    for name, kind in cpp_ros.items():
+        assert ours[name].__name__ == checker_of_type[kind], name
 
 
 # ---------------------------------------------------------------- what the TurtleBot2 deployment must be

@@ -2,8 +2,12 @@
 Python, so a launch file's YAML is validated by the same core config the C++ node uses.
 
 A planner YAML holds the core config's parameters nested by their dotted names
-(``robot: {radius: 0.2}`` is ``robot.radius``), ``mode`` by the benchmarks' planner names
-(dgap+, dgap, static-gap), and the ROS layer's own parameters (frames, timeouts, markers).
+(``robot: {radius: 0.2}`` is ``robot.radius``), ``mode`` by the planner names the C++ node
+reads (dgap+, dgap, static-gap), and the ROS layer's own parameters (frames, timeouts,
+markers: the rows of ros/src/parameters.cpp's table, checked against the built
+``dynamic_gap_parameters`` by test_launch_configs.py). Stricter than the C++ loader, which
+ignores names outside its groups: here every name must be known, so a launch file cannot
+carry a parameter that silently does nothing.
 ROS-free: tests and tools call :func:`validate_planner_params` on plain mappings.
 """
 
@@ -16,7 +20,12 @@ from typing import Any
 
 from dynamic_gap._core import InvalidConfig, PlannerConfig
 from dynamic_gap.config import apply
-from dynamic_gap.modes import PLANNERS, planner_config
+from dynamic_gap.modes import planner_config
+
+#: `mode` values of the ROS parameters (the C++ node's parse_mode).
+MODES = ("dgap+", "dgap", "static-gap")
+#: robot.model aliases the C++ loader accepts besides the enum names.
+MODEL_ALIASES = {"diffdrive": "differential_drive"}
 
 
 def _frame(name: str, v: Any) -> None:
@@ -34,18 +43,23 @@ def _flag(name: str, v: Any) -> None:
         raise InvalidConfig(f"{name} must be true or false (got {v!r})")
 
 
-#: The ROS layer's parameters (interface contract), shared by the node and the plugin.
+#: Per-kind marker switches, markers.<kind>.
+MARKER_KINDS = ("raw_gaps", "simplified_gaps", "manipulated_gaps", "ungaps", "tubes", "goals", "candidates",
+                "chosen")
+#: The ROS layer's parameters shared by the node and the plugin.
 ROS_LAYER = {
     "base_frame": _frame,
     "odom_frame": _frame,
     "scan_timeout": _positive,
     "odom_timeout": _positive,
+    "transform_tolerance": _positive,
     "markers.enabled": _flag,
+    **{f"markers.{k}": _flag for k in MARKER_KINDS},
 }
 #: Only dynamic_gap_node plans on its own timer; move_base sets the plugin's rate.
 NODE_ONLY = {"plan_rate": _positive}
-#: Per-kind marker switches: markers.<kind>, each true or false.
-MARKER_PREFIX = "markers."
+#: Only the plugin answers move_base's isGoalReached, which checks the yaw too.
+PLUGIN_ONLY = {"yaw_goal_tolerance": _positive}
 
 
 def flatten_mapping(data: Mapping, prefix: str = "") -> Iterator[tuple[str, Any]]:
@@ -63,23 +77,26 @@ def validate_planner_params(data: Mapping, kind: str = "node") -> PlannerConfig:
     unknown name or a bad value raises InvalidConfig naming the parameter and the value."""
     if kind not in ("node", "plugin"):
         raise ValueError(f"kind must be node or plugin (got {kind!r})")
-    ros = {**ROS_LAYER, **(NODE_ONLY if kind == "node" else {})}
+    ros = {**ROS_LAYER, **(NODE_ONLY if kind == "node" else PLUGIN_ONLY)}
     core: dict[str, Any] = {}
     mode = "dgap+"
     for name, value in flatten_mapping(data):
         if name == "mode":
-            if value not in PLANNERS:
-                raise InvalidConfig(f"mode must be one of {', '.join(PLANNERS)} (got {value!r})")
+            if value not in MODES:
+                raise InvalidConfig(f"mode must be one of {', '.join(MODES)} (got {value!r})")
             mode = value
         elif name in ros:
             ros[name](name, value)
-        elif name.startswith(MARKER_PREFIX):
-            _flag(name, value)
         elif name in NODE_ONLY:
             raise InvalidConfig(f"{name} is a dynamic_gap_node parameter; the move_base plugin has none such "
                                 f"(move_base's controller_frequency sets its rate)")
+        elif name in PLUGIN_ONLY:
+            raise InvalidConfig(f"{name} is a move_base plugin parameter (isGoalReached); dynamic_gap_node has "
+                                f"none such")
+        elif name.startswith("markers."):
+            raise InvalidConfig(f"unknown parameter '{name}' (marker kinds: {', '.join(MARKER_KINDS)})")
         else:
-            core[name] = value
+            core[name] = MODEL_ALIASES.get(value, value) if name == "robot.model" else value
     # the mode's config first (it sets a default robot.model), then the file's values over it
     return apply(planner_config(mode), core)
 
@@ -98,4 +115,5 @@ def validate_planner_yaml(path: str | Path, kind: str = "node") -> PlannerConfig
         raise InvalidConfig(f"{path}: {e}") from None
 
 
-__all__ = ["validate_planner_params", "validate_planner_yaml", "flatten_mapping", "ROS_LAYER", "NODE_ONLY"]
+__all__ = ["validate_planner_params", "validate_planner_yaml", "flatten_mapping", "ROS_LAYER", "NODE_ONLY",
+           "PLUGIN_ONLY", "MODES", "MARKER_KINDS"]
