@@ -36,9 +36,9 @@ WAIT_LOG_PERIOD = 5.0
 
 
 def read_settings() -> SimSettings:
-    """The private parameters that are set (the rest keep their defaults), validated."""
-    names = [f for f in SimSettings.__dataclass_fields__ if rospy.has_param("~" + f)]
-    return SimSettings.from_params({n: rospy.get_param("~" + n) for n in names})
+    """Every private parameter that is set (the rest keep their defaults), validated: a
+    name that is not ours (a typo) is an error, not ignored."""
+    return SimSettings.from_params(rospy.get_param("~", {}))
 
 
 class SimNode:
