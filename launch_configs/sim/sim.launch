@@ -16,6 +16,7 @@
   <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 = as fast as possible"/>
   <arg name="rviz" default="true"/>
   <arg name="wait_for_planner" default="false" doc="true: sim time starts when the planner publishes cmd_vel"/>
+  <arg name="lockstep" default="false" doc="true: after each scan the simulator waits for the planner's command"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -27,6 +28,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="wait_for_planner" value="$(arg wait_for_planner)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
   <node name="dynamic_gap" pkg="dynamic_gap" type="dynamic_gap_node" output="screen">

@@ -92,8 +92,10 @@ class SimNode:
         self.pub_agent_contacts.publish(UInt32(obs.agent_contacts))
 
     def publish_tick(self, tick) -> None:
+        """The step's messages, the clock last: data stamped t is on its way before any
+        node's time reaches t, so a node that plans when its clock ticks finds the scan of
+        that time (ROS does not order topics, but the sending order is what it follows)."""
         s, t, obs = self.s, self.loop.time, tick.observation
-        self.pub_clock.publish(msg.clock(t))
         if tick.odom_due:
             self.pub_odom.publish(msg.odometry(obs.pose, self.loop.sim.robot.twist, t, s.odom_frame, s.base_frame))
             self.pub_tf.publish(msg.tf_message(msg.transform(s.odom_frame, s.base_frame, obs.pose, t)))
@@ -108,6 +110,7 @@ class SimNode:
             self.pub_goal_reached.publish(Bool(True))
             rospy.loginfo("sim_node: goal reached at t = %.2f s (contacts: %d static, %d agent)",
                           t, obs.static_contacts, obs.agent_contacts)
+        self.pub_clock.publish(msg.clock(t))
 
     # ------------------------------------------------------------------ loop
     def wait_for_planner(self) -> bool:
