@@ -44,14 +44,32 @@ void DynamicGapNode::stop() {
 }
 
 void DynamicGapNode::planning_loop() {
-  ros::Rate rate(params_.ros.plan_rate);
+  // A cycle starts right after a scan arrives, on a nominal schedule of plan_rate cycles per
+  // second of ROS time, and also when a whole period passes without any scan, so that a
+  // silent laser still yields a zero command and a reason. Starting on a fixed timer instead
+  // would add up to a whole period between a scan and its command. A scan up to kEarlyMargin
+  // of a period ahead of schedule (jitter) starts the cycle; the schedule then advances by a
+  // period, so on average there are never more than plan_rate cycles per second.
+  const double period = 1.0 / params_.ros.plan_rate;
+  constexpr double kEarlyMargin = 0.2;  // fraction of a period
+  // The first cycle runs at once: under use_sim_time the clock may wait for our first
+  // command (a simulator that starts when the planner is up).
+  std::optional<double> next;  // nominal start of the next cycle (s, ROS time)
   while (running_ && ros::ok()) {
+    const bool scan_waiting = buffer_.wait_for_scan(std::chrono::milliseconds(5));
+    const double now = ros::Time::now().toSec();
+    if (next && now < *next - 2.0 * period) next.reset();  // the clock jumped back (a restarted bag)
+    const bool due = !next || (scan_waiting ? now >= *next - kEarlyMargin * period : now >= *next);
+    if (!due) {
+      if (scan_waiting) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    next = (next && now < *next + period) ? *next + period : now + period;
     if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) {
       cycle_.reconfigure(*changed);
     }
     cycle_.perceive_pending();
-    publish(cycle_.plan(ros::Time::now().toSec()));
-    rate.sleep();
+    publish(cycle_.plan(now));
   }
 }
 
