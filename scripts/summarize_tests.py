@@ -13,14 +13,35 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 
-def suite_counts(path):
+def suite_counts(path, leave_out=()):
+    """Totals of a JUnit file; test cases named in `leave_out` are not counted (then the
+    totals come from the test cases themselves)."""
     root = ET.parse(path).getroot()
     suites = [root] if root.tag == "testsuite" else root.findall("testsuite")
     totals = {"tests": 0, "failures": 0, "errors": 0, "skipped": 0}
+    if leave_out:
+        for case in root.iter("testcase"):
+            if case.get("name") in leave_out:
+                continue
+            totals["tests"] += 1
+            for key, tag in (("failures", "failure"), ("errors", "error"), ("skipped", "skipped")):
+                totals[key] += case.find(tag) is not None
+        return totals
     for suite in suites:
         for key in totals:
             totals[key] += int(suite.get(key, 0) or 0)
     return totals
+
+
+def rostest_cases_with_details(path, names):
+    """Test cases of a rostest-*.xml whose test node left its own rosunit-<test-name>.xml
+    (rostest names the case "test" + test-name): those count through their own file."""
+    found = set()
+    for case in ET.parse(path).getroot().iter("testcase"):
+        name = case.get("name", "")
+        if name.startswith("test") and f"{ROSUNIT_PREFIX}{name[4:]}.xml" in names:
+            found.add(name)
+    return found
 
 
 ROSUNIT_PREFIX = "rosunit-"
@@ -53,18 +74,20 @@ def main(results_dir):
         print(f"{missing:40s}  <- registered but no result: that suite did not run")
         ok = False
     kinds = set()
+    names = {f.name for f in files}
     for f in files:
-        c = suite_counts(f)
+        # rostest writes rostest-<file>.xml, one test case per <test> node, and each test node
+        # its own rosunit-<test-name>.xml with its test cases. A node's cases count through its
+        # own file (rostest's case can say "ok" when the node's own test failed); rostest's case
+        # counts alone when the node left no file (it never started: a launch error).
+        leave_out = rostest_cases_with_details(f, names) if f.name.startswith("rostest-") else set()
+        c = suite_counts(f, leave_out)
         bad = c["failures"] + c["errors"]
         good = c["tests"] - bad - c["skipped"]
-        # rostest writes rostest-<file>.xml (one test per <test> node: counted) and, for each
-        # test node, rosunit-<test-name>.xml with its test cases: shown, not counted twice
-        inner = f.name.startswith(ROSUNIT_PREFIX)
-        if not inner:
-            passed, failed, skipped = passed + good, failed + bad, skipped + c["skipped"]
-            kinds.add(f.name.split("-")[0])
-        flag = "  (inside a rostest, not counted)" if inner else ""
-        if c["tests"] == 0:
+        passed, failed, skipped = passed + good, failed + bad, skipped + c["skipped"]
+        kinds.add(f.name.split("-")[0])
+        flag = f"  ({len(leave_out)} counted in rosunit-*)" if leave_out else ""
+        if c["tests"] == 0 and not leave_out:
             flag, ok = flag + "  <- ran no test", False
         elif bad:
             flag, ok = flag + "  <- failures", False

@@ -10,8 +10,11 @@ summarize = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(summarize)
 
 
-def suite(path, tests, failures=0):
-    cases = "".join(f'<testcase name="t{i}"/>' for i in range(tests))
+def suite(path, tests, failures=0, names=None):
+    """A JUnit file; the last `failures` cases fail."""
+    names = names or [f"t{i}" for i in range(tests)]
+    cases = "".join(f'<testcase name="{n}">' + ("<failure>x</failure>" if i >= tests - failures else "")
+                    + "</testcase>" for i, n in enumerate(names))
     path.write_text(f'<testsuite tests="{tests}" failures="{failures}" errors="0">{cases}</testsuite>')
 
 
@@ -40,20 +43,34 @@ def test_a_registered_rostest_without_result_fails(tmp_path, capsys):
     assert "8 passed, 0 failed, 0 skipped" in out
 
 
-def test_rosunit_details_are_not_counted_twice(tmp_path, capsys):
+def basics(tmp_path):
     results = layout(tmp_path, ["gtest-a.xml", "pytest-python.xml", "rostest-test_ros_x.xml"])
     suite(results / "gtest-a.xml", 3)
     suite(results / "pytest-python.xml", 5)
-    suite(results / "rostest-test_ros_x.xml", 1)
-    suite(results / "rosunit-x.xml", 1)
+    return results
+
+
+def test_a_test_node_counts_through_its_rosunit_file_once(tmp_path, capsys):
+    # rostest's case "testx" for <test test-name="x">, whose node wrote rosunit-x.xml (2 cases)
+    results = basics(tmp_path)
+    suite(results / "rostest-test_ros_x.xml", 1, names=["testx"])
+    suite(results / "rosunit-x.xml", 2, names=["test_a", "test_b"])
     assert summarize.main(str(results)) == 0
-    assert "9 passed, 0 failed, 0 skipped" in capsys.readouterr().out
+    assert "10 passed, 0 failed, 0 skipped" in capsys.readouterr().out
 
 
-def test_a_failed_rostest_fails(tmp_path, capsys):
-    results = layout(tmp_path, ["gtest-a.xml", "pytest-python.xml", "rostest-test_ros_x.xml"])
-    suite(results / "gtest-a.xml", 3)
-    suite(results / "pytest-python.xml", 5)
-    suite(results / "rostest-test_ros_x.xml", 1, failures=1)
+def test_a_node_failure_counts_even_when_rostest_says_ok(tmp_path, capsys):
+    # seen under colcon test: rostest's case passed while the node's own case failed
+    results = basics(tmp_path)
+    suite(results / "rostest-test_ros_x.xml", 1, names=["testx"])
+    suite(results / "rosunit-x.xml", 1, failures=1, names=["test_a"])
+    assert summarize.main(str(results)) == 1
+    assert "8 passed, 1 failed, 0 skipped" in capsys.readouterr().out
+
+
+def test_a_test_node_that_never_started_fails(tmp_path, capsys):
+    # a launch error: rostest's case fails and the node left no file of its own
+    results = basics(tmp_path)
+    suite(results / "rostest-test_ros_x.xml", 1, failures=1, names=["testx"])
     assert summarize.main(str(results)) == 1
     assert "8 passed, 1 failed, 0 skipped" in capsys.readouterr().out
