@@ -349,7 +349,7 @@ const PerceptionOutput& Planner::perceive(const LaserScan& scan, const EgoMotion
   } catch (const InvalidInput& e) {
     perceived_ = PerceptionOutput{};
     perceived_->status = Status::NoSafeTrajectory;
-    perceived_->reason = std::string("a planning stage rejected its input: ") + e.what();
+    perceived_->reason = std::string("the scan stage rejected its input: ") + e.what();
   }
   perception_ms_ = watch.lap();
   perceived_ego_ = ego;
