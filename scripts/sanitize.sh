@@ -57,7 +57,10 @@ set -u
 # The instrumented module must be the one imported (not a normal build earlier on the path).
 core=$(LD_PRELOAD="$PRELOAD" ASAN_OPTIONS=detect_leaks=0 python3 -c "import dynamic_gap._core as c; print(c.__file__)")
 case "$core" in "$OUT"/*) ;; *) echo "sanitize: imported $core, not the build in $OUT" >&2; exit 1 ;; esac
-ldd "$core" | grep -q libasan || { echo "sanitize: $core is not linked with ASan" >&2; exit 1; }
+# ldd's output is captured first: `ldd | grep -q` under pipefail fails at random when grep
+# exits at the first match and ldd dies of SIGPIPE (CI failed that way once).
+deps=$(ldd "$core")
+grep -q libasan <<< "$deps" || { echo "sanitize: $core is not linked with ASan:" >&2; echo "$deps" >&2; exit 1; }
 log="$OUT/pytest.log"
 # PYTHONMALLOC=malloc: Python objects on the heap LSan scans (pymalloc's mmap arenas are
 # invisible to it, so everything they point to looked leaked); malloc_context_size=2: see
