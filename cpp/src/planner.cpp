@@ -142,7 +142,7 @@ PlannerConfig PlannerConfig::resolved() const {
   PlannerConfig c = *this;
   c.manipulation.robot_radius = robot.radius;
   c.manipulation.inflation_ratio = robot.inflation_ratio;
-  c.scoring.inflated_radius = robot.radius * robot.inflation_ratio;
+  c.scoring.inflated_radius = c.projection.min_clearance = robot.radius * robot.inflation_ratio;
   c.rollout.model = c.control.model = robot.model;
   c.rollout.max_speed = c.control.max_linear_velocity = robot.max_linear_velocity;
   c.rollout.max_angular_velocity = c.control.max_angular_velocity = robot.max_angular_velocity;
@@ -258,9 +258,18 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
 
 long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
                                      std::vector<std::array<long, 2>>& ids) {
-  // Only when staying put is itself unsafe: in a static scene stopping is the safe choice
-  // (and escaping to nowhere in particular made a robot wander at a doorway).
-  if (scorer_.score(idle_trajectory(config_.rollout)).safe()) return -1;
+  // When staying put is itself unsafe, or when the robot is boxed in: every candidate
+  // collides at its first pose, i.e. the robot stands so close to something (a table
+  // corner, inside r_infl of its inflated edge) that no trajectory can start, and would
+  // wait there forever in a static scene (bench envs, 0 agents, diffdrive: 1-9 of 25
+  // Factory/Hospital trials timed out so). Otherwise stopping is the safe choice in a
+  // static scene: escaping to nowhere in particular while a gap is closed further ahead
+  // made a robot wander at a doorway.
+  const bool boxed_in =
+      !out.costs.empty() && std::all_of(out.costs.begin(), out.costs.end(), [](const TrajectoryCost& c) {
+        return c.first_collision == 1;
+      });
+  if (!boxed_in && scorer_.score(idle_trajectory(config_.rollout)).safe()) return -1;
   // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
   // ended in a wall in a corridor, so none was safe and the robot stood in front of a
   // person walking down the corridor (corridor_approaching, holonomic: an agent contact);

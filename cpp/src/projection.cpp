@@ -16,6 +16,8 @@ void ProjectionConfig::validate() const {
                  "projection.join_distance", ">= 0", join_distance);
   require_config(std::isfinite(check_time) && check_time >= 0.0, "projection.check_time", ">= 0",
                  check_time);
+  require_config(std::isfinite(min_clearance) && min_clearance > 0.0, "projection.min_clearance",
+                 "> 0", min_clearance);
 }
 
 double projection_potential(double distance, const ProjectionConfig& config) {
@@ -95,8 +97,8 @@ ProjectionResult project_command(const Command& command, const std::vector<Vec2>
     if (v.x() * n.x() > 0.0) v.x() *= 1.0 - lambda * n.x() * n.x();
   }
 
-  // 2. Over check_time, no closer than min(d_min, r_u).
-  const double floor = std::min(out.nearest_distance, config.unsafe_radius) - kDistanceEps;
+  // 2. Over check_time, no closer than min(d_min, r_c).
+  const double floor = std::min(out.nearest_distance, config.min_clearance) - kDistanceEps;
   auto safe = [&](double scale) {
     const Vec2 d = displacement(scale * v, command.angular_velocity, config.check_time);
     return scan_distance(scan_points, d, config) >= floor;

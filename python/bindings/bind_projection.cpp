@@ -31,6 +31,7 @@ void bind_projection(py::module_& m) {
       .def_readwrite("zero_radius", &ProjectionConfig::zero_radius)
       .def_readwrite("join_distance", &ProjectionConfig::join_distance)
       .def_readwrite("check_time", &ProjectionConfig::check_time)
+      .def_readwrite("min_clearance", &ProjectionConfig::min_clearance)
       .def("validate", &ProjectionConfig::validate);
 
   py::class_<ProjectionResult>(m, "ProjectionResult")

@@ -173,6 +173,8 @@ const std::vector<ParameterInfo>& parameter_table() {
        [](PlannerConfig& c) -> auto& { return c.projection.join_distance; }, {}, {}, {}},
       {"projection.check_time", ParameterType::Double, "s", "look-ahead of the filter's check",
        [](PlannerConfig& c) -> auto& { return c.projection.check_time; }, {}, {}, {}},
+      {"projection.min_clearance", ParameterType::Double, "m", "ignored by the planner: set from robot.radius * robot.inflation_ratio",
+       [](PlannerConfig& c) -> auto& { return c.projection.min_clearance; }, {}, {}, {}},
   };
   return table;
 }

@@ -55,6 +55,7 @@ TEST(PlannerConfig, SharedFieldsAreWrittenIntoTheStages) {
   const PlannerConfig r = c.resolved();
   EXPECT_DOUBLE_EQ(r.manipulation.robot_radius, 0.15);
   EXPECT_DOUBLE_EQ(r.scoring.inflated_radius, 0.15 * 1.25);
+  EXPECT_DOUBLE_EQ(r.projection.min_clearance, 0.15 * 1.25);
   EXPECT_DOUBLE_EQ(r.rollout.max_speed, 0.7);
   EXPECT_DOUBLE_EQ(r.control.max_linear_velocity, 0.7);
   EXPECT_EQ(r.rollout.model, RobotModel::DifferentialDrive);

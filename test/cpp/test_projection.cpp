@@ -64,6 +64,17 @@ TEST(Projection, ValidateNamesTheField) {
   }
 }
 
+TEST(Projection, ValidateRejectsANonPositiveMinClearance) {
+  ProjectionConfig c;
+  c.min_clearance = 0.0;
+  EXPECT_THROW(
+      try { c.validate(); } catch (const InvalidConfig& e) {
+        EXPECT_STREQ(e.what(), "projection.min_clearance must be > 0 (got 0)");
+        throw;
+      },
+      InvalidConfig);
+}
+
 TEST(Projection, SurfaceDistanceJoinsConsecutivePoints) {
   ProjectionConfig c;
   // Two points 0.08 m apart at x = 0.3: the segment between them is 0.3 away from the origin.
@@ -166,9 +177,35 @@ TEST_P(ProjectionModels, MovingAwayIsUnaffected) {
   EXPECT_FALSE(project_command(cmd(-0.2, 0.0), pts, GetParam(), {}).active);
 }
 
-TEST_P(ProjectionModels, NeverEndsCloserThanRuOrThanNowWhenInside) {
+TEST(Projection, DifferentialDriveBetweenRcAndRuStillPassesACorner) {
+  // The deadlock of bench envs (Factory, 0 agents, diffdrive): a table corner 0.32 m away at
+  // 0.42 rad to the left, the table extending ahead and to the left; the gap trajectory
+  // leads forward past the corner. r_c = 0.3 < d = 0.32 < r_u = 0.35. With r_u as the
+  // check's floor the forward speed was zeroed (any forward motion nears the corner).
+  const Vec2 corner = 0.32 * Vec2(std::cos(0.42), std::sin(0.42));
+  auto pts = wall(corner + Vec2(0.0, 0.5), corner);
+  const auto bottom = wall(corner, corner + Vec2(0.5, 0.0));
+  pts.insert(pts.end(), bottom.begin() + 1, bottom.end());
+  const ProjectionConfig c;  // r_c = 0.3, r_u = 0.35
+  const ProjectionResult r = project_command(cmd(0.4, 0.0), pts, RobotModel::DifferentialDrive, c);
+  // Step 1: v (1 - n_x^2) with n toward the corner (lambda = 1 inside r_u).
+  const double n_x = std::cos(0.42);
+  const double step1 = 0.4 * (1.0 - n_x * n_x);
+  EXPECT_GT(r.command.linear_velocity.x(), 0.0);
+  EXPECT_LE(r.command.linear_velocity.x(), step1 + 1e-12);
+  // Never closer than r_c after check_time.
+  EXPECT_GE(scan_distance(pts, r.command.linear_velocity * c.check_time, c), 0.3 - 1e-9);
+  // A floor at r_u (r_c = r_u) stops it, as before.
+  ProjectionConfig old_floor = c;
+  old_floor.min_clearance = old_floor.unsafe_radius;
+  EXPECT_NEAR(project_command(cmd(0.4, 0.0), pts, RobotModel::DifferentialDrive, old_floor)
+                  .command.linear_velocity.x(),
+              0.0, 1e-5);
+}
+
+TEST_P(ProjectionModels, NeverEndsCloserThanRcOrThanNowWhenInside) {
   // Seeded property: random clutter and commands; after the filter, driving the command for
-  // check_time never ends closer than min(d_min, r_u).
+  // check_time never ends closer than min(d_min, r_c).
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0), ang(-kPi, kPi), len(0.1, 1.0);
   const ProjectionConfig c;
@@ -191,7 +228,7 @@ TEST_P(ProjectionModels, NeverEndsCloserThanRuOrThanNowWhenInside) {
       const double s = std::sin(w * t) / w, k = (1.0 - std::cos(w * t)) / w;
       moved = Vec2(s * v.x() - k * v.y(), k * v.x() + s * v.y());
     }
-    EXPECT_GE(scan_distance(pts, moved, c), std::min(d0, c.unsafe_radius) - 1e-9) << trial;
+    EXPECT_GE(scan_distance(pts, moved, c), std::min(d0, c.min_clearance) - 1e-9) << trial;
     EXPECT_LE(v.norm(), in.linear_velocity.norm() + 1e-12);
   }
 }

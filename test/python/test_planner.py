@@ -143,6 +143,20 @@ def test_diffdrive_passes_an_edge_beside_its_path():
     assert result.reached and result.collisions == 0
 
 
+def test_diffdrive_passes_a_table_corner_in_the_factory():
+    """The deadlock of the static Factory benchmark (diffdrive; 1-9 of 25 trials of every
+    mode timed out so): start 1 to goal 0 brings the robot 0.32 m from a table corner,
+    outside r_infl = 0.3 m but inside the filter's r_u = 0.35 m. The filter, which then
+    forbade any approach, zeroed the forward speed of every gap trajectory past the corner
+    (the planner's scoring allows down to r_infl), and the robot turned in place until the
+    time limit. Now it arrives in about 41 s."""
+    from dynamic_gap.scenarios import load_scenario
+    from dynamic_gap.trial import run_trial
+
+    m = run_trial(load_scenario("factory", 0), 1, 0, "dgap+", "diffdrive", seed=0, time_limit=60.0)
+    assert m.outcome == "success", m.outcome
+
+
 def drive_past_person(scene, person, goal_world, cycles):
     """Closed loop at 10 Hz (holonomic, ideal odometry) toward a world goal; returns the
     sources of the tracked trajectories, the closest robot-person surface distance and the

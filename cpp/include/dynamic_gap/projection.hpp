@@ -26,13 +26,20 @@
 ///     robot dead in a 1 m doorway whose edge was 0.35 m away at 70 degrees: planner and
 ///     filter deadlocked.) omega is never changed (a round robot's rotation does not
 ///     change its distances), so the tracker can still turn the robot away.
-///  2. lambda = 1 (d_min <= r_u) removes any approach to the nearest point, to first order.
-///     The paper stops there; but a command that leaves the nearest point can approach a
-///     second surface (a corner), and curvature acts at second order. So the command is
-///     also checked over check_time: if driving it (on the unicycle's arc, or straight)
-///     would bring d_min below min(d_min now, r_u), its linear velocity is scaled down
-///     (bisection) until it does not. The robot thus never drives into an obstacle closer
-///     than r_u, and once inside r_u never closer than it is.
+///  2. lambda = 1 (d_min <= r_u) removes any approach to the nearest point, to first order
+///     (holonomic). The paper stops there; but a command that leaves the nearest point can
+///     approach a second surface (a corner), curvature acts at second order, and the
+///     differential drive keeps part of its approach (above). So the command is also
+///     checked over check_time: if driving it (on the unicycle's arc, or straight) would
+///     bring d_min below min(d_min now, r_c), its linear velocity is scaled down
+///     (bisection) until it does not. r_c = min_clearance, the planner's inflated radius
+///     r_infl: the robot never drives closer than r_infl to an obstacle, and once inside it
+///     never closer than it is. (With r_u as that floor, as first built, the filter
+///     forbade what the planner's scoring allows, trajectories passing between r_infl and
+///     r_u: a differential-drive robot 0.32 m from a table corner, r_infl = 0.3 m,
+///     r_u = 0.35 m, had its forward speed zeroed on every gap trajectory and turned in
+///     place until the trial timed out; bench envs, 0 agents: 1-9 of 25 Factory and
+///     Hospital trials.)
 #pragma once
 
 #include <limits>
@@ -55,7 +62,10 @@ struct ProjectionConfig {
   double join_distance = 0.1;
   /// The look-ahead of the check in step 2 (s); about one control period.
   double check_time = 0.2;
-  /// @brief Throws InvalidConfig naming the field and value (0 < r_u < r_z).
+  /// r_c: step 2 never lets the robot come closer than this (m). The planner sets it to its
+  /// inflated radius r_infl = robot.radius * robot.inflation_ratio (see resolved()).
+  double min_clearance = 0.3;
+  /// @brief Throws InvalidConfig naming the field and value (0 < r_u < r_z, r_c > 0).
   void validate() const;
 };
 
