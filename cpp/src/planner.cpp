@@ -456,8 +456,12 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     c.elapsed = time - current_->planned_at;
     const Mat2 to_planning = rotation(-current_->origin.yaw);
     c.robot_position = to_planning * (odom_pose.position - current_->origin.position);
-    c.cost = current_now.points.size() > 1 ? scorer_.score(current_now).total
-                                           : std::numeric_limits<double>::infinity();
+    // Over at least switching.rescore_lookahead: see SwitchingConfig.
+    c.cost = current_now.points.size() > 1
+                 ? scorer_.score(continued_to(current_now, config_.switching.rescore_lookahead,
+                                              config_.horizon.step))
+                       .total
+                 : std::numeric_limits<double>::infinity();
     // An escape is kept while nothing else is safe (and its re-score stays safe): re-planned
     // every cycle, the best escape flipped between directions and the robot dithered in place
     // while a person walked into it.

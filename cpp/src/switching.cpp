@@ -12,6 +12,8 @@ void SwitchingConfig::validate() const {
                  "switching.finish_time_margin", "finite and >= 0", finish_time_margin);
   require_config(std::isfinite(finish_distance) && finish_distance >= 0.0,
                  "switching.finish_distance", "finite and >= 0", finish_distance);
+  require_config(std::isfinite(rescore_lookahead) && rescore_lookahead >= 0.0,
+                 "switching.rescore_lookahead", "finite and >= 0", rescore_lookahead);
 }
 
 std::string switch_reason_name(SwitchReason r) {

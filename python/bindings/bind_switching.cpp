@@ -14,6 +14,7 @@ void bind_switching(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("finish_time_margin", &SwitchingConfig::finish_time_margin)
       .def_readwrite("finish_distance", &SwitchingConfig::finish_distance)
+      .def_readwrite("rescore_lookahead", &SwitchingConfig::rescore_lookahead)
       .def("validate", &SwitchingConfig::validate);
 
   py::enum_<SwitchReason>(m, "SwitchReason")

@@ -135,6 +135,8 @@ const std::vector<ParameterInfo>& parameter_table() {
        [](PlannerConfig& c) -> auto& { return c.switching.finish_time_margin; }, {}, {}, {}},
       {"switching.finish_distance", ParameterType::Double, "m", "... or within this distance of its last point",
        [](PlannerConfig& c) -> auto& { return c.switching.finish_distance; }, {}, {}, {}},
+      {"switching.rescore_lookahead", ParameterType::Double, "s", "the kept trajectory is re-scored over at least this long",
+       [](PlannerConfig& c) -> auto& { return c.switching.rescore_lookahead; }, {}, {}, {}},
       {"control.model", ParameterType::Model, "", "ignored by the planner: set from robot.model",
        {}, {}, {}, [](PlannerConfig& c) -> auto& { return c.control.model; }},
       {"control.max_linear_velocity", ParameterType::Double, "m/s", "ignored by the planner: set from robot.max_linear_velocity",

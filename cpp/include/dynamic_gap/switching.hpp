@@ -17,6 +17,13 @@ struct SwitchingConfig {
   double finish_time_margin = 0.0;
   /// ... or when the robot is within this distance of its last point (m).
   double finish_distance = 0.1;
+  /// The kept trajectory is re-scored over at least this long (s): when less of it is
+  /// left, it is continued at its final velocity (the robot does not stop at its end).
+  /// Re-scored over what was left only, a trajectory in its last tenths of a second was
+  /// judged over those and kept while every fresh candidate collided: the robot drove on
+  /// at 0.9 m/s into a crossing person (bench envs, Empty, 15 agents, start 3 goal 0).
+  /// 0 re-scores the remaining part only.
+  double rescore_lookahead = 1.0;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -41,7 +48,7 @@ struct CurrentTrajectory {
   /// Robot position now, in the trajectory's frame (m).
   Vec2 robot_position = Vec2::Zero();
   /// Its cost re-scored against this cycle's propagated scans (the remaining part, in the
-  /// current robot frame); +inf or NaN is a collision course.
+  /// current robot frame, continued to rescore_lookahead); +inf or NaN is a collision course.
   double cost = 0.0;
   /// Its gap tube (or ungap) still passes the feasibility analysis now.
   bool feasible = true;

@@ -34,4 +34,9 @@ struct Trajectory {
   double duration() const { return points.empty() ? 0.0 : points.back().time; }
 };
 
+/// @brief The trajectory continued past its end at its final velocity until `duration`,
+///        with a point every `step` seconds (on the step grid) and one at `duration`; the
+///        trajectory itself when it already lasts that long (or is empty).
+Trajectory continued_to(const Trajectory& trajectory, double duration, double step);
+
 }  // namespace dynamic_gap
