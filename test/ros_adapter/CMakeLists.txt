@@ -1,6 +1,6 @@
 # Tests of the ROS layer. gtests of the adapter (catkin_add_gtest: no master needed), the
-# node's bad-input rostest, and the plugin's rostest (or, without nav_core, a result file
-# that reports it skipped, so the summary shows it as skipped, never as passed).
+# node's bad-input and under-load rostests, and the plugin's rostest (or, without nav_core,
+# a result file that reports it skipped, so the summary shows it as skipped, never passed).
 find_package(GTest REQUIRED)
 file(GLOB DYNAMIC_GAP_ROS_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.cpp)
 foreach(src ${DYNAMIC_GAP_ROS_GTESTS})
@@ -13,10 +13,13 @@ endforeach()
 find_package(rostest REQUIRED)
 # dynamic_gap_node on bad input (test/ros/node_bad_input*). roslaunch finds a test node only
 # among the package's installed executables, so the test script is installed with them.
+# The same for the node under load (test/ros/node_under_load*).
 catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/test/ros/node_bad_input_test.py
+                               ${PROJECT_SOURCE_DIR}/test/ros/node_under_load_test.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # (Paths from PROJECT_SOURCE_DIR, so the result is named after test/ros/node_bad_input.test.)
 add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_bad_input.test DEPENDENCIES dynamic_gap_node)
+add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_under_load.test DEPENDENCIES dynamic_gap_node)
 
 # The plugin through pluginlib and computeVelocityCommands on a recorded scan, when nav_core
 # is present. Without it the test cannot run: a JUnit file with one skipped test (and the
