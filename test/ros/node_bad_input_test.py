@@ -12,6 +12,8 @@ node's scan transform is exercised too.
 """
 
 import math
+import os
+import sys
 import threading
 import time
 import unittest
@@ -24,6 +26,11 @@ from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
+
+# robot_messages.py lies beside this script (in the source tree, and installed beside it);
+# catkin's devel-space relay runs the script from another folder, so its own folder is added.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from robot_messages import full_circle_scan, goal_in_odom, standing_odometry  # noqa: E402
 
 BEAMS = 360
 LASER_X, LASER_YAW = 0.1, math.pi / 2
@@ -74,26 +81,13 @@ class BadInputTest(unittest.TestCase):
             self.statuses.clear()
 
     def scan(self, ranges):
-        s = LaserScan()
-        s.header.stamp, s.header.frame_id = rospy.Time.now(), "laser"
-        s.angle_min, s.angle_increment = -math.pi, 2 * math.pi / BEAMS
-        s.angle_max = s.angle_min + (BEAMS - 1) * s.angle_increment
-        s.range_min, s.range_max = 0.05, 5.0
-        s.ranges = ranges
-        self.scan_pub.publish(s)
+        self.scan_pub.publish(full_circle_scan(ranges, "laser", 5.0))
 
     def odom(self):
-        o = Odometry()
-        o.header.stamp, o.header.frame_id, o.child_frame_id = rospy.Time.now(), "odom", "base_link"
-        o.pose.pose.orientation.w = 1.0
-        self.odom_pub.publish(o)
+        self.odom_pub.publish(standing_odometry())
 
     def goal(self, x, y):
-        g = PoseStamped()
-        g.header.stamp, g.header.frame_id = rospy.Time.now(), "odom"
-        g.pose.position.x, g.pose.position.y = x, y
-        g.pose.orientation.w = 1.0
-        self.goal_pub.publish(g)
+        self.goal_pub.publish(goal_in_odom(x, y))
 
     def run_phase(self, seconds, ranges, with_odom):
         end = time.time() + seconds

@@ -14,6 +14,8 @@ It plays a robot standing in an open room with a goal 3 m ahead and checks, phas
 """
 
 import math
+import os
+import sys
 import threading
 import time
 import unittest
@@ -24,6 +26,11 @@ from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
+
+# robot_messages.py lies beside this script (in the source tree, and installed beside it);
+# catkin's devel-space relay runs the script from another folder, so its own folder is added.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from robot_messages import full_circle_scan, goal_in_odom, standing_odometry  # noqa: E402
 
 BEAMS = 360
 MAX_V, MAX_W = 0.4, 0.8  # the node's defaults (robot.max_linear_velocity, max_angular_velocity)
@@ -67,26 +74,13 @@ class UnderLoadTest(unittest.TestCase):
         return cmds, statuses
 
     def scan(self, age=0.0):
-        s = LaserScan()
-        s.header.stamp, s.header.frame_id = rospy.Time.now() - rospy.Duration(age), "base_link"
-        s.angle_min, s.angle_increment = -math.pi, 2 * math.pi / BEAMS
-        s.angle_max = s.angle_min + (BEAMS - 1) * s.angle_increment
-        s.range_min, s.range_max = 0.05, 10.0
-        s.ranges = RANGES
-        self.scan_pub.publish(s)
+        self.scan_pub.publish(full_circle_scan(RANGES, "base_link", 10.0, age))
 
     def odom(self):
-        o = Odometry()
-        o.header.stamp, o.header.frame_id, o.child_frame_id = rospy.Time.now(), "odom", "base_link"
-        o.pose.pose.orientation.w = 1.0
-        self.odom_pub.publish(o)
+        self.odom_pub.publish(standing_odometry())
 
     def goal(self, x, y):
-        g = PoseStamped()
-        g.header.stamp, g.header.frame_id = rospy.Time.now(), "odom"
-        g.pose.position.x, g.pose.position.y = x, y
-        g.pose.orientation.w = 1.0
-        self.goal_pub.publish(g)
+        self.goal_pub.publish(goal_in_odom(x, y))
 
     def publish_for(self, seconds, scan_period, odom_per_scan=1, out_of_order=False):
         """Publishes scans every scan_period s (odom_per_scan odometry messages each) and

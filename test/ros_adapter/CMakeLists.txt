@@ -17,6 +17,7 @@ find_package(rostest REQUIRED)
 catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/test/ros/node_bad_input_test.py
                                ${PROJECT_SOURCE_DIR}/test/ros/node_under_load_test.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES ${PROJECT_SOURCE_DIR}/test/ros/robot_messages.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # (Paths from PROJECT_SOURCE_DIR, so the result is named after test/ros/node_bad_input.test.)
 add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_bad_input.test DEPENDENCIES dynamic_gap_node)
 add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_under_load.test DEPENDENCIES dynamic_gap_node)
