@@ -167,7 +167,7 @@ const std::vector<ParameterInfo>& parameter_table() {
        [](PlannerConfig& c) -> auto& { return c.control.position_tolerance; }, {}, {}, {}},
       {"projection.enabled", ParameterType::Bool, "", "safety filter (projection operator) on",
        {}, {}, [](PlannerConfig& c) -> auto& { return c.projection.enabled; }, {}},
-      {"projection.unsafe_radius", ParameterType::Double, "m", "r_u: no approach at all inside it",
+      {"projection.unsafe_radius", ParameterType::Double, "m", "r_u: inside it the approach to the nearest obstacle is removed (holonomic) or scaled by 1 - n_x^2 (diffdrive)",
        [](PlannerConfig& c) -> auto& { return c.projection.unsafe_radius; }, {}, {}, {}},
       {"projection.zero_radius", ParameterType::Double, "m", "r_z: the filter does nothing beyond it",
        [](PlannerConfig& c) -> auto& { return c.projection.zero_radius; }, {}, {}, {}},
@@ -175,7 +175,7 @@ const std::vector<ParameterInfo>& parameter_table() {
        [](PlannerConfig& c) -> auto& { return c.projection.join_distance; }, {}, {}, {}},
       {"projection.check_time", ParameterType::Double, "s", "look-ahead of the filter's check",
        [](PlannerConfig& c) -> auto& { return c.projection.check_time; }, {}, {}, {}},
-      {"projection.min_clearance", ParameterType::Double, "m", "ignored by the planner: set from robot.radius * robot.inflation_ratio",
+      {"projection.min_clearance", ParameterType::Double, "m", "r_c: the filter never lets the robot closer; ignored by the planner: set from robot.radius * robot.inflation_ratio",
        [](PlannerConfig& c) -> auto& { return c.projection.min_clearance; }, {}, {}, {}},
   };
   return table;
