@@ -22,6 +22,9 @@ add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_bad_input.test DEPENDENCIES dyna
 # is present. Without it the test cannot run: a JUnit file with one skipped test (and the
 # reason) takes its place, so the summary counts a skip, never a pass.
 if(DYNAMIC_GAP_HAVE_NAV_CORE)
+  # plugins/ found these in its own directory scope; their variables do not reach this one.
+  find_package(nav_core REQUIRED)
+  find_package(pluginlib REQUIRED)
   add_rostest_gtest(ros_plugin_load ${PROJECT_SOURCE_DIR}/test/ros/plugin_load.test
                     ${PROJECT_SOURCE_DIR}/test/ros/plugin_load_test.cpp)
   target_link_libraries(ros_plugin_load dynamic_gap_ros ${catkin_LIBRARIES} ${pluginlib_LIBRARIES})
