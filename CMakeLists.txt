@@ -18,7 +18,7 @@ catkin_package(CATKIN_DEPENDS ${DYNAMIC_GAP_ROS_COMPONENTS})
 
 # sim_node (the simulator as a ROS node) and the launch files: `rosrun dynamic_gap sim_node`,
 # `roslaunch dynamic_gap sim.launch` after sourcing install/setup.sh.
-catkin_install_python(PROGRAMS nodes/sim_node DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS nodes/sim_node nodes/move_base_goal DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch_configs DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # The ROS-free core (cpp/ has its own CMakeLists and builds alone too).

@@ -12,3 +12,8 @@ shutdown_costmaps: false
 conservative_reset_dist: 3.0
 recovery_behavior_enabled: true
 clearing_rotation_allowed: true
+# The default recovery behaviours clear the costmap layers named in layer_names, by default
+# "obstacles"; ours is "obstacle_layer" (costmap_common_params.yaml), so without these two
+# lines the clearing recoveries cleared nothing (seen in move_base, launch_configs/sim/move_base_sim.launch).
+conservative_reset: {layer_names: [obstacle_layer]}
+aggressive_reset: {layer_names: [obstacle_layer]}

@@ -96,3 +96,34 @@ def test_map_markers_walls_and_goal():
     assert walls.type == walls.LINE_LIST and len(walls.points) == 4
     assert (walls.points[3].x, walls.points[3].y) == (1.0, 2.0)
     assert (goal.pose.position.x, goal.pose.position.y) == (3.0, 4.0) and goal.scale.x == pytest.approx(0.6)
+
+
+def test_occupancy_grid_marks_the_cells_the_walls_cross():
+    # 0.1 m cells, margin 0.25: origin (-0.2, -0.2), 8 x 5 cells over x in [-0.2, 0.6], y in [-0.2, 0.3]
+    segs = np.array([[0.05, 0.05, 0.35, 0.05]])
+    m = round_trip(msg.occupancy_grid(segs, 0.1, "map", margin=0.25))
+    assert m.header.frame_id == "map" and m.info.resolution == pytest.approx(0.1)
+    assert (m.info.origin.position.x, m.info.origin.position.y) == pytest.approx((-0.2, -0.2))
+    assert (m.info.width, m.info.height) == (8, 5)
+    cells = np.array(m.data, dtype=int).reshape(5, 8)
+    expected = np.zeros((5, 8), int)
+    expected[2, 2:6] = 100  # y = 0.05 is row 2; x = 0.05 .. 0.35 are columns 2 .. 5
+    assert (cells == expected).all()
+
+
+def test_occupancy_grid_diagonal_wall_is_closed():
+    # a diagonal wall must not leave a corner-to-corner hole that a 4-neighbour wavefront
+    # could slip through: its cells are 4-connected from one end to the other
+    m = msg.occupancy_grid(np.array([[0.0, 0.0, 1.0, 1.0]]), 0.1, "map", margin=0.0)
+    cells = np.array(m.data, dtype=int).reshape(m.info.height, m.info.width)
+    assert (m.info.width, m.info.height) == (10, 10)
+    assert all(cells[i, i] == 100 for i in range(10))
+    seen, todo = {(0, 0)}, [(0, 0)]
+    while todo:
+        r, c = todo.pop()
+        for n in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
+            if n not in seen and 0 <= n[0] < 10 and 0 <= n[1] < 10 and cells[n] == 100:
+                seen.add(n)
+                todo.append(n)
+    assert (9, 9) in seen
+    assert (cells == 100).sum() <= 2 * 10, "the wall is more than two cells thick"

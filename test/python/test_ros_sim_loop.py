@@ -43,6 +43,19 @@ def test_unknown_scenario_and_trial_are_reported():
         loop(trial=1)
 
 
+def test_a_goal_without_a_path_is_a_settings_error_not_a_crash(tmp_path):
+    # a room split by a wall from boundary to boundary: no path from the start to the goal
+    sealed = tmp_path / "sealed.yaml"
+    sealed.write_text("name: sealed\ntime_limit: 10.0\n"
+                      "world: {boundary: [[-6, -4], [6, -4], [6, 4], [-6, 4]], walls: [[0, -4, 0, 4]]}\n"
+                      "robot: {radius: 0.2, max_linear_velocity: 1.0, max_angular_velocity: 1.0}\n"
+                      "starts: [[-3.0, 0.0, 0.0]]\ngoals: [[3.0, 0.0]]\nagents: []\n")
+    s = loop(scenario=str(sealed))
+    with pytest.raises(SimSettingsError, match=r"~publish_plan is true, but sealed: no path from start 0 to goal 0"):
+        s.global_path()
+    s.advance()  # the trial itself runs: only the plan is missing
+
+
 def test_trial_index_picks_start_and_goal():
     s = loop()
     assert s.start == (-6.3, 0.0, 0.0) and s.goal == (6.3, 0.0)

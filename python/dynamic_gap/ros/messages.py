@@ -13,7 +13,7 @@ from collections.abc import Sequence
 import genpy
 import numpy as np
 from geometry_msgs.msg import Point, PoseStamped, Quaternion, TransformStamped, Vector3
-from nav_msgs.msg import Odometry, Path
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import ColorRGBA
@@ -165,5 +165,37 @@ def map_markers(segments: np.ndarray, goal: Sequence[float], goal_tolerance: flo
     return out
 
 
+def occupancy_grid(segments: np.ndarray, resolution: float, map_frame: str, margin: float = 0.5) -> OccupancyGrid:
+    """The walls as a map for move_base's static costmap layer (latched, stamped 0): every
+    cell a wall passes through is occupied (100), every other cell free (0): the simulator
+    knows its whole world, nothing is unknown. The grid covers the walls' bounding box plus
+    `margin` on each side, with its origin at that box's lower-left corner."""
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    pts = np.vstack([segs[:, :2], segs[:, 2:]])
+    origin = pts.min(axis=0) - margin
+    # cells, rounded up (the 1e-9 keeps an exact multiple from growing a cell of float residue)
+    width, height = (int(math.ceil(v / resolution - 1e-9)) for v in pts.max(axis=0) + margin - origin)
+    cells = np.zeros((height, width), np.int8)
+    for x0, y0, x1, y1 in segs:
+        # samples a quarter cell apart: every cell the segment crosses gets one
+        n = max(2, int(math.ceil(math.hypot(x1 - x0, y1 - y0) / (0.25 * resolution))) + 1)
+        xs, ys = np.linspace(x0, x1, n), np.linspace(y0, y1, n)
+        cols = np.clip(((xs - origin[0]) / resolution).astype(int), 0, width - 1)
+        rows = np.clip(((ys - origin[1]) / resolution).astype(int), 0, height - 1)
+        cells[rows, cols] = 100
+        # where a step changes row and column at once, fill the corner too: the line is
+        # 4-connected, with no diagonal hole for a 4-neighbour wavefront (navfn) to leak through
+        cells[rows[:-1], cols[1:]] = 100
+    m = OccupancyGrid()
+    m.header.frame_id = map_frame
+    m.info.resolution = float(resolution)
+    m.info.width, m.info.height = width, height
+    m.info.origin.position = Point(float(origin[0]), float(origin[1]), 0.0)
+    m.info.origin.orientation.w = 1.0
+    m.data = cells.ravel().tolist()  # row-major, row 0 at the origin's y
+    return m
+
+
 __all__ = ["stamp", "yaw_quaternion", "quaternion_yaw", "clock", "laser_scan", "odometry", "transform",
-           "tf_message", "goal_pose", "path", "agent_markers", "map_markers"]
+           "tf_message", "goal_pose", "path", "agent_markers", "map_markers",
+           "occupancy_grid"]

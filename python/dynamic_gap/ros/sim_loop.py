@@ -163,8 +163,16 @@ class SimLoop:
         return self.steps * self.settings.step
 
     def global_path(self) -> np.ndarray:
-        """The trial's global path (N x 2, world = odom frame): straight if clear, else A*."""
-        return self.scenario.global_path(self.start_index, self.goal_index)
+        """The trial's global path (N x 2, world = odom frame): straight if clear, else A*.
+        A goal that no path reaches (a trial for move_base's recoveries) is a SimSettingsError
+        naming ~publish_plan, which such a trial must turn off."""
+        from dynamic_gap.scenarios import ScenarioError
+
+        try:
+            return self.scenario.global_path(self.start_index, self.goal_index)
+        except ScenarioError as e:
+            raise SimSettingsError(f"~publish_plan is true, but {e}: set ~publish_plan to false "
+                                   "for a trial whose goal cannot be reached") from None
 
     def command(self, vx: float, vy: float, w: float) -> None:
         """Holds (vx, vy, w) from now on; a non-finite component makes the command zero (a

@@ -21,7 +21,7 @@ import time as wallclock
 
 import rospy
 from geometry_msgs.msg import PoseStamped, Twist
-from nav_msgs.msg import Odometry, Path
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Bool, UInt32
@@ -33,6 +33,8 @@ from dynamic_gap.ros.sim_loop import Pacer, SimLoop, SimSettings, SimSettingsErr
 
 #: Seconds between "waiting for a cmd_vel publisher" messages.
 WAIT_LOG_PERIOD = 5.0
+#: Cell size (m) of the occupancy grid on `map` (move_base's static layer; a Kobuki map's 0.05).
+MAP_RESOLUTION = 0.05
 
 
 def read_settings() -> SimSettings:
@@ -55,12 +57,14 @@ class SimNode:
         self.pub_tf_static = rospy.Publisher("/tf_static", TFMessage, **latched)
         self.pub_goal = rospy.Publisher("sim/goal", PoseStamped, **latched)
         self.pub_plan = rospy.Publisher("sim/plan", Path, **latched) if settings.publish_plan else None
+        self.plan = self.loop.global_path() if settings.publish_plan else None  # SimSettingsError if none
         self.pub_contacts = rospy.Publisher("sim/contacts", UInt32, **latched)
         self.pub_static_contacts = rospy.Publisher("sim/static_contacts", UInt32, **latched)
         self.pub_agent_contacts = rospy.Publisher("sim/agent_contacts", UInt32, **latched)
         self.pub_goal_reached = rospy.Publisher("sim/goal_reached", Bool, **latched)
         self.pub_agents = rospy.Publisher("sim/agents", MarkerArray, queue_size=2)
         self.pub_map = rospy.Publisher("sim/map", MarkerArray, **latched)
+        self.pub_occupancy = rospy.Publisher("map", OccupancyGrid, **latched)
         self.sub_cmd = rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1)
 
     # ------------------------------------------------------------------ input
@@ -72,7 +76,8 @@ class SimNode:
     # ------------------------------------------------------------------ output
     def publish_static(self) -> None:
         """What never changes: frames map->odom (identity) and base->laser (the LiDAR's
-        mount), the goal, the global path, the map; and the initial counters."""
+        mount), the goal, the global path, the map (markers and occupancy grid); and the
+        initial counters."""
         s, loop = self.s, self.loop
         self.pub_tf_static.publish(msg.tf_message(
             msg.transform(s.map_frame, s.odom_frame, (0.0, 0.0, 0.0), 0.0),
@@ -81,8 +86,9 @@ class SimNode:
         gx, gy = loop.goal
         self.pub_goal.publish(msg.goal_pose(loop.goal, math.atan2(gy - sy, gx - sx), s.odom_frame))
         if self.pub_plan is not None:
-            self.pub_plan.publish(msg.path(loop.global_path(), s.odom_frame))
+            self.pub_plan.publish(msg.path(self.plan, s.odom_frame))
         self.pub_map.publish(msg.map_markers(loop.scenario.segments, loop.goal, s.goal_tolerance, s.map_frame))
+        self.pub_occupancy.publish(msg.occupancy_grid(loop.scenario.segments, MAP_RESOLUTION, s.map_frame))
         self.publish_contacts(loop.sim.observe())
         self.pub_goal_reached.publish(Bool(loop.goal_reached))
 
