@@ -161,8 +161,10 @@ def test_ros_layer_names_and_types_are_the_cpp_nodes():
 
 # ---------------------------------------------------------------- what the TurtleBot2 deployment must be
 def test_turtlebot2_plugin_yaml_is_the_kobuki_deployment():
+    # one plugin YAML, loaded by the deployment and by the simulator's move_base_sim.launch
     loads = [p for p in planner_loads() if p.kind == "plugin" and p.yaml is not None]
-    assert len(loads) == 1
+    assert {p.yaml.resolve() for p in loads} == {(LAUNCH_DIR / "turtlebot2" / "dynamic_gap_planner.yaml").resolve()}
+    assert {p.launch.name for p in loads} == {"move_base.launch", "move_base_sim.launch"}
     c = validate_planner_yaml(loads[0].yaml, "plugin")
     assert 0.15 <= c.robot.radius <= 0.2
     assert c.robot.max_linear_velocity == 0.4 and c.robot.max_angular_velocity == 0.8
@@ -180,3 +182,37 @@ def test_turtlebot2_move_base_uses_the_plugin_and_drives_the_kobuki():
     params = yaml.safe_load((LAUNCH_DIR / "turtlebot2" / "move_base_params.yaml").read_text())
     assert params["base_local_planner"] == "dynamic_gap/DynamicGapPlanner"
     assert params["base_global_planner"] in ("navfn/NavfnROS", "global_planner/GlobalPlanner")
+
+
+def test_clearing_recoveries_clear_a_layer_both_costmaps_have():
+    # clear_costmap_recovery clears only the layers named in layer_names (default "obstacles"):
+    # a name that is not a layer makes the recovery a no-op (found running move_base)
+    tb = LAUNCH_DIR / "turtlebot2"
+    params = yaml.safe_load((tb / "move_base_params.yaml").read_text())
+    for costmap in ("global_costmap", "local_costmap"):
+        layers = {p["name"] for p in yaml.safe_load((tb / f"{costmap}_params.yaml").read_text())[costmap]["plugins"]}
+        for recovery in ("conservative_reset", "aggressive_reset"):
+            names = params[recovery]["layer_names"]
+            assert names and set(names) <= layers, f"{recovery} clears {names}, {costmap} has {sorted(layers)}"
+            assert "costmap_2d::ObstacleLayer" in {
+                p["type"] for p in yaml.safe_load((tb / f"{costmap}_params.yaml").read_text())[costmap]["plugins"]
+                if p["name"] in names}
+
+
+def _move_base_params(launch):
+    import xml.etree.ElementTree as ET
+
+    node = next(n for n in ET.parse(launch).getroot().iter("node") if n.get("type") == "move_base")
+    return {p.get("name"): p.get("value") for p in node.iter("param")}
+
+
+def test_the_planner_and_the_costmaps_agree_on_the_robot_radius():
+    tb = LAUNCH_DIR / "turtlebot2"
+    common = yaml.safe_load((tb / "costmap_common_params.yaml").read_text())
+    plugin = validate_planner_yaml(tb / "dynamic_gap_planner.yaml", "plugin")
+    assert common["robot_radius"] == pytest.approx(plugin.robot.radius)
+    # the simulator's launch file overrides all three with the scenarios' robot (0.2 m)
+    sim = _move_base_params(LAUNCH_DIR / "sim" / "move_base_sim.launch")
+    radii = {sim[k] for k in ("DynamicGapPlanner/robot/radius", "global_costmap/robot_radius",
+                              "local_costmap/robot_radius")}
+    assert radii == {"0.2"}

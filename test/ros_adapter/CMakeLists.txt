@@ -30,8 +30,21 @@ if(DYNAMIC_GAP_HAVE_NAV_CORE)
   target_link_libraries(ros_plugin_load dynamic_gap_ros ${catkin_LIBRARIES} ${pluginlib_LIBRARIES})
   target_include_directories(ros_plugin_load SYSTEM PRIVATE ${nav_core_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS})
   add_dependencies(ros_plugin_load dynamic_gap_planner)
+  # The plugin inside a real move_base on the simulator (launch_configs/sim/move_base_sim.launch),
+  # when move_base is installed too: a crossing to the goal, and an unreachable goal that ends
+  # in the recovery behaviours and an abort.
+  find_package(move_base QUIET)
+  if(move_base_FOUND)
+    add_rostest(${PROJECT_SOURCE_DIR}/test/ros/move_base_crossing.test DEPENDENCIES _core dynamic_gap_planner)
+    add_rostest(${PROJECT_SOURCE_DIR}/test/ros/move_base_sealed.test DEPENDENCIES _core dynamic_gap_planner)
+  endif()
 else()
   set(_skip_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rostest-plugin_load_skipped.xml)
   catkin_run_tests_target(rostest plugin_load_skipped rostest-plugin_load_skipped.xml
     COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/ros/plugin_load_skipped.py ${_skip_xml}")
+endif()
+if(NOT move_base_FOUND)
+  set(_skip_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rostest-move_base_sim_skipped.xml)
+  catkin_run_tests_target(rostest move_base_sim_skipped rostest-move_base_sim_skipped.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/ros/plugin_load_skipped.py ${_skip_xml} move_base")
 endif()
