@@ -39,6 +39,10 @@
   <!-- optional: the plugin is built only when nav_core is found (Debian has none) -->
   <build_depend>nav_core</build_depend>
   <exec_depend>nav_core</exec_depend>
+  <!-- optional: launch_configs/sim/move_base_sim.launch and its rostests (move_base_goal) -->
+  <exec_depend>move_base</exec_depend>
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
 
