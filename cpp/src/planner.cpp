@@ -273,8 +273,7 @@ long Planner::add_evasive_candidates(const PolarScan& scan, const PropagatedScan
       !out.costs.empty() && std::all_of(out.costs.begin(), out.costs.end(), [](const TrajectoryCost& c) {
         return c.first_collision == 1;
       });
-  const bool threatened = !scorer_.score(idle_trajectory(config_.rollout)).safe();
-  if (!boxed_in && !threatened) return -1;
+  if (!boxed_in && scorer_.score(idle_trajectory(config_.rollout)).safe()) return -1;
   // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
   // ended in a wall in a corridor, so none was safe and the robot stood in front of a
   // person walking down the corridor (corridor_approaching, holonomic: an agent contact);
@@ -294,19 +293,16 @@ long Planner::add_evasive_candidates(const PolarScan& scan, const PropagatedScan
     }
   }
   const std::vector<TrajectoryCost> costs = scorer_.score(evasive);
-  // Threatened: the escape that keeps farthest from moving obstacles (in steps of
-  // kEscapeClearanceStep, so that near-equal ones are told apart by cost), then the
-  // cheapest. Taking the cheapest alone, i.e. the one ending nearest the waypoint, chose
-  // escapes toward the person the robot was escaping from whenever the waypoint lay beyond
-  // that person. Boxed in by static structure only: the cheapest (ranked by clearance, a
-  // holonomic robot retreated from a table corner whose gap point had a spurious velocity,
-  // came back, and oscillated there until the time limit: Factory, 0 agents, start 0 goal 1).
+  // The escape that keeps farthest from moving obstacles (in steps of kEscapeClearanceStep,
+  // so that near-equal ones are told apart by cost), then the cheapest. Taking the cheapest
+  // alone, i.e. the one ending nearest the waypoint, chose escapes toward the person the
+  // robot was escaping from whenever the waypoint lay beyond that person.
   long best = -1;
   double best_clearance = -1.0;
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (!costs[k].safe()) continue;
     double clearance = kEscapeClearanceCutoff;
-    for (std::size_t i = 1; threatened && i < evasive[k].points.size(); ++i) {
+    for (std::size_t i = 1; i < evasive[k].points.size(); ++i) {
       const TrajectoryPoint& p = evasive[k].points[i];
       clearance = std::min(clearance, moving_distance(scans, scans.index_at(p.time), p.position,
                                                       kEscapeClearanceCutoff));
