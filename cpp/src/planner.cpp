@@ -22,10 +22,6 @@ constexpr int kEvasiveDirections = 16;
 constexpr double kEvasiveStops[] = {0.25, 0.5, 1.0};
 /// Escapes shorter than this (m) are not worth a candidate.
 constexpr double kMinEvasiveRun = 0.1;
-/// Escapes are compared by their clearance from moving obstacles up to this distance (m) ...
-constexpr double kEscapeClearanceCutoff = 3.0;
-/// ... in steps of this (m).
-constexpr double kEscapeClearanceStep = 0.1;
 /// Farther than this a path point is a corrupt value, not a place (m): distances to it
 /// overflow (a finite path point at 1e300 m made every terminal cost infinite).
 constexpr double kMaxPathDistance = 1e6;
@@ -260,8 +256,8 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   return candidates;
 }
 
-long Planner::add_evasive_candidates(const PolarScan& scan, const PropagatedScans& scans,
-                                     PlannerOutput& out, std::vector<std::array<long, 2>>& ids) {
+long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
+                                     std::vector<std::array<long, 2>>& ids) {
   // When staying put is itself unsafe, or when the robot is boxed in: every candidate
   // collides at its first pose, i.e. the robot stands so close to something (a table
   // corner, inside r_infl of its inflated edge) that no trajectory can start, and would
@@ -293,32 +289,14 @@ long Planner::add_evasive_candidates(const PolarScan& scan, const PropagatedScan
     }
   }
   const std::vector<TrajectoryCost> costs = scorer_.score(evasive);
-  // The escape that keeps farthest from moving obstacles (in steps of kEscapeClearanceStep,
-  // so that near-equal ones are told apart by cost), then the cheapest. Taking the cheapest
-  // alone, i.e. the one ending nearest the waypoint, chose escapes toward the person the
-  // robot was escaping from whenever the waypoint lay beyond that person.
   long best = -1;
-  double best_clearance = -1.0;
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (!costs[k].safe()) continue;
-    double clearance = kEscapeClearanceCutoff;
-    for (std::size_t i = 1; i < evasive[k].points.size(); ++i) {
-      const TrajectoryPoint& p = evasive[k].points[i];
-      clearance = std::min(clearance, moving_distance(scans, scans.index_at(p.time), p.position,
-                                                      kEscapeClearanceCutoff));
-    }
-    clearance = std::floor(clearance / kEscapeClearanceStep) * kEscapeClearanceStep;
     const long index = static_cast<long>(out.candidates.size());
     out.candidates.push_back(evasive[k]);
     out.costs.push_back(costs[k]);
     ids.push_back({kEvasiveTrack, kEvasiveTrack});
-    const bool better =
-        best < 0 || clearance > best_clearance ||
-        (clearance == best_clearance && costs[k].total < out.costs[static_cast<std::size_t>(best)].total);
-    if (better) {
-      best = index;
-      best_clearance = clearance;
-    }
+    if (best < 0 || costs[k].total < out.costs[static_cast<std::size_t>(best)].total) best = index;
   }
   return best;
 }
@@ -500,7 +478,7 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     // first benchmark run happened that way), so when the propagated scans say standing
     // still collides, straight escapes in every direction are scored as well and the best
     // safe one is taken; it is kept until a gap, ungap or waypoint trajectory is safe again.
-    chosen = add_evasive_candidates(*perceived.scan, scans, out, ids);
+    chosen = add_evasive_candidates(*perceived.scan, out, ids);
   }
   if (out.switch_decision.switch_trajectory) {
     if (chosen < 0) {

@@ -112,14 +112,6 @@ double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p,
                        [&](auto&& f) { for_each_beam_near(scans, p, cutoff, f); });
 }
 
-double moving_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff) {
-  return distance_over(scans, k, p, cutoff, [&](auto&& f) {
-    for_each_beam_near(scans, p, cutoff, [&](std::size_t b) {
-      if (is_moving(scans, k, b)) f(b);
-    });
-  });
-}
-
 void NearBeams::reset(const PropagatedScans& scans, double radius) {
   scans_ = &scans;
   radius_ = radius;

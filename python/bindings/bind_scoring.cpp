@@ -44,8 +44,6 @@ void bind_scoring(py::module_& m) {
         py::arg("robot_velocity"), py::arg("human_position"), py::arg("human_velocity"));
   m.def("scan_distance", &scan_distance, py::arg("scans"), py::arg("k"), py::arg("position"),
         py::arg("cutoff"));
-  m.def("moving_distance", &moving_distance, py::arg("scans"), py::arg("k"), py::arg("position"),
-        py::arg("cutoff"));
 
   py::class_<TrajectoryCost>(m, "TrajectoryCost")
       .def(py::init<>())

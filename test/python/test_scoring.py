@@ -110,30 +110,3 @@ def test_scan_distance_equals_brute_force():
             d = np.hypot(*(pts - p).T)
             brute = d[d < 0.5].min() if (d < 0.5).any() else math.inf
             assert dg.scan_distance(s, 0, p, 0.5) == pytest.approx(brute, abs=1e-12)
-
-
-def test_moving_distance_counts_moving_points_only():
-    """A wall at y = 1.5 (static) and a disc at (1, -1) moving at 0.5 m/s along +y: the
-    distance to the nearest moving point of L_k is the brute-force minimum over the beams
-    with a velocity model; the wall never counts, and with no model nothing does."""
-    scene = Scene(discs=[(1.0, -1.0, 0.3)], segments=[(-3, 1.5, 3, 1.5)])
-    scan = dg.PolarScan(scene.full_scan(512))
-    # Every run's end points are gap points: the disc's move, the wall's stand still (a beam
-    # takes a model only from two similar neighbours, so the wall's beams stay static).
-    edges = [p for p in run_edges(scan, (0.0, 0.5)) if p.position[1] < 0.0]
-    edges += [p for p in run_edges(scan, (0.0, 0.0)) if p.position[1] > 0.0]
-    s = dg.propagate_scan(scan, edges)
-    assert s.dynamic_beams > 0
-    rng = np.random.default_rng(3)
-    for k in (0, 2, 4):
-        moving = np.array([s.point(k, b) for b in range(s.beams) if s.occupied(k, b)
-                           and s.velocity(k, b)[1] > 0.0])
-        assert len(moving) > 0
-        for p in rng.uniform(-2.5, 2.5, size=(100, 2)):
-            d = np.hypot(*(moving - p).T)
-            brute = d[d < 3.0].min() if (d < 3.0).any() else math.inf
-            assert dg.moving_distance(s, k, p, 3.0) == pytest.approx(brute, abs=1e-12)
-    # Right under the wall, far from the disc: the wall is 0.1 m away, yet nothing moving is
-    # within 1 m.
-    assert dg.moving_distance(s, 0, [-2.0, 1.4], 1.0) == math.inf
-    assert dg.moving_distance(static_scans(scene, 512), 0, [1.0, -0.5], 3.0) == math.inf

@@ -169,12 +169,11 @@ class Planner {
   std::vector<Trajectory> make_candidates(const PerceptionOutput& perceived,
                                           PlannerOutput& out, const Vec2& waypoint,
                                           std::vector<std::array<long, 2>>& ids);
-  /// When standing still would collide (or the robot is boxed in), scores straight escapes
-  /// that stop short of the returns of `scan` in every direction, appends the safe ones to
-  /// the candidates and returns the index of the one that keeps farthest from moving
-  /// obstacles in `scans` (then the cheapest); -1 if none is safe.
-  long add_evasive_candidates(const PolarScan& scan, const PropagatedScans& scans,
-                              PlannerOutput& out, std::vector<std::array<long, 2>>& ids);
+  /// When standing still would collide, scores straight escapes that stop short of the
+  /// returns of `scan` in every direction, appends
+  /// the safe ones to the candidates and returns the index of the best; -1 otherwise.
+  long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
+                              std::vector<std::array<long, 2>>& ids);
   Trajectory in_current_frame(const Tracked& t, const Pose2& now, double time) const;
   bool still_feasible(const Tracked& t, const PlannerOutput& out) const;
 

@@ -48,10 +48,6 @@ double relative_velocity_cost(const Vec2& robot_position, const Vec2& robot_velo
 /// points) of p's bearing. With r_max = 0.5 m that is a few percent of the scan per pose.
 double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff);
 
-/// @brief Distance from p to the nearest moving obstacle point of L_k (a point with a velocity
-///        model), if below cutoff; +inf otherwise.
-double moving_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff);
-
 /// @brief The occupied beams of each propagated scan whose point lies within a radius R of
 ///        the robot, gathered once per cycle.
 ///
