@@ -123,7 +123,10 @@ class BadInputTest(unittest.TestCase):
         self.assertTrue(any("no odometry received yet" in w for w in self.node_warnings()),
                         "no warning naming the missing odometry in the node's log")
 
-        # 2. NaN-only scans.
+        # 2. NaN-only scans. The first half second is a transition: a cycle may still plan
+        # on the last free scan of phase 1 with the now fresh odometry (and rightly move), so
+        # only what follows it is checked (that race failed one CI run in four).
+        self.run_phase(0.5, [math.nan] * BEAMS, with_odom=True)
         self.clear()
         self.run_phase(2.0, [math.nan] * BEAMS, with_odom=True)
         with self.lock:
