@@ -44,6 +44,8 @@ def add_common_arguments(p: argparse.ArgumentParser, default_json: str, default_
     p.add_argument("--trials", type=int, default=default_trials,
                    help="trials per environment (the first N start/goal pairs; default all)")
     p.add_argument("--seed", type=int, default=0, help="base seed of agents' speed noise and scan noise")
+    p.add_argument("--seeds", type=parse_seeds, default=None,
+                   help="several base seeds in one run and one table, e.g. 0-4 or 0,2,5 (replaces --seed)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel processes (default every core)")
     p.add_argument("--time-limit", type=float, default=None, help="seconds per trial (default the scenario's)")
     p.add_argument("--rate", type=float, default=10.0, help="planning rate (Hz)")
@@ -56,6 +58,26 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--envs", nargs="+", choices=ENVIRONMENTS, default=list(ENVIRONMENTS), help="environments")
     p.add_argument("--agents", nargs="+", type=int, default=[0, 15], help="agent counts (first N of the scenario's)")
     add_common_arguments(p, "out/bench_envs.json", None)
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``0-4`` -> [0, 1, 2, 3, 4]; ``0,2,5`` -> [0, 2, 5]; ranges and lists combine (``0-2,7``)."""
+    seeds: list[int] = []
+    try:
+        for part in text.split(","):
+            lo, sep, hi = part.strip().partition("-")
+            first, last = int(lo), int(hi) if sep else int(lo)
+            if last < first:
+                raise ValueError
+            seeds.extend(s for s in range(first, last + 1) if s not in seeds)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--seeds must be like 0-4 or 0,2,5 (got {text!r})") from None
+    return seeds
+
+
+def base_seeds(args) -> list[int]:
+    """The base seeds of a run: ``--seeds`` when given, else ``--seed``."""
+    return args.seeds if args.seeds is not None else [args.seed]
 
 
 def trial_seed(base: int, start: int, goal: int) -> int:
@@ -71,9 +93,10 @@ def make_specs(scenarios: list[str], agent_counts: list[int | None], args) -> li
             pairs = scenario.trials()[: args.trials] if args.trials is not None else scenario.trials()
             for planner in args.planners:
                 for robot in args.robots:
-                    for s, g in pairs:
-                        specs.append(TrialSpec(name, agents, s, g, planner, robot, trial_seed(args.seed, s, g),
-                                               args.time_limit, args.rate))
+                    for base in base_seeds(args):
+                        for s, g in pairs:
+                            specs.append(TrialSpec(name, agents, s, g, planner, robot, trial_seed(base, s, g),
+                                                   args.time_limit, args.rate))
     return specs
 
 
@@ -172,16 +195,21 @@ def _agent_count(name: str) -> int:
 
 def format_table(rows: list[dict]) -> str:
     head = (f"{'env':<22}{'agents':>6}  {'planner':<12}{'robot':<10}{'trials':>6}"
-            f"{'succ':>6}{'tout':>6}{'fail':>6}{'f+to':>6}{'hits':>6}{'t_goal':>8}{'t_ps':>7}{'plan ms':>8}")
+            f"{'succ':>6}{'95% CI':>12}{'tout':>6}{'fail':>6}{'f+to':>6}{'hits':>6}{'t_goal':>8}{'t_ps':>7}"
+            f"{'plan ms':>8}")
     lines = [head, "-" * len(head)]
     for r in rows:
         tg = f"{r['mean_time_to_goal']:.1f}" if r["mean_time_to_goal"] is not None else "-"
         ps = f"{r['time_in_personal_space']:.1f}" if r["time_in_personal_space"] is not None else "-"
         pm = f"{1e3 * r['mean_planner_time']:.1f}" if r["mean_planner_time"] is not None else "-"
+        lo, hi = r["success_ci95"]
+        ci = f"{100 * lo:.0f}-{100 * hi:.0f}%"
         lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
-                     + "".join(f"{r[k]:>6}" for k in OUTCOMES) + f"{r['collision_events']:>6}{tg:>8}{ps:>7}{pm:>8}")
+                     + f"{r['success']:>6}{ci:>12}" + "".join(f"{r[k]:>6}" for k in OUTCOMES[1:])
+                     + f"{r['collision_events']:>6}{tg:>8}{ps:>7}{pm:>8}")
     lines.append("succ/tout/fail/f+to: trials succeeded / timed out / reached with collisions / "
-                 "timed out with collisions; hits: contact events over all trials; "
+                 "timed out with collisions; 95% CI: Wilson interval of the success rate; "
+                 "hits: contact events over all trials; "
                  "t_goal, t_ps: means over successes (s)")
     return "\n".join(lines)
 
@@ -225,7 +253,7 @@ def run(args: argparse.Namespace) -> int:
     rows = aggregate(results)
     print(format_table(rows))
     protocol = {"envs": args.envs, "agents": args.agents, "planners": args.planners, "robots": args.robots,
-                "trials": args.trials, "seed": args.seed, "time_limit": args.time_limit, "rate": args.rate,
+                "trials": args.trials, "seeds": base_seeds(args), "time_limit": args.time_limit, "rate": args.rate,
                 "workers": args.workers, "wall_time": time.monotonic() - t0}
     write_outputs(rows, results, args, protocol)
     return 0

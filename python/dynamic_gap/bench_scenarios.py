@@ -17,6 +17,7 @@ import time
 from dynamic_gap.bench_envs import (
     add_common_arguments,
     aggregate,
+    base_seeds,
     format_table,
     run_specs,
     validate_common,
@@ -37,15 +38,17 @@ def run(args: argparse.Namespace) -> int:
         print(error, file=sys.stderr)
         return 2
     # one start and one goal per scenario: the trials are repetitions with different seeds
-    specs = [TrialSpec(name, None, 0, 0, planner, robot, args.seed + k, args.time_limit, args.rate)
+    # (base + k for each base seed; `--seeds 0-7` alone is the seeds 0 to 7)
+    seeds = list(dict.fromkeys(base + k for base in base_seeds(args) for k in range(args.trials)))
+    specs = [TrialSpec(name, None, 0, 0, planner, robot, seed, args.time_limit, args.rate)
              for name in args.scenarios for planner in args.planners for robot in args.robots
-             for k in range(args.trials)]
+             for seed in seeds]
     t0 = time.monotonic()
     results = run_specs(specs, args.workers, "bench scenarios", not args.quiet)
     rows = aggregate(results)
     print(format_table(rows))
     protocol = {"scenarios": args.scenarios, "planners": args.planners, "robots": args.robots,
-                "trials": args.trials, "seed": args.seed, "time_limit": args.time_limit, "rate": args.rate,
+                "trials": args.trials, "seeds": seeds, "time_limit": args.time_limit, "rate": args.rate,
                 "workers": args.workers, "wall_time": time.monotonic() - t0}
     write_outputs(rows, results, args, protocol)
     return 0

@@ -144,6 +144,21 @@ class TrialRecorder:
         )
 
 
+def wilson_interval(successes: int, trials: int, z: float = 1.959964) -> tuple[float, float]:
+    """95 % Wilson score interval of a binomial proportion (``z`` = 1.96): unlike the normal
+    approximation it stays inside [0, 1] and is honest at 0 or all successes."""
+    if trials <= 0:
+        return (0.0, 1.0)
+    p = successes / trials
+    z2 = z * z
+    centre = (p + z2 / (2 * trials)) / (1 + z2 / trials)
+    half = z * math.sqrt(p * (1 - p) / trials + z2 / (4 * trials * trials)) / (1 + z2 / trials)
+    # exact ends at 0 and n successes (rounding would leave 1 - 1e-16)
+    lo = 0.0 if successes == 0 else max(0.0, centre - half)
+    hi = 1.0 if successes == trials else min(1.0, centre + half)
+    return (lo, hi)
+
+
 def summarize(trials: list[TrialMetrics]) -> dict:
     """The benchmark row of a group of trials: outcome and collision counts (trials; the
     ``*_events`` keys count contact events over all trials), means over successful trials of
@@ -158,6 +173,7 @@ def summarize(trials: list[TrialMetrics]) -> dict:
     return {
         "trials": len(trials),
         **counts,
+        "success_ci95": list(wilson_interval(counts["success"], len(trials))),
         # trials with at least one contact (the issue's "counts are trials"), then events
         "collisions": sum(t.collisions > 0 for t in trials),
         "static_collisions": sum(t.static_collisions > 0 for t in trials),

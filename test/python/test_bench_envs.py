@@ -66,3 +66,49 @@ def test_bench_scenarios_smoke(tmp_path):
     _check(result, 2, 1)
     assert {r["planner"] for r in result["results"]} == {"dgap+", "dgap"}
     assert all(r["agents"] == 1 for r in result["results"])
+
+
+def test_wilson_interval_hand_derived():
+    from dynamic_gap.metrics import wilson_interval
+
+    # p = 1/2, n = 4, z = 1.96: centre (0.5 + 0.4802) / 1.9604 = 0.5,
+    # half 1.96 * sqrt(0.0625 + 0.0600) / 1.9604 = 0.3498
+    lo, hi = wilson_interval(2, 4)
+    assert abs(lo - 0.1502) < 1e-3 and abs(hi - 0.8498) < 1e-3
+    # all successes out of 10: the upper end is 1, the lower end n / (n + z^2) = 0.7225
+    lo, hi = wilson_interval(10, 10)
+    assert hi == 1.0 and abs(lo - 10 / (10 + 1.959964**2)) < 1e-9
+    assert wilson_interval(0, 0) == (0.0, 1.0)
+
+
+def test_parse_seeds():
+    import argparse
+
+    import pytest
+
+    from dynamic_gap.bench_envs import parse_seeds
+
+    assert parse_seeds("0-4") == [0, 1, 2, 3, 4]
+    assert parse_seeds("0,2,5") == [0, 2, 5]
+    assert parse_seeds("3") == [3]
+    assert parse_seeds("0-2,1,7") == [0, 1, 2, 7]
+    for bad in ("4-0", "a", "1-", ""):
+        with pytest.raises(argparse.ArgumentTypeError, match="--seeds"):
+            parse_seeds(bad)
+
+
+def test_bench_envs_seeds_pool_into_one_row(tmp_path):
+    """--seeds 0-1 is one row of twice the trials, the trials of --seed 0 and --seed 1 together."""
+    args = ["bench", "envs", "--envs", "empty", "--agents", "15", "--planners", "dgap+", "--robots", "holonomic",
+            "--trials", "1", "--time-limit", "4", "--workers", "1", "--quiet", "--no-plots"]
+    assert main(args + ["--seeds", "0-1", "--json", str(tmp_path / "both.json")]) == 0
+    for s in (0, 1):
+        assert main(args + ["--seed", str(s), "--json", str(tmp_path / f"s{s}.json")]) == 0
+    both = json.loads((tmp_path / "both.json").read_text())
+    single = [json.loads((tmp_path / f"s{s}.json").read_text()) for s in (0, 1)]
+    _check(both, 1, 2)
+    assert both["protocol"]["seeds"] == [0, 1]
+    assert [t["seed"] for t in both["trials"]] == [r["trials"][0]["seed"] for r in single]
+    assert len({t["seed"] for t in both["trials"]}) == 2
+    lo, hi = both["results"][0]["success_ci95"]
+    assert 0.0 <= lo <= both["results"][0]["success"] / 2 <= hi <= 1.0
