@@ -195,7 +195,8 @@ def _agent_count(name: str) -> int:
 
 def format_table(rows: list[dict]) -> str:
     head = (f"{'env':<22}{'agents':>6}  {'planner':<12}{'robot':<10}{'trials':>6}"
-            f"{'succ':>6}{'95% CI':>12}{'tout':>6}{'fail':>6}{'f+to':>6}{'hits':>6}{'t_goal':>8}{'t_ps':>7}"
+            f"{'succ':>6}{'95% CI':>12}{'tout':>6}{'fail':>6}{'f+to':>6}{'hits':>6}{'into':>6}{'strk':>6}"
+            f"{'t_goal':>8}{'t_ps':>7}"
             f"{'plan ms':>8}")
     lines = [head, "-" * len(head)]
     for r in rows:
@@ -206,10 +207,12 @@ def format_table(rows: list[dict]) -> str:
         ci = f"{100 * lo:.0f}-{100 * hi:.0f}%"
         lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
                      + f"{r['success']:>6}{ci:>12}" + "".join(f"{r[k]:>6}" for k in OUTCOMES[1:])
-                     + f"{r['collision_events']:>6}{tg:>8}{ps:>7}{pm:>8}")
+                     + f"{r['collision_events']:>6}{r['contacts_drove_into']:>6}{r['contacts_struck']:>6}"
+                     + f"{tg:>8}{ps:>7}{pm:>8}")
     lines.append("succ/tout/fail/f+to: trials succeeded / timed out / reached with collisions / "
                  "timed out with collisions; 95% CI: Wilson interval of the success rate; "
-                 "hits: contact events over all trials; "
+                 "hits: contact events over all trials; into / strk: agent contacts at whose onset the "
+                 "robot drove toward the agent faster than 0.1 m/s / did not (was struck); "
                  "t_goal, t_ps: means over successes (s)")
     return "\n".join(lines)
 

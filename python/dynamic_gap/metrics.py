@@ -41,6 +41,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from dynamic_gap.sim.contacts import summarize_contacts
+
 OUTCOMES = ("success", "timeout", "failed", "failed_timeout")
 #: Radius of the personal space about an agent's centre (m) [paper: Experiment Five].
 PERSONAL_SPACE_RADIUS = 0.5
@@ -67,6 +69,8 @@ class TrialMetrics:
     mean_planner_time: float             # s per cycle
     max_planner_time: float              # s
     cycles: int
+    # onsets of agent contacts, classified (dynamic_gap.sim.contacts.AgentContact.to_dict)
+    agent_contact_events: list = field(default_factory=list)
 
     @property
     def collisions(self) -> int:
@@ -124,8 +128,9 @@ class TrialRecorder:
         if planner_time is not None:
             self.planner_times.append(float(planner_time))
 
-    def finish(self, reached: bool, time: float) -> TrialMetrics:
-        """The trial's metrics; `time` is when it ended (goal reached, or the time limit)."""
+    def finish(self, reached: bool, time: float, contact_events: list | None = None) -> TrialMetrics:
+        """The trial's metrics; `time` is when it ended (goal reached, or the time limit);
+        `contact_events` the simulator's classified agent-contact onsets (dicts)."""
         collisions = self.static_collisions + self.agent_collisions
         pt = np.asarray(self.planner_times, float)
         return TrialMetrics(
@@ -141,6 +146,7 @@ class TrialRecorder:
             mean_planner_time=float(pt.mean()) if len(pt) else 0.0,
             max_planner_time=float(pt.max()) if len(pt) else 0.0,
             cycles=len(pt),
+            agent_contact_events=list(contact_events or []),
         )
 
 
@@ -188,4 +194,5 @@ def summarize(trials: list[TrialMetrics]) -> dict:
                                   default=None),
         "mean_planner_time": mean(t.mean_planner_time for t in trials),
         "collisions_per_failed_trial": [t.collisions for t in trials if t.collisions > 0],
+        **summarize_contacts([e for t in trials for e in t.agent_contact_events]),
     }

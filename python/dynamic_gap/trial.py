@@ -109,7 +109,8 @@ def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: st
         if obs.time >= limit - 1e-9:
             break
         obs = sim.step(out.command, dt)
-    return recorder.finish(reached, obs.time)
+    events = [e.to_dict() for e in sim.contact_log.events]
+    return recorder.finish(reached, obs.time, events)
 
 
 def run_spec(spec: TrialSpec) -> tuple[TrialSpec, TrialMetrics]:

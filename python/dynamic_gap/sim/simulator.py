@@ -17,6 +17,7 @@ import numpy as np
 
 from dynamic_gap._core import EgoMotion, LaserScan, Pose2
 from dynamic_gap.sim.agents import SocialCrowd, SocialForceAgent, WaypointAgent
+from dynamic_gap.sim.contacts import ContactLog
 from dynamic_gap.sim.lidar import Lidar
 from dynamic_gap.sim.robot import Robot
 from dynamic_gap.sim.world import LocalSegments, World, point_segment_distance
@@ -102,6 +103,8 @@ class Simulator:
         self.time = 0.0
         self.static_contacts = 0
         self.agent_contacts = 0
+        #: onsets of robot-agent contacts, classified (see dynamic_gap.sim.contacts)
+        self.contact_log = ContactLog()
         self._touch_static = False
         self._touch_agents = np.zeros(len(self.agents), dtype=bool)
         self._update_contacts()
@@ -138,11 +141,14 @@ class Simulator:
         # Contacts at sub-instants of the step (positions interpolated linearly), so a brush
         # shorter than a planning cycle is still counted.
         robot_after, agents_after = np.array(self.robot.pose[:2]), self.agent_positions()
+        motion = ((robot_after - robot_before) / dt, (agents_after - agents_before) / dt)
         n = max(1, math.ceil(dt / self.contact_interval - 1e-9))
         for j in range(1, n + 1):
             f = j / n
             self._update_contacts(robot_before + f * (robot_after - robot_before),
-                                  agents_before + f * (agents_after - agents_before))
+                                  agents_before + f * (agents_after - agents_before),
+                                  motion, self.time - dt + f * dt)
+        self.contact_log.remember(self.time, robot_after, motion[0], agents_after)
         self._last = self._observe()
         return self._last
 
@@ -151,9 +157,11 @@ class Simulator:
         last step or reset returned)."""
         return self._last
 
-    def _update_contacts(self, p: np.ndarray | None = None, agents: np.ndarray | None = None) -> None:
+    def _update_contacts(self, p: np.ndarray | None = None, agents: np.ndarray | None = None,
+                         motion: tuple | None = None, time: float | None = None) -> None:
         """Exact disc-vs-segment and disc-vs-disc checks at robot centre ``p`` with the agents
-        at ``agents`` (default: now); touching counts as contact."""
+        at ``agents`` (default: now); touching counts as contact. ``motion`` (robot and agent
+        velocities over the step) and ``time`` classify agent contacts that begin here."""
         p = np.array(self.robot.pose[:2]) if p is None else p
         agents = self.agent_positions() if agents is None else agents
         r = self.robot.radius
@@ -168,7 +176,11 @@ class Simulator:
         touch_static = wall <= 0.0
         touch_agents = gaps <= 0.0
         self.static_contacts += int(touch_static and not self._touch_static)
-        self.agent_contacts += int(np.count_nonzero(touch_agents & ~self._touch_agents))
+        onsets = touch_agents & ~self._touch_agents
+        self.agent_contacts += int(np.count_nonzero(onsets))
+        for i in np.flatnonzero(onsets):
+            v_robot, v_agents = motion if motion is not None else (np.zeros(2), np.zeros((len(agents), 2)))
+            self.contact_log.onset(self.time if time is None else time, int(i), p, v_robot, agents[i], v_agents[i])
         self._touch_static, self._touch_agents = touch_static, touch_agents
         # clearance beyond the local wall set is only known to exceed its radius + margin
         far = self._robot_walls.radius + self._robot_walls.margin - r
