@@ -34,6 +34,7 @@ from pathlib import Path
 from dynamic_gap.metrics import OUTCOMES, summarize
 from dynamic_gap.modes import PLANNERS, ROBOTS
 from dynamic_gap.scenarios import ENVIRONMENTS, load_scenario
+from dynamic_gap.sim.reactive import AGENT_MODELS
 from dynamic_gap.trial import TrialSpec, run_spec
 
 
@@ -46,6 +47,9 @@ def add_common_arguments(p: argparse.ArgumentParser, default_json: str, default_
     p.add_argument("--seed", type=int, default=0, help="base seed of agents' speed noise and scan noise")
     p.add_argument("--seeds", type=parse_seeds, default=None,
                    help="several base seeds in one run and one table, e.g. 0-4 or 0,2,5 (replaces --seed)")
+    p.add_argument("--agent-models", nargs="+", choices=AGENT_MODELS, default=["open_loop"],
+                   help="open_loop: agents walk their routes whatever the robot does (the paper's protocol); "
+                        "reacting: they see the robot and give way (social force, dynamic_gap.sim.reactive)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel processes (default every core)")
     p.add_argument("--time-limit", type=float, default=None, help="seconds per trial (default the scenario's)")
     p.add_argument("--rate", type=float, default=10.0, help="planning rate (Hz)")
@@ -91,12 +95,13 @@ def make_specs(scenarios: list[str], agent_counts: list[int | None], args) -> li
         for agents in agent_counts:
             scenario = load_scenario(name, agents)
             pairs = scenario.trials()[: args.trials] if args.trials is not None else scenario.trials()
-            for planner in args.planners:
-                for robot in args.robots:
-                    for base in base_seeds(args):
-                        for s, g in pairs:
-                            specs.append(TrialSpec(name, agents, s, g, planner, robot, trial_seed(base, s, g),
-                                                   args.time_limit, args.rate))
+            for model in args.agent_models:
+                for planner in args.planners:
+                    for robot in args.robots:
+                        for base in base_seeds(args):
+                            for s, g in pairs:
+                                specs.append(TrialSpec(name, agents, s, g, planner, robot, trial_seed(base, s, g),
+                                                       args.time_limit, args.rate, model))
     return specs
 
 
@@ -177,15 +182,16 @@ def _indexed(item):
 
 
 def aggregate(results: list, env_label=lambda s: s.scenario) -> list[dict]:
-    """One row per (env, agents, planner, robot), in first-seen order."""
+    """One row per (env, agents, agent model, planner, robot), in first-seen order."""
     groups: dict = {}
     for spec, metrics in results:
-        key = (env_label(spec), spec.agents, spec.planner, spec.robot)
+        key = (env_label(spec), spec.agents, spec.agent_model, spec.planner, spec.robot)
         groups.setdefault(key, []).append(metrics)
     rows = []
-    for (env, agents, planner, robot), trials in groups.items():
+    for (env, agents, model, planner, robot), trials in groups.items():
         agents_count = agents if agents is not None else _agent_count(env)
-        rows.append({"env": env, "agents": agents_count, "planner": planner, "robot": robot, **summarize(trials)})
+        rows.append({"env": env, "agents": agents_count, "agent_model": model, "planner": planner, "robot": robot,
+                     **summarize(trials)})
     return rows
 
 
@@ -194,7 +200,7 @@ def _agent_count(name: str) -> int:
 
 
 def format_table(rows: list[dict]) -> str:
-    head = (f"{'env':<22}{'agents':>6}  {'planner':<12}{'robot':<10}{'trials':>6}"
+    head = (f"{'env':<22}{'agents':>6}  {'model':<10}{'planner':<12}{'robot':<10}{'trials':>6}"
             f"{'succ':>6}{'95% CI':>12}{'tout':>6}{'fail':>6}{'f+to':>6}{'hits':>6}{'into':>6}{'strk':>6}"
             f"{'t_goal':>8}{'t_ps':>7}"
             f"{'plan ms':>8}")
@@ -205,7 +211,7 @@ def format_table(rows: list[dict]) -> str:
         pm = f"{1e3 * r['mean_planner_time']:.1f}" if r["mean_planner_time"] is not None else "-"
         lo, hi = r["success_ci95"]
         ci = f"{100 * lo:.0f}-{100 * hi:.0f}%"
-        lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
+        lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['agent_model']:<10}{r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
                      + f"{r['success']:>6}{ci:>12}" + "".join(f"{r[k]:>6}" for k in OUTCOMES[1:])
                      + f"{r['collision_events']:>6}{r['contacts_drove_into']:>6}{r['contacts_struck']:>6}"
                      + f"{tg:>8}{ps:>7}{pm:>8}")
@@ -218,7 +224,7 @@ def format_table(rows: list[dict]) -> str:
 
 
 def write_outputs(rows: list[dict], results: list, args, protocol: dict) -> None:
-    trials = [{"env": s.scenario, "agents": s.agents, "planner": s.planner, "robot": s.robot, "start": s.start,
+    trials = [{"env": s.scenario, "agents": s.agents, "agent_model": s.agent_model, "planner": s.planner, "robot": s.robot, "start": s.start,
                "goal": s.goal, "seed": s.seed, **m.to_dict()} for s, m in results]
     args.json.parent.mkdir(parents=True, exist_ok=True)
     with open(args.json, "w") as f:
@@ -256,7 +262,8 @@ def run(args: argparse.Namespace) -> int:
     rows = aggregate(results)
     print(format_table(rows))
     protocol = {"envs": args.envs, "agents": args.agents, "planners": args.planners, "robots": args.robots,
-                "trials": args.trials, "seeds": base_seeds(args), "time_limit": args.time_limit, "rate": args.rate,
+                "agent_models": args.agent_models, "trials": args.trials, "seeds": base_seeds(args),
+                "time_limit": args.time_limit, "rate": args.rate,
                 "workers": args.workers, "wall_time": time.monotonic() - t0}
     write_outputs(rows, results, args, protocol)
     return 0

@@ -22,7 +22,8 @@ def _groups(rows: list[dict]) -> list[tuple[str, int]]:
 
 
 def _label(r: dict) -> str:
-    return f"{r['planner']}\n{r['robot']}"
+    model = r.get("agent_model", "open_loop")
+    return f"{r['planner']}\n{r['robot']}" + ("" if model == "open_loop" else f"\n{model}")
 
 
 def _grid(plt, n: int, height: float = 3.2):

@@ -40,15 +40,16 @@ def run(args: argparse.Namespace) -> int:
     # one start and one goal per scenario: the trials are repetitions with different seeds
     # (base + k for each base seed; `--seeds 0-7` alone is the seeds 0 to 7)
     seeds = list(dict.fromkeys(base + k for base in base_seeds(args) for k in range(args.trials)))
-    specs = [TrialSpec(name, None, 0, 0, planner, robot, seed, args.time_limit, args.rate)
-             for name in args.scenarios for planner in args.planners for robot in args.robots
-             for seed in seeds]
+    specs = [TrialSpec(name, None, 0, 0, planner, robot, seed, args.time_limit, args.rate, model)
+             for name in args.scenarios for model in args.agent_models for planner in args.planners
+             for robot in args.robots for seed in seeds]
     t0 = time.monotonic()
     results = run_specs(specs, args.workers, "bench scenarios", not args.quiet)
     rows = aggregate(results)
     print(format_table(rows))
     protocol = {"scenarios": args.scenarios, "planners": args.planners, "robots": args.robots,
-                "trials": args.trials, "seeds": seeds, "time_limit": args.time_limit, "rate": args.rate,
+                "agent_models": args.agent_models, "trials": args.trials, "seeds": seeds,
+                "time_limit": args.time_limit, "rate": args.rate,
                 "workers": args.workers, "wall_time": time.monotonic() - t0}
     write_outputs(rows, results, args, protocol)
     return 0

@@ -39,11 +39,17 @@ class TrialSpec:
     seed: int
     time_limit: float | None = None  # s; None: the scenario's
     rate: float = 10.0               # Hz
+    agent_model: str = "open_loop"   # or "reacting" (dynamic_gap.sim.reactive)
 
 
-def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int):
-    """The simulator for a trial: the scenario's walls and agents, the robot at `start`."""
+def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int, agent_model: str = "open_loop"):
+    """The simulator for a trial: the scenario's walls and agents, the robot at `start`;
+    with ``agent_model="reacting"`` the open-loop agents give way (dynamic_gap.sim.reactive)."""
     from dynamic_gap.sim import Lidar, Robot, Simulator, SocialForceAgent, WaypointAgent, World
+    from dynamic_gap.sim.reactive import AGENT_MODELS, reacting
+
+    if agent_model not in AGENT_MODELS:
+        raise ValueError(f"agent_model must be one of {', '.join(AGENT_MODELS)} (got {agent_model!r})")
 
     world = World([((s[0], s[1]), (s[2], s[3])) for s in scenario.segments])
     agents = []
@@ -51,8 +57,9 @@ def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int
         if a.type == "social_force":
             agents.append(SocialForceAgent([tuple(p) for p in a.path], a.speed, radius=a.radius))
         else:
-            agents.append(WaypointAgent([tuple(p) for p in a.path], a.speed, radius=a.radius,
-                                        speed_noise=a.speed_noise, loop=a.loop, offset=a.offset))
+            walker = WaypointAgent([tuple(p) for p in a.path], a.speed, radius=a.radius,
+                                   speed_noise=a.speed_noise, loop=a.loop, offset=a.offset)
+            agents.append(reacting(walker) if agent_model == "reacting" else walker)
     r = scenario.robot
     bot = Robot(robot, radius=r.radius, max_linear_velocity=r.max_linear_velocity,
                 max_angular_velocity=r.max_angular_velocity,
@@ -78,12 +85,12 @@ def trial_config(scenario: Scenario, planner: str, robot: str):
 def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,
               time_limit: float | None = None, rate: float = 10.0,
               observer: Callable[[Observation, PlannerOutput], None] | None = None,
-              faults=None) -> TrialMetrics:
+              faults=None, agent_model: str = "open_loop") -> TrialMetrics:
     """Runs one trial; calls ``observer(observation, planner_output)`` every cycle if given
     (the ``run`` demo records its frames so); `faults` (a dynamic_gap.sim.faults.FaultLayer)
     sits between the simulator and the planner."""
     config = trial_config(scenario, planner, robot)
-    sim = make_simulator(scenario, start, robot, config, seed)
+    sim = make_simulator(scenario, start, robot, config, seed, agent_model)
     follower = PathFollower(scenario.global_path(start, goal))
     limit = scenario.time_limit if time_limit is None else time_limit
     dt = 1.0 / rate
@@ -119,4 +126,4 @@ def run_spec(spec: TrialSpec) -> tuple[TrialSpec, TrialMetrics]:
 
     scenario = load_scenario(spec.scenario, spec.agents)
     return spec, run_trial(scenario, spec.start, spec.goal, spec.planner, spec.robot, spec.seed,
-                           spec.time_limit, spec.rate)
+                           spec.time_limit, spec.rate, agent_model=spec.agent_model)
