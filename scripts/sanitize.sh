@@ -75,8 +75,11 @@ if LD_PRELOAD="$PRELOAD" python3 -c "import ctypes; ctypes.CDLL(None).malloc(100
   echo "sanitize: LeakSanitizer did not report a deliberate leak in Python" >&2
   exit 1
 fi
+# The outcome floors (closed-loop trials, minutes in a plain build) test the planner's
+# behaviour, which the plain build's pytest run covers; here they would take ten times longer.
 # shellcheck disable=SC2086
-if ! LD_PRELOAD="$PRELOAD" python3 -m pytest -q -p no:cacheprovider ${SANITIZE_PYTEST_ARGS:-test/python} \
+if ! LD_PRELOAD="$PRELOAD" python3 -m pytest -q -p no:cacheprovider \
+    ${SANITIZE_PYTEST_ARGS:-test/python --ignore=test/python/test_outcome_floors.py} \
     > "$log" 2>&1; then
   tail -n 80 "$log"
   echo "sanitize: FAILED in pytest (log: $log)" >&2
