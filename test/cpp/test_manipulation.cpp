@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -153,6 +154,46 @@ TEST(Inflation, UninflatableGapsAreDroppedWithReasons) {
   for (Side s : kSides) EXPECT_TRUE(r.gaps[0].gap.point(s).position.allFinite());
   // Exactly at the limit r = r_infl (alpha = pi/2, h infinite): dropped, not NaN.
   EXPECT_EQ(manipulate_gaps({gap(pt(0.3, -1.0), pt(2.0, 1.0))}, {}, {}).dropped.size(), 1u);
+}
+
+TEST(Inflation, RangesJustAboveInflatedRadiusNeverBlowUp) {
+  // Property over ranges just above r_infl = 0.3 m: h = r_infl / cos(alpha) grows without
+  // bound as ||p_s|| -> r_infl (0.3001 m gives h = 11.6 m). Every gap that manipulation keeps
+  // has its inflated points within r_infl / cos(pi/3) = 2 r_infl of the real ones (the
+  // default max_inflation_angle, pi/3); the others are dropped, with their reason.
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> bearing(-0.6, 0.6), log_excess(-9.0, 0.0);
+  const double r_infl = ManipulationConfig{}.inflated_radius();
+  const double h_max = r_infl / std::cos(kPi / 3.0);
+  int kept = 0, dropped = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // One side just above r_infl (excess 1e-9 .. 1 times r_infl), the other at 2 m.
+    const double r = r_infl * (1.0 + std::pow(10.0, log_excess(rng)));
+    const Side near = i % 2 == 0 ? Side::Right : Side::Left;
+    const double b = bearing(rng);
+    const GapPoint close = pt(r, near == Side::Right ? b - 1.5 : b + 1.5);
+    const GapPoint far = pt(2.0, near == Side::Right ? b + 1.5 : b - 1.5);
+    const Gap g = near == Side::Right ? gap(close, far) : gap(far, close);
+    const ManipulationResult res = manipulate_gaps({g}, {}, ManipulationConfig{});
+    ASSERT_EQ(res.gaps.size() + res.dropped.size(), 1u);
+    if (!res.dropped.empty()) {
+      ++dropped;
+      EXPECT_FALSE(res.dropped[0].detail.empty());
+      continue;
+    }
+    ++kept;
+    for (Side s : kSides) {
+      const Vec2 inflated = res.gaps[0].gap.point(s).position;
+      ASSERT_TRUE(inflated.allFinite()) << "range " << r;
+      // Reduction may rotate the point about the robot: compare ranges, not positions.
+      const double offset = (inflate_point(g.point(s), s, r_infl).position - g.point(s).position).norm();
+      EXPECT_LE(offset, h_max + 1e-12) << "side " << static_cast<int>(s) << " range " << r
+                                       << " m: inflated " << inflated.norm() << " m from the robot";
+    }
+  }
+  // Both outcomes occur over these ranges (alpha = pi/3 at r = 0.3464 m).
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(dropped, 0);
 }
 
 TEST(Reduction, ReflexGapReducedToConvexSpanAboutItsMiddle) {

@@ -94,3 +94,32 @@ def test_radial_conversion_and_ungap_exclusion():
     assert np.array_equal(c.left.velocity, [0.2, 0.1])
     r = dg.manipulate_gaps([g])
     assert r.gaps[0].converted
+
+
+def test_ranges_just_above_inflated_radius_never_blow_up():
+    # Mirrors Inflation.RangesJustAboveInflatedRadiusNeverBlowUp: h = r_infl / cos(alpha) has no
+    # bound as ||p_s|| -> r_infl (0.3001 m gives 11.6 m); kept gaps stay within 2 r_infl
+    # (alpha <= pi/3, the default max_inflation_angle), the others are dropped with a reason.
+    rng = np.random.default_rng(20261217)
+    r_infl = dg.ManipulationConfig().inflated_radius
+    h_max = r_infl / math.cos(math.pi / 3.0)
+    kept = dropped = 0
+    for i in range(500):
+        r = r_infl * (1.0 + 10.0 ** rng.uniform(-9.0, 0.0))
+        b = rng.uniform(-0.6, 0.6)
+        if i % 2 == 0:
+            g = gap(pt(r, b - 1.5), pt(2.0, b + 1.5))
+        else:
+            g = gap(pt(2.0, b - 1.5), pt(r, b + 1.5))
+        res = dg.manipulate_gaps([g])
+        assert len(res.gaps) + len(res.dropped) == 1
+        if res.dropped:
+            dropped += 1
+            assert res.dropped[0].detail
+            continue
+        kept += 1
+        for side, p in ((dg.Side.RIGHT, g.right), (dg.Side.LEFT, g.left)):
+            assert np.all(np.isfinite(getattr(res.gaps[0].gap, side.name.lower()).position))
+            offset = np.linalg.norm(dg.inflate_point(p, side, r_infl).position - p.position)
+            assert offset <= h_max + 1e-12, f"range {r} m: inflated {offset} m from the real point"
+    assert kept > 0 and dropped > 0
