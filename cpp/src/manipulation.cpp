@@ -46,6 +46,9 @@ void ManipulationConfig::validate() const {
   require_config(std::isfinite(max_convex_span) && max_convex_span > 0.0 &&
                      max_convex_span < kPi,
                  "manipulation.max_convex_span", "in (0, pi)", max_convex_span);
+  require_config(std::isfinite(max_inflation_angle) && max_inflation_angle > 0.0 &&
+                     max_inflation_angle < kPi / 2.0,
+                 "manipulation.max_inflation_angle", "in (0, pi/2)", max_inflation_angle);
 }
 
 const char* to_string(DropReason reason) {
@@ -54,6 +57,8 @@ const char* to_string(DropReason reason) {
       return "point_too_close";
     case DropReason::SidesCross:
       return "sides_cross";
+    case DropReason::InflationDegenerate:
+      return "inflation_degenerate";
   }
   return "unknown";
 }
@@ -118,6 +123,12 @@ std::optional<DropReason> inflate_gap(const Gap& gap, const ManipulationConfig& 
     const double r = gap.point(s).position.norm();
     if (!(r > r_infl)) return DropReason::PointTooClose;
     alpha[static_cast<int>(s)] = std::asin(r_infl / r);
+  }
+  // Checked after both sides: a point within r_infl is the more basic reason.
+  for (Side s : kSides) {
+    if (alpha[static_cast<int>(s)] > config.max_inflation_angle) {
+      return DropReason::InflationDegenerate;
+    }
   }
   const double a_r = alpha[0], a_l = alpha[1];
   // Span from the positions: they are the truth, range/bearing may be stale in hand-made gaps.

@@ -16,11 +16,13 @@ void bind_manipulation(py::module_& m) {
       .def_readwrite("inflation_ratio", &ManipulationConfig::inflation_ratio)
       .def_readwrite("radial_conversion_angle", &ManipulationConfig::radial_conversion_angle)
       .def_readwrite("max_convex_span", &ManipulationConfig::max_convex_span)
+      .def_readwrite("max_inflation_angle", &ManipulationConfig::max_inflation_angle)
       .def_property_readonly("inflated_radius", &ManipulationConfig::inflated_radius)
       .def("validate", &ManipulationConfig::validate);
   py::enum_<DropReason>(m, "DropReason")
       .value("POINT_TOO_CLOSE", DropReason::PointTooClose)
-      .value("SIDES_CROSS", DropReason::SidesCross);
+      .value("SIDES_CROSS", DropReason::SidesCross)
+      .value("INFLATION_DEGENERATE", DropReason::InflationDegenerate);
   py::class_<DroppedGap>(m, "DroppedGap")
       .def_readonly("source", &DroppedGap::source)
       .def_readonly("reason", &DroppedGap::reason)

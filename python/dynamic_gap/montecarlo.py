@@ -9,8 +9,10 @@ moving gap points. Each trial ends in exactly one of
 * ``closed``      PN is feasible but the manipulated gap closes (its points cross in
                   bearing, seen from the start) before the intercept time;
 * ``collisions``  the robot comes within ``robot_radius`` of a gap point at some time before
-                  the intercept, or crosses the line through the gap points outside the
-                  segment between them (it goes round a point instead of between).
+                  the intercept (``contact``), or, for a convex gap, crosses the line through
+                  the gap points outside the segment between them (``outside``: it goes
+                  round a point instead of between), or, for a reflex gap, crosses the
+                  segment between them (``through``: the obstacle lies on that side).
 
 Sampling follows the paper: left point bearing U[pi/2, 3pi/2], right point bearing
 U[-pi/2, pi/2], ranges U[0.25, 1.0] m, velocities of uniform direction and speed U[0, 1]
@@ -140,17 +142,28 @@ def run_trial(p_r, v_r, p_l, v_l, config: dg.ManipulationConfig, robot_speed: fl
         return "infeasible", "safety_check"
     if clearance <= config.robot_radius:
         return "collisions", "contact"
-    # Passing outside: the robot crosses the line through the two gap points, from the side
-    # the robot approaches a convex gap from, at a point beyond one of them (it went round a
-    # point instead of between). A reflex gap's line lies behind the robot: no crossing test.
+    # Going round a point: the robot crosses the line through the two gap points where the
+    # obstacles are. For a convex gap (the robot starts on the positive side of the directed
+    # line p_r -> p_l) they lie beyond the points: crossing outward at a point off the segment
+    # between them is going round a point instead of between. For a reflex gap (span > pi,
+    # the robot starts on the negative side) the obstacle is the short arc from the left point
+    # round to the right one, whose chord is the segment itself: crossing the line beyond a
+    # point is free space there (the chord of two points a few dm apart, rotating as they
+    # move, sweeps the line far out across the robot's path), crossing the segment is not.
     r = p_r[None, :] + t[:, None] * v_r[None, :]
     w = p_l[None, :] + t[:, None] * v_l[None, :] - r
     q = e - r
     side = w[:, 0] * q[:, 1] - w[:, 1] * q[:, 0]
     lam = np.einsum("ij,ij->i", q, w) / np.einsum("ij,ij->i", w, w)
-    crossing = np.nonzero((side[:-1] > 0.0) & (side[1:] <= 0.0))[0] + 1
-    if np.any((lam[crossing] < 0.0) | (lam[crossing] > 1.0)):
-        return "collisions", "outside"
+    on_segment = (lam >= 0.0) & (lam <= 1.0)
+    if side[0] > 0.0:
+        crossing = np.nonzero((side[:-1] > 0.0) & (side[1:] <= 0.0))[0] + 1
+        if np.any(~on_segment[crossing]):
+            return "collisions", "outside"
+    else:
+        crossing = np.nonzero(np.sign(side[:-1]) != np.sign(side[1:]))[0] + 1
+        if np.any(on_segment[crossing]):
+            return "collisions", "through"
     if np.linalg.norm(e[-1] - (goal.position + goal.velocity * t_star)) > 1e-6:
         return "collisions", "missed_goal"  # PN did not meet the goal: a bug, never expected
     return "passed", "passed"

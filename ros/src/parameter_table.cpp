@@ -77,6 +77,8 @@ const std::vector<ParameterInfo>& parameter_table() {
        [](PlannerConfig& c) -> auto& { return c.manipulation.radial_conversion_angle; }, {}, {}, {}},
       {"manipulation.max_convex_span", ParameterType::Double, "rad", "largest span (< pi) a manipulated gap keeps",
        [](PlannerConfig& c) -> auto& { return c.manipulation.max_convex_span; }, {}, {}, {}},
+      {"manipulation.max_inflation_angle", ParameterType::Double, "rad", "gaps with a point whose inflation angle asin(r_infl/range) exceeds it are dropped (h = r_infl/cos, unbounded near r_infl)",
+       [](PlannerConfig& c) -> auto& { return c.manipulation.max_inflation_angle; }, {}, {}, {}},
       {"propagation.horizon", ParameterType::Double, "s", "ignored by the planner: set from horizon.horizon",
        [](PlannerConfig& c) -> auto& { return c.propagation.horizon; }, {}, {}, {}},
       {"propagation.step", ParameterType::Double, "s", "gap propagation step (events shorter than it can be missed); at most horizon.step",

@@ -159,12 +159,12 @@ TEST(Inflation, UninflatableGapsAreDroppedWithReasons) {
 TEST(Inflation, RangesJustAboveInflatedRadiusNeverBlowUp) {
   // Property over ranges just above r_infl = 0.3 m: h = r_infl / cos(alpha) grows without
   // bound as ||p_s|| -> r_infl (0.3001 m gives h = 11.6 m). Every gap that manipulation keeps
-  // has its inflated points within r_infl / cos(pi/3) = 2 r_infl of the real ones (the
-  // default max_inflation_angle, pi/3); the others are dropped, with their reason.
+  // has its inflated points within r_infl / cos(max_inflation_angle) of the real ones
+  // (2.92 r_infl at the default 70 deg); the others are dropped, with their reason.
   std::mt19937 rng(20261217);
   std::uniform_real_distribution<double> bearing(-0.6, 0.6), log_excess(-9.0, 0.0);
   const double r_infl = ManipulationConfig{}.inflated_radius();
-  const double h_max = r_infl / std::cos(kPi / 3.0);
+  const double h_max = r_infl / std::cos(ManipulationConfig{}.max_inflation_angle);
   int kept = 0, dropped = 0;
   for (int i = 0; i < 2000; ++i) {
     // One side just above r_infl (excess 1e-9 .. 1 times r_infl), the other at 2 m.
@@ -178,7 +178,9 @@ TEST(Inflation, RangesJustAboveInflatedRadiusNeverBlowUp) {
     ASSERT_EQ(res.gaps.size() + res.dropped.size(), 1u);
     if (!res.dropped.empty()) {
       ++dropped;
-      EXPECT_FALSE(res.dropped[0].detail.empty());
+      EXPECT_EQ(res.dropped[0].reason, DropReason::InflationDegenerate) << "range " << r;
+      EXPECT_NE(res.dropped[0].detail.find("inflation_degenerate"), std::string::npos);
+      EXPECT_GT(r_infl / r, std::sin(ManipulationConfig{}.max_inflation_angle));
       continue;
     }
     ++kept;
@@ -191,7 +193,7 @@ TEST(Inflation, RangesJustAboveInflatedRadiusNeverBlowUp) {
                                        << " m: inflated " << inflated.norm() << " m from the robot";
     }
   }
-  // Both outcomes occur over these ranges (alpha = pi/3 at r = 0.3464 m).
+  // Both outcomes occur over these ranges (alpha = 70 deg at r = 0.3193 m).
   EXPECT_GT(kept, 0);
   EXPECT_GT(dropped, 0);
 }

@@ -98,11 +98,11 @@ def test_radial_conversion_and_ungap_exclusion():
 
 def test_ranges_just_above_inflated_radius_never_blow_up():
     # Mirrors Inflation.RangesJustAboveInflatedRadiusNeverBlowUp: h = r_infl / cos(alpha) has no
-    # bound as ||p_s|| -> r_infl (0.3001 m gives 11.6 m); kept gaps stay within 2 r_infl
-    # (alpha <= pi/3, the default max_inflation_angle), the others are dropped with a reason.
+    # bound as ||p_s|| -> r_infl (0.3001 m gives 11.6 m); kept gaps stay within
+    # r_infl / cos(max_inflation_angle) (2.92 r_infl at 70 deg), the others are dropped with a reason.
     rng = np.random.default_rng(20261217)
     r_infl = dg.ManipulationConfig().inflated_radius
-    h_max = r_infl / math.cos(math.pi / 3.0)
+    h_max = r_infl / math.cos(dg.ManipulationConfig().max_inflation_angle)
     kept = dropped = 0
     for i in range(500):
         r = r_infl * (1.0 + 10.0 ** rng.uniform(-9.0, 0.0))
@@ -115,7 +115,8 @@ def test_ranges_just_above_inflated_radius_never_blow_up():
         assert len(res.gaps) + len(res.dropped) == 1
         if res.dropped:
             dropped += 1
-            assert res.dropped[0].detail
+            assert res.dropped[0].reason == dg.DropReason.INFLATION_DEGENERATE
+            assert "inflation_degenerate" in res.dropped[0].detail
             continue
         kept += 1
         for side, p in ((dg.Side.RIGHT, g.right), (dg.Side.LEFT, g.left)):

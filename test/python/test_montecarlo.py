@@ -20,9 +20,9 @@ def test_small_batch_counts():
 
 def _stressed_gap(rng):
     """A gap in the region where Experiment One's rare failures live: one point just above
-    r_infl = 0.3 m (inflation near its degenerate limit), the other anywhere in the paper's
+    r_infl = 0.3 m (0.3-0.39 m) (inflation near its degenerate limit), the other anywhere in the paper's
     range, and a reflex span (the two points close together in bearing)."""
-    near = rng.uniform(0.3, 0.32)
+    near = rng.uniform(0.3, 0.39)
     other = rng.uniform(0.25, 1.0)
     b_r = rng.uniform(-math.pi, math.pi)
     b_l = b_r + rng.uniform(5.4, 2.0 * math.pi)

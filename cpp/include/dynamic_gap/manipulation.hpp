@@ -29,6 +29,16 @@ struct ManipulationConfig {
   /// particular) are reduced to this span so that every convex combination of their points
   /// lies inside the gap; a margin below pi keeps the chord away from the robot.
   double max_convex_span = 3.0;
+  /// Largest inflation angle alpha_s = asin(r_infl/||p_s||) (rad, in (0, pi/2)) a gap point
+  /// may have. The paper's offset h_s = r_infl/cos(alpha_s) has no bound as ||p_s|| -> r_infl
+  /// (0.3001 m with r_infl = 0.3 m gives h = 11.6 m): the inflated point then leaves the
+  /// neighbourhood of the obstacle edge it stands for, and since it keeps the edge's velocity,
+  /// its fixed offset is wrong as soon as the line of sight turns. A gap with a point beyond
+  /// this angle is dropped (DropReason::InflationDegenerate). The default, 70 deg, bounds h
+  /// by 2.92 r_infl (points nearer than r_infl / sin(70 deg) = 1.064 r_infl are dropped).
+  /// Measured in Experiment One (bare PN, 300,000 trials): contacts per 1,000 trials 0.8-2.1
+  /// for alpha < 70 deg and 3.1-4.7 above, where every trial that left the gap lies.
+  double max_inflation_angle = 7.0 * kPi / 18.0;
 
   /// @brief r_infl = tau_infl * r_inscr (m).
   double inflated_radius() const { return inflation_ratio * robot_radius; }
@@ -40,9 +50,11 @@ struct ManipulationConfig {
 enum class DropReason {
   PointTooClose,  ///< ||p_s|| <= r_infl: the robot already overlaps the inflated point
   SidesCross,     ///< alpha_r + alpha_l >= span: no bearing is clear of both inflated points
+  InflationDegenerate,  ///< alpha_s > max_inflation_angle: h_s = r_infl/cos(alpha_s) unbounded
 };
 
-/// @brief Short name of a drop reason ("point_too_close", "sides_cross").
+/// @brief Short name of a drop reason ("point_too_close", "sides_cross",
+///        "inflation_degenerate").
 const char* to_string(DropReason reason);
 
 /// @brief A gap that was dropped, with the reason and a human-readable detail.
@@ -94,7 +106,9 @@ bool convert_radial_gap(Gap& gap, const ManipulationConfig& config,
 GapPoint inflate_point(const GapPoint& point, Side side, double inflated_radius);
 
 /// @brief Inflates one gap and reduces it to a convex one when its span exceeds
-///        max_convex_span. Returns the drop reason instead when it cannot be inflated.
+///        max_convex_span. Returns the drop reason instead when it cannot be inflated:
+///        a point within r_infl, a point whose inflation angle exceeds max_inflation_angle,
+///        or sides that cross.
 ///
 /// Reduction: each side's state (position and velocity) is rotated rigidly about the robot,
 /// inward, so that the span left is max_convex_span. A rigid rotation about the robot keeps
