@@ -19,14 +19,22 @@ U[-pi/2, pi/2], ranges U[0.25, 1.0] m, velocities of uniform direction and speed
 m/s; robot radius 0.20 m inflated by the manipulation stage (inflation ratio 1.5); the
 robot drives at its maximum speed, 1 m/s, along the PN heading.
 
-Known result (seed 0, 10,000 trials): 7 contact collisions. Inflation is a t = 0
-construction (each point pushed h_s across its line of sight) and the inflated points
-translate with the obstacle edges; when a gap turns and narrows a lot before the intercept,
-the fixed offset no longer lies across the robot's path and the real point comes within
-robot_radius of the robot, although the robot passes between the inflated points exactly
+Known result (seed 0, 10,000 trials): 7 contact collisions of the bare PN policy. Inflation
+is a t = 0 construction (each point pushed h_s across its line of sight) and the inflated
+points translate with the obstacle edges; when a gap turns and narrows a lot before the
+intercept, the fixed offset no longer lies across the robot's path and the real point comes
+within robot_radius of the robot, although the robot passes between the inflated points exactly
 as Theorem 1 says. The planner's pose-wise scoring rule (C(d) = inf within r_infl of an
 obstacle) rejects those trajectories; it is applied by default, ``--no-safety-check``
 runs the bare PN policy.
+Gaps with a point whose inflation angle exceeds manipulation.max_inflation_angle (70 deg, i.e.
+a point within 0.319 m for r_infl = 0.3 m) are dropped by the core as inflation_degenerate:
+h_s = r_infl/cos(alpha_s) has no bound there (4.7 m at 0.3006 m).
+A reflex gap (span > pi) is not judged by the convex gap's "outside" rule: its obstacle is the
+arc between the points the short way round, and the line through two points a few dm apart,
+rotating as they move, sweeps far across the robot's path (all 8 "outside" trials of seeds
+0-99 before this rule were reflex gaps with one point within 0.31 m of the robot, crossing
+that line 0.4-1.9 m from both points with >= 0.30 m clearance throughout).
 Since point speeds are <= 1 m/s = robot speed, the goal is never faster than the robot and
 PN is always feasible here: every "infeasible" trial is one the gap cannot be inflated for.
 
