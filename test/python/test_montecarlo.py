@@ -77,3 +77,23 @@ def test_main_writes_json(tmp_path, capsys):
     assert set(data) == {"trials", "passed", "infeasible", "closed", "collisions"}
     assert data["trials"] == 50
     assert "passed" in capsys.readouterr().out
+
+
+def _paper_trial(seed, index):
+    rng = np.random.default_rng(seed)
+    for _ in range(index + 1):
+        gap = montecarlo.sample_gap(rng)
+    return gap
+
+
+def test_reflex_gap_line_swept_across_the_robot_is_not_going_round_a_point():
+    # Seed 30, trial 2301 of the paper's sampling: a reflex gap (span 6.01 rad), right point at
+    # 0.3006 m. Its inflation is degenerate (alpha = 86.4 deg, h = 4.7 m): dropped by default.
+    gap = _paper_trial(30, 2301)
+    config = dg.ManipulationConfig()
+    assert montecarlo.run_trial(*gap, config, safety_check=True) == ("infeasible", "inflation:inflation_degenerate")
+    # Inflated anyway, the robot drives +x for 1.78 s with >= 0.30 m clearance; the line through
+    # the two points (0.1 m apart, below the robot, rotating as they move) crosses its path at
+    # x = 1.68 m, six segment lengths beyond the left point: free space, not an obstacle.
+    config.max_inflation_angle = 1.55
+    assert montecarlo.run_trial(*gap, config, safety_check=True) == ("passed", "passed")
