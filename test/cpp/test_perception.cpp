@@ -434,4 +434,60 @@ TEST(Perception, LongPauseResetsTracks) {
   EXPECT_EQ(p.track_count(), ids(reset).size());
 }
 
+// --- shared gap points ---------------------------------------------------------------------
+
+/// A full circle of 360 beams at 3 m with a free run on beams 100-129. In the first scan an
+/// object covers beams 130-131 at 2 m (the swept gap's left end is beam 130, a radial gap
+/// opens at 131/132); in the second only beam 130 remains at 2 m, so the radial gap is
+/// 130/131 and beam 130 ends both gaps. `mirrored` reflects every beam i to (360 - i) % 360.
+LaserScan shared_point_scan(int frame, bool mirrored) {
+  LaserScan s;
+  s.angle_min = -kPi;
+  s.angle_increment = kTwoPi / 360;
+  s.range_min = 0.05;
+  s.range_max = 5.0;
+  std::vector<double> r(360, 3.0);
+  for (int i = 100; i < 130; ++i) r[i] = kInf;
+  r[130] = 2.0;
+  if (frame == 0) r[131] = 2.0;
+  s.ranges.resize(360);
+  for (int i = 0; i < 360; ++i) s.ranges[i] = mirrored ? r[(360 - i) % 360] : r[i];
+  return s;
+}
+
+// One return is one physical point, whichever gaps it ends: it must be one filter. Two filters
+// on one return made the assignment choose, by list order, which of the two gap points
+// continued the track of the point seen there before; the other started at rest. The list
+// order is not mirror-symmetric, so the mirrored scene tracked the other one, and the two
+// runs saw the same point moving and static (test_perception_mirror_replay.py).
+TEST(Perception, AReturnEndingTwoGapsIsOneTrack) {
+  for (bool mirrored : {false, true}) {
+    SCOPED_TRACE(mirrored ? "mirrored" : "original");
+    const std::size_t shared = mirrored ? 230 : 130;
+    GapPerception p;
+    const PerceptionOutput first = p.update(input(shared_point_scan(0, mirrored), 0.0));
+    ASSERT_EQ(first.status, Status::Ok);
+    long before = -1;
+    for (const GapPoint* q : points(first)) {
+      if (q->beam == shared) before = q->track_id;
+    }
+    ASSERT_GE(before, 0) << "beam " << shared << " ends a gap in the first scan";
+    const PerceptionOutput second = p.update(input(shared_point_scan(1, mirrored), 0.1));
+    ASSERT_EQ(second.status, Status::Ok);
+    std::vector<const GapPoint*> at;
+    std::vector<std::size_t> beams;
+    for (const GapPoint* q : points(second)) {
+      beams.push_back(q->beam);
+      if (q->beam == shared) at.push_back(q);
+    }
+    ASSERT_EQ(at.size(), 2u) << "beam " << shared << " ends two gaps in the second scan";
+    for (const GapPoint* q : at) EXPECT_EQ(q->track_id, before);
+    EXPECT_EQ(at[0]->velocity, at[1]->velocity);
+    EXPECT_EQ(at[0]->velocity_std, at[1]->velocity_std);
+    std::sort(beams.begin(), beams.end());
+    beams.erase(std::unique(beams.begin(), beams.end()), beams.end());
+    EXPECT_EQ(p.track_count(), beams.size());
+  }
+}
+
 }  // namespace
