@@ -96,9 +96,25 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
   require_input(acc.allFinite(), "ego acceleration", "finite", acc.transpose());
   out.ego_acceleration = acc;
 
+  // One measurement per distinct return. Two gaps can end on the same beam (a swept gap
+  // ending on the return that starts a radial gap): that is one physical point, so it gets
+  // one filter. With one filter per gap point the two identical measurements tied in the
+  // assignment, which then gave the point's previous track to whichever came first in the
+  // gap list and started the other at rest; the list order is not mirror-symmetric, so a
+  // scene and its mirror image tracked the same point as moving in one and static in the
+  // other (test_perception_mirror_replay.py).
   std::vector<Vec2> current;
+  std::vector<std::size_t> measurement_of;  // per gap point, in gap order (right, left)
+  std::vector<long> measurement_at_beam(scan->size(), -1);
   for (const Gap& g : out.gaps) {
-    for (Side s : kSides) current.push_back(g.point(s).position);
+    for (Side s : kSides) {
+      long& m = measurement_at_beam[g.point(s).beam];
+      if (m < 0) {
+        m = static_cast<long>(current.size());
+        current.push_back(g.point(s).position);
+      }
+      measurement_of.push_back(static_cast<std::size_t>(m));
+    }
   }
   PointAssociation assoc;
   if (carry) {
@@ -133,7 +149,7 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
   for (Gap& g : out.gaps) {
     for (Side s : kSides) {
       GapPoint& p = g.point(s);
-      const Track& t = tracks[k++];
+      const Track& t = tracks[measurement_of[k++]];
       p.track_id = t.id;
       p.relative_velocity = t.filter.relative_velocity();
       p.velocity = t.filter.world_velocity(in.ego.linear_velocity);

@@ -64,7 +64,7 @@ class GapPerception {
   /// @brief Forgets every track (e.g. after a relocalisation).
   void reset();
   const PerceptionConfig& config() const { return config_; }
-  /// @brief Number of gap points currently tracked.
+  /// @brief Number of gap points currently tracked (a return ending two gaps counts once).
   std::size_t track_count() const { return tracks_.size(); }
 
  private:
@@ -80,7 +80,7 @@ class GapPerception {
   bool has_previous_ = false;
   double previous_time_ = 0.0;
   EgoMotion previous_ego_;
-  std::vector<Track> tracks_;  ///< in the order of the previous scan's gap points
+  std::vector<Track> tracks_;  ///< one per distinct return of the previous scan's gap points
   long next_id_ = 0;
 };
 
