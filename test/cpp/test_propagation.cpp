@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -366,6 +367,109 @@ TEST(Propagation, MirroredSceneGivesMirroredTubes) {
     ASSERT_EQ(ta.segments.size(), tb.segments.size());
     for (std::size_t k = 0; k < ta.segments.size(); ++k) {
       EXPECT_NEAR(ta.segments[k].start, tb.segments[k].start, kTol);
+      EXPECT_EQ(ta.segments[k].available, tb.segments[k].available);
+      EXPECT_EQ(ta.segments[k].gap.right().track_id, tb.segments[k].gap.left().track_id);
+      EXPECT_EQ(ta.segments[k].gap.left().track_id, tb.segments[k].gap.right().track_id);
+    }
+  }
+}
+
+// --- mirror symmetry of the extraction (Algorithm 2) ---------------------------------------
+
+namespace {
+GapPoint reflected(const GapPoint& p) {
+  return pt({p.position.x(), -p.position.y()}, {p.velocity.x(), -p.velocity.y()}, p.track_id,
+            p.ungap_id);
+}
+/// The scene reflected about the x axis: each gap (right, left) becomes (left', right') and
+/// the list is reversed, so that the gap of index g is the image of the gap of index n-1-g.
+std::vector<Gap> reflected(const std::vector<Gap>& in) {
+  std::vector<Gap> m;
+  for (auto it = in.rbegin(); it != in.rend(); ++it) m.push_back(gap(reflected(it->left()), reflected(it->right())));
+  return m;
+}
+/// Point id (2 g + side) of the image of point id in the reflected list of n gaps.
+std::size_t reflected_id(std::size_t id, std::size_t n) { return 2 * (n - 1 - id / 2) + (1 - id % 2); }
+
+/// The extracted gaps as (right id, left id, available), sorted, in the original's ids.
+std::vector<std::array<std::size_t, 3>> extracted(const std::vector<Gap>& g, double t, bool full,
+                                                 bool mirrored) {
+  std::vector<std::array<std::size_t, 3>> out;
+  for (const PropagatedGap& e : extract_propagated_gaps(g, t, full)) {
+    if (mirrored) {
+      out.push_back({reflected_id(e.left, g.size()), reflected_id(e.right, g.size()), e.available});
+    } else {
+      out.push_back({e.right, e.left, e.available});
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+// Seen at 3.1 s in the propagation of the recorded cycle below, reduced to static points:
+// counter-clockwise L5 R0 L3 L1 R2 R4 (ids 2 g + side) with L1 -> R2 an ungap (an obstacle).
+// The neighbouring pairs are R0 -> L3 (open) and R4 -> L5 (open, across -pi); L1 and R2
+// bound the obstacle and form no gap. Algorithm 2 read counter-clockwise from R0 also let L1
+// look past R2 and pair with R4 (closed), and then R2 look past the taken R4 and pair with L5
+// (open, with R4 inside it); read from the mirrored scan the same points gave the two open
+// gaps only. Pairs of neighbours are the same in both directions.
+TEST(Propagation, ExtractionPairsNeighboursInEitherDirection) {
+  const std::vector<Gap> g = {
+      gap(pt(polar_point(3, -0.80), kStill, 0), pt(polar_point(2, -0.29), kStill, 1, 0)),
+      gap(pt(polar_point(2, 0.09), kStill, 2, 0), pt(polar_point(3, -0.39), kStill, 3)),
+      gap(pt(polar_point(3, 1.59), kStill, 4), pt(polar_point(3, -2.75), kStill, 5))};
+  const std::vector<std::array<std::size_t, 3>> expected = {{{0, 3, 1}}, {{4, 5, 1}}};
+  EXPECT_EQ(extracted(g, 0.0, true, false), expected);
+  EXPECT_EQ(extracted(reflected(g), 0.0, true, true), expected);
+}
+
+// Seeded property: any set of points, in any order of sides and with ungaps between
+// neighbouring gaps, extracts to the reflection of what its mirror image extracts.
+TEST(Propagation, ExtractionOfAMirroredSceneIsMirrored) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> bearing(-kPi + 1e-3, kPi - 1e-3), range(0.5, 5.0);
+  int differing = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const std::size_t n = 1 + static_cast<std::size_t>(trial % 6);
+    std::vector<Gap> g;
+    for (std::size_t k = 0; k < n; ++k) {
+      g.push_back(gap(pt(polar_point(range(rng), bearing(rng)), kStill, static_cast<long>(2 * k)),
+                      pt(polar_point(range(rng), bearing(rng)), kStill, static_cast<long>(2 * k + 1))));
+    }
+    for (std::size_t k = 0; k + 1 < n; ++k) {  // ungaps between some neighbouring gaps
+      if (rng() % 2 == 0) continue;
+      g[k].left().ungap_id = g[k + 1].right().ungap_id = static_cast<long>(k);
+    }
+    for (bool full : {false, true}) {
+      if (extracted(g, 0.0, full, false) != extracted(reflected(g), 0.0, full, true)) ++differing;
+    }
+  }
+  EXPECT_EQ(differing, 0) << "of 4000 random extractions";
+}
+
+// The manipulated gaps of cycle 60 of test_closed_loop_is_mirror_symmetric (holonomic, with
+// the escape ranking of 668ab21 applied), as the planner propagated them: the tubes of the
+// mirrored gaps were 1, 2 and 3 segments long against 3, 3 and 4.
+TEST(Propagation, RecordedCyclePropagatesMirrorSymmetrically) {
+  const std::vector<Gap> in = {
+          gap(pt({2.0444340722925687, -2.7554890708141895}, {-0.036098556017074512, 0.24189798517213476}, 14, -1),
+              pt({1.5716423897744545, -1.184349550286782}, {-0.036098556017074512, 0.24189798517213476}, 9, 0)),
+          gap(pt({1.9542651151342372, -0.20106607492858158}, {0.101493032760963, 0.12860045317669824}, 10, 0),
+              pt({0.72323604371058248, 1.5477058308799059}, {-0.16443698520277167, -0.52761590744841835}, 11, -1)),
+          gap(pt({-0.22899508772037042, 0.65773531268122798}, {0.066016813313946654, 0.21461310995900265}, 13, -1),
+              pt({-0.55249440158844898, -0.27736876578726677}, {-0.034208646330783854, 0.0023862548903663197}, 0, -1))};
+  const std::vector<GapTube> a = propagate_gaps(in, true, PropagationConfig{});
+  const std::vector<GapTube> b = propagate_gaps(reflected(in), true, PropagationConfig{});
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE("tube " + std::to_string(i));
+    const GapTube& ta = a[i];
+    const GapTube& tb = b[b.size() - 1 - i];
+    ASSERT_EQ(ta.segments.size(), tb.segments.size());
+    for (std::size_t k = 0; k < ta.segments.size(); ++k) {
+      EXPECT_NEAR(ta.segments[k].start, tb.segments[k].start, 1e-9);
+      EXPECT_NEAR(ta.segments[k].lifespan, tb.segments[k].lifespan, 1e-9);
       EXPECT_EQ(ta.segments[k].available, tb.segments[k].available);
       EXPECT_EQ(ta.segments[k].gap.right().track_id, tb.segments[k].gap.left().track_id);
       EXPECT_EQ(ta.segments[k].gap.left().track_id, tb.segments[k].gap.right().track_id);
