@@ -88,35 +88,42 @@ bool same_ungap(const GapPoint& a, const GapPoint& b) {
   return a.ungap_id >= 0 && a.ungap_id == b.ungap_id;
 }
 
+/// Algorithm 2, read on neighbours. In the counter-clockwise order of the points, a Right
+/// point followed by a Left point is an available gap, and a Left point followed by a Right
+/// point, neither already in an available gap, is an unavailable one; two points of one
+/// ungap bound an obstacle and pair with nothing. Both conditions are about two neighbours,
+/// so they read the same in either direction and the mirrored scene (sides swapped, order
+/// reversed) gives the mirrored gaps.
+///
+/// Deviation from Algorithm 2 as written, which starts at the first Right point and lets each
+/// unassigned point look past taken points and ungap partners for the next point of the other
+/// side: what it pairs then depends on where it starts and on the direction it reads. Read
+/// counter-clockwise it paired, in L5 R0 L3 L1 R2 R4 with the ungap L1 R2, R2 with L5 across
+/// R4 (a gap with a Right point inside it) and L1 with R4, while the same points read from
+/// the mirrored scan gave the two open gaps R0 L3 and R4 L5 only; the closed-loop mirror test
+/// caught the difference (see the propagation tests). Where nothing has crossed, and where
+/// one gap's ends have crossed, both readings give the same gaps.
 std::vector<PropagatedGap> extract(const Points& pts, const std::vector<double>& bearings,
                                    bool full_circle) {
   const std::vector<std::size_t> order = pts.sorted(bearings);
   const std::size_t n = order.size();
   std::vector<PropagatedGap> out;
-  std::vector<bool> assigned(n, false);
-  std::size_t i0 = 0;
-  if (full_circle) {
-    while (i0 < n && side_of(order[i0]) != Side::Right) ++i0;
-    if (i0 == n) i0 = 0;
+  if (n < 2) return out;
+  const std::size_t pairs = full_circle ? n : n - 1;  // neighbours (k, k + 1), circularly
+  auto pairable = [&](std::size_t k, Side first) {
+    const std::size_t a = order[k], b = order[(k + 1) % n];
+    return side_of(a) == first && side_of(b) != first && !same_ungap(pts.initial(a), pts.initial(b));
+  };
+  std::vector<bool> in_available(n, false);
+  for (std::size_t k = 0; k < pairs; ++k) {
+    if (!pairable(k, Side::Right)) continue;
+    in_available[k] = in_available[(k + 1) % n] = true;
+    out.push_back({order[k], order[(k + 1) % n], true});
   }
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::size_t i = full_circle ? (i0 + a) % n : a;
-    if (assigned[i]) continue;
-    const Side si = side_of(order[i]);
-    const std::size_t reach = full_circle ? n : n - i;  // offsets 1 .. reach-1
-    for (std::size_t d = 1; d < reach; ++d) {
-      const std::size_t j = full_circle ? (i + d) % n : i + d;
-      if (assigned[j]) continue;
-      if (side_of(order[j]) == si) break;
-      if (same_ungap(pts.initial(order[i]), pts.initial(order[j]))) continue;
-      assigned[i] = assigned[j] = true;
-      if (si == Side::Right) {
-        out.push_back({order[i], order[j], true});
-      } else {
-        out.push_back({order[j], order[i], false});
-      }
-      break;
-    }
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const std::size_t next = (k + 1) % n;
+    if (in_available[k] || in_available[next] || !pairable(k, Side::Left)) continue;
+    out.push_back({order[next], order[k], false});
   }
   return out;
 }

@@ -235,9 +235,11 @@ TEST(Propagation, ExtractionSkipsUngapsAndBreaksOnSameSide) {
   EXPECT_TRUE(e[0].available && e[0].right == 2 && e[0].left == 3);
 }
 
-// Between 5.8/3 and 6.2/3 (agent 1's top has passed agent 2's top) Algorithm 2 pairs agent 2's
-// top with the static left point, although agent 1 (nearer) covers the first part of that arc:
-// it reads bearings only. No tube changes there, since the pairs keep their points.
+// At 5.8/3 agent 1's top passes agent 2's top: agent 2's bearings then lie inside agent 1's,
+// so agent 1 (nearer) hides agent 2 and its top bounds the upper opening; gap 1 changes its
+// right point to agent 1's top there. (Algorithm 2 read counter-clockwise from one end kept
+// agent 2's top until 6.2/3, and its mirror image changed at 5.8/3: the extraction now pairs
+// neighbours, which reads the same both ways.) A stays closed on its own points meanwhile.
 TEST(Propagation, PassingAgentsCloseChangeAndReopen) {
   const std::vector<Gap> in = passing_agents();
   const std::vector<GapTube> tubes = propagate_gaps(in, false, fine());
@@ -258,8 +260,8 @@ TEST(Propagation, PassingAgentsCloseChangeAndReopen) {
   expect_segment(tubes[0].segments[0], 0.0, 6.2 / 3, true, 0, 1, "0 open");
   expect_segment(tubes[0].segments[1], 6.2 / 3, 5.0 - 6.2 / 3, true, 0, 3, "0 new left");
   ASSERT_EQ(tubes[2].segments.size(), 2u);
-  expect_segment(tubes[2].segments[0], 0.0, 6.2 / 3, true, 4, 5, "1 open");
-  expect_segment(tubes[2].segments[1], 6.2 / 3, 5.0 - 6.2 / 3, true, 2, 5, "1 new right");
+  expect_segment(tubes[2].segments[0], 0.0, 5.8 / 3, true, 4, 5, "1 open");
+  expect_segment(tubes[2].segments[1], 5.8 / 3, 5.0 - 5.8 / 3, true, 2, 5, "1 new right");
 }
 
 TEST(Propagation, EarlierVersionTruncatesAtFirstChange) {
@@ -323,9 +325,12 @@ TEST(Propagation, ThirdAgentInterruptsTheGap) {
 
 // The same two agents on a full circle without the static points: A (in front) and B (the
 // rest of the circle, from agent 2's top round behind the robot to agent 1's bottom). Tubes
-// follow point identities (the association cost of a gap with itself is ~0), so after the
-// agents overlap at 5.8/3 the pair of A's points is the open gap behind the robot and the
-// pair of B's points is the closed one in front, which reopens at 7/3.
+// follow point identities (the association cost of a gap with itself is ~0). From 5.8/3 to
+// 6.2/3 agent 1 covers agent 2's bearings and the only neighbours of other sides are agent
+// 1's own two ends (one ungap): no gap is read, and both tubes are closed on their points
+// (conservative: the free arc behind is bounded by one agent's ends). From 6.2/3 the pair of
+// A's points is the open gap behind the robot and the pair of B's points is the closed one in
+// front, which reopens at 7/3.
 TEST(Propagation, FullCirclePassingAgentsFollowPointIdentities) {
   const std::vector<Gap> three = passing_agents();
   const std::vector<Gap> in = {three[1], gap(three[2].right(), three[0].left())};
@@ -334,8 +339,8 @@ TEST(Propagation, FullCirclePassingAgentsFollowPointIdentities) {
   const GapTube& a = tubes[0];
   ASSERT_EQ(a.segments.size(), 3u);
   expect_segment(a.segments[0], 0.0, 5.0 / 3, true, 2, 3, "A open");
-  expect_segment(a.segments[1], 5.0 / 3, 5.8 / 3 - 5.0 / 3, false, 2, 3, "A closed");
-  expect_segment(a.segments[2], 5.8 / 3, 5.0 - 5.8 / 3, true, 2, 3, "A's points open behind");
+  expect_segment(a.segments[1], 5.0 / 3, 6.2 / 3 - 5.0 / 3, false, 2, 3, "A closed");
+  expect_segment(a.segments[2], 6.2 / 3, 5.0 - 6.2 / 3, true, 2, 3, "A's points open behind");
   EXPECT_GT(a.segments[2].gap.angular_span(), kPi);
   const GapTube& b = tubes[1];
   ASSERT_EQ(b.segments.size(), 3u);
@@ -346,10 +351,8 @@ TEST(Propagation, FullCirclePassingAgentsFollowPointIdentities) {
 }
 
 // Mirror [STYLE: write each side once]: reflecting the interrupting scene about the x axis
-// swaps Right and Left and gives the same event times. (Algorithm 2 scans counter-clockwise
-// from one end, so it is mirror-symmetric only where its reading is unambiguous: in the
-// passing-agents scene between 5.8/3 and 6.2/3, with both agents' tops interleaved, it
-// pairs agent 2's top with the static point and the mirrored scan pairs agent 1's.)
+// swaps Right and Left and gives the same event times (see also the extraction's mirror
+// tests below).
 TEST(Propagation, MirroredSceneGivesMirroredTubes) {
   auto mirror = [](const GapPoint& p) {
     return pt({p.position.x(), -p.position.y()}, {p.velocity.x(), -p.velocity.y()}, p.track_id,
