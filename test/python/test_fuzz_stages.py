@@ -104,8 +104,11 @@ def test_perception_sequences(scans, dts, speeds):
         assert finite(out.ego_acceleration)
         for g in [*out.raw_gaps, *out.gaps]:
             assert_gap_finite(g)
-        ids = [g.point(s).track_id for g in out.gaps for s in (dg.Side.RIGHT, dg.Side.LEFT)]
-        assert len(ids) == len(set(ids)) and min(ids, default=0) >= 0
+        # One track per distinct return: two gap points share a track exactly when they are
+        # the same beam (a return ending two gaps).
+        beam_ids = {(g.point(s).beam, g.point(s).track_id) for g in out.gaps for s in (dg.Side.RIGHT, dg.Side.LEFT)}
+        assert len({b for b, _ in beam_ids}) == len(beam_ids) == len({i for _, i in beam_ids})
+        assert min((i for _, i in beam_ids), default=0) >= 0
 
 
 @given(gs=st.lists(gaps(), max_size=12), waypoint=st.tuples(st.floats(-10, 10), st.floats(-10, 10)),
