@@ -6,8 +6,18 @@ import math
 
 import numpy as np
 import pytest
-from dynamic_gap.ros import messages as msg
 from dynamic_gap.sim import Lidar
+
+# The message classes come from Debian's ROS packages: imported by the fixture, so that
+# without them this file still collects and `-m "not ros"` (the wheel's run) deselects it.
+pytestmark = pytest.mark.ros
+
+
+@pytest.fixture(scope="module")
+def msg():
+    from dynamic_gap.ros import messages
+
+    return messages
 
 
 def round_trip(m):
@@ -18,20 +28,20 @@ def round_trip(m):
     return out
 
 
-def test_stamp_has_no_float_residue():
+def test_stamp_has_no_float_residue(msg):
     assert msg.stamp(0.1 * 3).to_nsec() == 300_000_000
     assert msg.stamp(12.8).secs == 12 and msg.stamp(12.8).nsecs == 800_000_000
     assert msg.clock(2.5).clock.to_sec() == 2.5
 
 
 @pytest.mark.parametrize("yaw", [0.0, 0.7, -2.0, math.pi - 1e-6])
-def test_yaw_quaternion_round_trip(yaw):
+def test_yaw_quaternion_round_trip(msg, yaw):
     q = msg.yaw_quaternion(yaw)
     assert q.x == 0.0 and q.y == 0.0 and q.z ** 2 + q.w ** 2 == pytest.approx(1.0)
     assert msg.quaternion_yaw(q) == pytest.approx(yaw)
 
 
-def test_laser_scan_keeps_layout_and_no_return():
+def test_laser_scan_keeps_layout_and_no_return(msg):
     lidar = Lidar(beams=8, angle_min=-math.pi, angle_increment=2 * math.pi / 8, range_max=5.0)
     ranges = np.array([1.0, np.inf, 2.5, 0.04, 5.0, np.inf, 3.0, 4.0])
     m = round_trip(msg.laser_scan(lidar, ranges, 1.5, "laser", 0.1))
@@ -42,7 +52,7 @@ def test_laser_scan_keeps_layout_and_no_return():
     assert len(m.ranges) == 8 and math.isinf(m.ranges[1]) and m.ranges[3] == pytest.approx(0.04)
 
 
-def test_odometry_pose_in_odom_twist_in_base():
+def test_odometry_pose_in_odom_twist_in_base(msg):
     m = round_trip(msg.odometry((1.0, -2.0, 0.5), (0.3, 0.1, -0.4), 3.0, "odom", "base_link"))
     assert (m.header.frame_id, m.child_frame_id) == ("odom", "base_link")
     assert (m.pose.pose.position.x, m.pose.pose.position.y) == (1.0, -2.0)
@@ -50,7 +60,7 @@ def test_odometry_pose_in_odom_twist_in_base():
     assert (m.twist.twist.linear.x, m.twist.twist.linear.y, m.twist.twist.angular.z) == pytest.approx((0.3, 0.1, -0.4))
 
 
-def test_transforms():
+def test_transforms(msg):
     t = msg.tf_message(msg.transform("map", "odom", (0.0, 0.0, 0.0), 0.0),
                        msg.transform("base_link", "laser", (0.1, 0.0, math.pi), 0.0))
     t = round_trip(t)
@@ -59,20 +69,20 @@ def test_transforms():
     assert abs(msg.quaternion_yaw(t.transforms[1].transform.rotation)) == pytest.approx(math.pi)
 
 
-def test_goal_is_stamped_zero_in_the_given_frame():
+def test_goal_is_stamped_zero_in_the_given_frame(msg):
     g = round_trip(msg.goal_pose((6.3, 0.0), 0.0, "odom"))
     assert g.header.frame_id == "odom" and g.header.stamp.to_nsec() == 0
     assert (g.pose.position.x, g.pose.position.y) == (6.3, 0.0)
 
 
-def test_path_poses_face_the_next_point():
+def test_path_poses_face_the_next_point(msg):
     p = round_trip(msg.path(np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]), "odom"))
     assert [(q.pose.position.x, q.pose.position.y) for q in p.poses] == [(0, 0), (1, 0), (1, 1)]
     yaws = [msg.quaternion_yaw(q.pose.orientation) for q in p.poses]
     assert yaws == pytest.approx([0.0, math.pi / 2, math.pi / 2])
 
 
-def test_agent_markers_one_cylinder_and_arrow_per_agent_plus_robot():
+def test_agent_markers_one_cylinder_and_arrow_per_agent_plus_robot(msg):
     pos = np.array([[1.0, 2.0], [-1.0, 0.5]])
     vel = np.array([[0.0, -0.7], [0.7, 0.0]])
     m = round_trip(msg.agent_markers(pos, vel, np.array([0.25, 0.3]), 0.2, 4.0, "map", "base_link"))
@@ -89,7 +99,7 @@ def test_agent_markers_one_cylinder_and_arrow_per_agent_plus_robot():
     assert all(k.header.stamp.to_sec() == 4.0 for k in m.markers)
 
 
-def test_map_markers_walls_and_goal():
+def test_map_markers_walls_and_goal(msg):
     segs = np.array([[0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 1.0, 2.0]])
     m = round_trip(msg.map_markers(segs, (3.0, 4.0), 0.3, "map"))
     walls, goal = m.markers
@@ -98,7 +108,7 @@ def test_map_markers_walls_and_goal():
     assert (goal.pose.position.x, goal.pose.position.y) == (3.0, 4.0) and goal.scale.x == pytest.approx(0.6)
 
 
-def test_occupancy_grid_marks_the_cells_the_walls_cross():
+def test_occupancy_grid_marks_the_cells_the_walls_cross(msg):
     # 0.1 m cells, margin 0.25: origin (-0.2, -0.2), 8 x 5 cells over x in [-0.2, 0.6], y in [-0.2, 0.3]
     segs = np.array([[0.05, 0.05, 0.35, 0.05]])
     m = round_trip(msg.occupancy_grid(segs, 0.1, "map", margin=0.25))
@@ -111,7 +121,7 @@ def test_occupancy_grid_marks_the_cells_the_walls_cross():
     assert (cells == expected).all()
 
 
-def test_occupancy_grid_diagonal_wall_is_closed():
+def test_occupancy_grid_diagonal_wall_is_closed(msg):
     # a diagonal wall must not leave a corner-to-corner hole that a 4-neighbour wavefront
     # could slip through: its cells are 4-connected from one end to the other
     m = msg.occupancy_grid(np.array([[0.0, 0.0, 1.0, 1.0]]), 0.1, "map", margin=0.0)

@@ -11,6 +11,7 @@ import pytest
 from dynamic_gap import config as cfg
 
 REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.ros  # the table's printer is an executable of the colcon build
 
 
 def find_printer():
