@@ -24,13 +24,9 @@ install(DIRECTORY launch_configs DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 # The ROS-free core (cpp/ has its own CMakeLists and builds alone too).
 add_subdirectory(cpp)
 
-# Python bindings: dynamic_gap._core, next to the pure-Python package.
-find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
-set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "Python used by pybind11")
-find_package(pybind11 CONFIG REQUIRED)
-file(GLOB DYNAMIC_GAP_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/bindings/*.cpp)
-pybind11_add_module(_core MODULE ${DYNAMIC_GAP_BINDINGS})
-target_link_libraries(_core PRIVATE dynamic_gap_core)
+# Python bindings: dynamic_gap._core, next to the pure-Python package (the same target as
+# the pip wheel's, see python/CMakeLists.txt).
+include(python/bindings/core_module.cmake)
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})

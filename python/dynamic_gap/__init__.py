@@ -7,4 +7,22 @@ pure-Python modules add synthetic scenes, plotting and the command line.
 from dynamic_gap._core import *  # noqa: F401,F403 - the core's API is the package's API
 from dynamic_gap._core import InvalidConfig, InvalidInput  # noqa: F401 - named for linters
 
-__version__ = "0.1.0"
+
+
+def _version() -> str:
+    """The installed distribution's version (the wheel's dist-info, catkin's egg-info), both
+    taken from package.xml at build time; package.xml itself in a source checkout."""
+    from importlib import metadata
+
+    try:
+        return metadata.version("dynamic-gap")
+    except metadata.PackageNotFoundError:
+        import re
+        from pathlib import Path
+
+        package_xml = Path(__file__).resolve().parents[2] / "package.xml"
+        found = re.search(r"<version>([^<]+)</version>", package_xml.read_text()) if package_xml.is_file() else None
+        return found.group(1) if found else "unknown"
+
+
+__version__ = _version()

@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 from typing import Callable
 
+from dynamic_gap import __version__
 from dynamic_gap.scene import ScanGeometry, demo_scene
 
 
@@ -147,6 +148,7 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python3 -m dynamic_gap", description="Dynamic Gap local planner tools")
+    parser.add_argument("--version", action="version", version=f"dynamic_gap {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, (help_text, add_arguments, run) in COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)

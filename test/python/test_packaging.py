@@ -44,7 +44,10 @@ def test_pyproject_takes_its_version_from_package_xml():
 
 
 def test_licence_and_name_are_package_xml_ones():
-    assert PYPROJECT["project"]["license"] == PACKAGE_XML.findtext("license") == "BSD-3-Clause"
+    # {text = ...}: the form Debian 12's setuptools accepts (catkin's setup.py run reads [project]).
+    assert PYPROJECT["project"]["license"] == {"text": PACKAGE_XML.findtext("license")}
+    assert PACKAGE_XML.findtext("license") == "BSD-3-Clause"
+    assert metadata.metadata("dynamic-gap")["License"] == "BSD-3-Clause"
     assert PYPROJECT["project"]["name"].replace("-", "_") == PACKAGE_XML.findtext("name")
     assert metadata.metadata("dynamic-gap")["Name"].replace("-", "_").lower() == "dynamic_gap"
 
@@ -80,7 +83,7 @@ sys.meta_path.insert(0, HideRos())
 
 @pytest.mark.parametrize("module, needs", [
     ("dynamic_gap.ros.sim_node", "rospy"),
-    ("dynamic_gap.ros.move_base_goal", "rospy"),
+    ("dynamic_gap.ros.move_base_goal", "actionlib"),  # its first import
     ("dynamic_gap.ros.messages", "genpy"),
 ])
 def test_ros_module_without_ros_says_what_it_needs(module, needs):
@@ -95,7 +98,8 @@ else:
     assert result.returncode == 0, result.stderr
     kind, name, _, message = result.stdout.strip().split(" ", 3)
     assert kind == "RosUnavailable" and name == needs, result.stdout
-    assert f"{module} needs ROS 1" in message and f"(missing: {needs})" in message, message
+    assert f"{module} needs ROS 1's Python packages: rospy," in message, message
+    assert f"(missing: {needs})" in message, message
     assert "colcon" in message and "scripts/install_deps.sh" in message, message
 
 

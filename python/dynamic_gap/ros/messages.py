@@ -10,15 +10,19 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-import genpy
 import numpy as np
-from geometry_msgs.msg import Point, PoseStamped, Quaternion, TransformStamped, Vector3
-from nav_msgs.msg import OccupancyGrid, Odometry, Path
-from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import LaserScan
-from std_msgs.msg import ColorRGBA
-from tf2_msgs.msg import TFMessage
-from visualization_msgs.msg import Marker, MarkerArray
+
+from dynamic_gap.ros import ros_imports
+
+with ros_imports("dynamic_gap.ros.messages"):
+    import genpy
+    from geometry_msgs.msg import Point, PoseStamped, Quaternion, TransformStamped, Vector3
+    from nav_msgs.msg import OccupancyGrid, Odometry, Path
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import LaserScan
+    from std_msgs.msg import ColorRGBA
+    from tf2_msgs.msg import TFMessage
+    from visualization_msgs.msg import Marker, MarkerArray
 
 #: Height (m) of the agent and robot cylinders in RViz (display only).
 AGENT_HEIGHT = 1.7

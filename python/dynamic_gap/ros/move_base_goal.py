@@ -12,11 +12,14 @@ of each goal is logged with the sim time, for a person watching the run.
 
 from __future__ import annotations
 
-import actionlib
-import rospy
-from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import PoseStamped
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from dynamic_gap.ros import ros_imports
+
+with ros_imports("dynamic_gap.ros.move_base_goal"):
+    import actionlib
+    import rospy
+    from actionlib_msgs.msg import GoalStatus
+    from geometry_msgs.msg import PoseStamped
+    from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
 #: GoalStatus codes by name, for the log.
 STATE_NAMES = {v: k for k, v in vars(GoalStatus).items() if k.isupper() and isinstance(v, int)}

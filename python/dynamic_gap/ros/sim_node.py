@@ -19,14 +19,17 @@ import math
 import threading
 import time as wallclock
 
-import rospy
-from geometry_msgs.msg import PoseStamped, Twist
-from nav_msgs.msg import OccupancyGrid, Odometry, Path
-from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import LaserScan
-from std_msgs.msg import Bool, UInt32
-from tf2_msgs.msg import TFMessage
-from visualization_msgs.msg import MarkerArray
+from dynamic_gap.ros import ros_imports
+
+with ros_imports("dynamic_gap.ros.sim_node"):
+    import rospy
+    from geometry_msgs.msg import PoseStamped, Twist
+    from nav_msgs.msg import OccupancyGrid, Odometry, Path
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import LaserScan
+    from std_msgs.msg import Bool, UInt32
+    from tf2_msgs.msg import TFMessage
+    from visualization_msgs.msg import MarkerArray
 
 from dynamic_gap.ros import messages as msg
 from dynamic_gap.ros.sim_loop import Pacer, SimLoop, SimSettings, SimSettingsError
