@@ -8,7 +8,6 @@ from dynamic_gap._core import *  # noqa: F401,F403 - the core's API is the packa
 from dynamic_gap._core import InvalidConfig, InvalidInput  # noqa: F401 - named for linters
 
 
-
 def _version() -> str:
     """The installed distribution's version (the wheel's dist-info, catkin's egg-info), both
     taken from package.xml at build time; package.xml itself in a source checkout."""

@@ -7,13 +7,13 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
-import tomllib
 import xml.etree.ElementTree as ET
 from importlib import metadata
 from pathlib import Path
 
 import dynamic_gap
 import pytest
+import tomllib
 
 ROOT = Path(__file__).resolve().parents[2]
 PACKAGE_XML = ET.parse(ROOT / "package.xml").getroot()
