@@ -145,6 +145,7 @@ def cpp_parameter_table():
     return {row[0]: row for row in (line.split("\t") for line in out.splitlines())}
 
 
+@pytest.mark.ros  # the table comes from dynamic_gap_parameters, an executable of the colcon build
 def test_ros_layer_names_and_types_are_the_cpp_nodes():
     from dynamic_gap.config import flatten
     from dynamic_gap.ros import planner_params as pp
