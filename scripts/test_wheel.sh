@@ -30,7 +30,7 @@ py="$OUT/venv/bin/python"
 
 echo "== wheel: pip wheel . (isolated build: scikit-build-core, pybind11, cmeel-eigen from PyPI) =="
 t0=$(date +%s)
-if ! "${clean[@]}" "$py" -m pip wheel --no-deps -w "$OUT/wheelhouse" "$REPO_ROOT" > "$OUT/build.log" 2>&1; then
+if ! "${clean[@]}" "$py" -m pip wheel -v --no-deps -w "$OUT/wheelhouse" "$REPO_ROOT" > "$OUT/build.log" 2>&1; then
   tail -n 60 "$OUT/build.log"
   echo "test_wheel: the wheel did not build (log: $OUT/build.log)" >&2
   exit 1
