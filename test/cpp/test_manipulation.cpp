@@ -83,6 +83,9 @@ TEST(ManipulationConfig, InvalidFieldsNameFieldAndValue) {
   c.radial_conversion_angle = std::nan("");
   EXPECT_NE(message_of(c).find("manipulation.radial_conversion_angle"), std::string::npos);
   c = {};
+  c.max_inflation_angle = 1.6;  // h = r_infl / cos(alpha) is infinite at pi/2
+  EXPECT_EQ(message_of(c), "manipulation.max_inflation_angle must be in (0, pi/2) (got 1.6)");
+  c = {};
   c.inflation_ratio = 1.0;  // tau_infl in [1, inf): 1 is allowed
   EXPECT_NO_THROW(c.validate());
   EXPECT_THROW(manipulate_gaps({}, {}, ManipulationConfig{0.2, 0.5}), InvalidConfig);
