@@ -61,7 +61,10 @@ for a in ${WHEEL_PYTEST_ARGS:-test/python}; do
   case "$a" in -*|/*) targets+=("$a") ;; *) targets+=("$REPO_ROOT/$a") ;; esac
 done
 status=0
+# The outcome floors (minutes of closed-loop trials) check behaviour, not packaging: the
+# colcon pytest run has them.
 "${clean[@]}" DYNAMIC_GAP_REQUIRE_INSTALLED_IN="$OUT/venv" "$py" -m pytest -q -p no:cacheprovider -m "not ros" -rs \
+  --ignore="$REPO_ROOT/test/python/test_outcome_floors.py" \
   --junitxml="$OUT/pytest-wheel.xml" "${targets[@]}" > "$OUT/pytest.log" 2>&1 || status=$?
 if [ "$status" -ne 0 ]; then
   tail -n 80 "$OUT/pytest.log"

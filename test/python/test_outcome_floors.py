@@ -19,6 +19,11 @@ from dynamic_gap.trial import TrialSpec
 ROBOTS = ("holonomic", "diffdrive")
 #: (start, goal) pairs of each environment used here: one per start, goals rotated
 ENV_PAIRS = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 0), (0, 3)]
+# Successes when the floors were set (the release that merged the inflation bound, the
+# mirror-symmetric perception and propagation, and Experiment One's reflex-gap rule):
+# canonical scenarios of 16 trials per robot, environments of 18. Floors 13, 14, 13, 5.
+CANONICAL_ACHIEVED = {"holonomic": 15, "diffdrive": 16}
+ENVS_ACHIEVED = {"holonomic": 16, "diffdrive": 10}
 
 
 def floor(achieved: int, trials: int) -> int:
@@ -52,6 +57,7 @@ def test_environments_with_15_agents(robot):
 
 
 def test_floor_is_two_standard_deviations_below():
-    assert floor(32, 32) == 30    # p = 1: the margin is at least 2 trials
-    assert floor(14, 18) == 10    # sqrt(18 * 14/18 * 4/18) = 1.76 -> 14 - 3.53 = 10.47
-    assert floor(9, 18) == 4      # sqrt(4.5) = 2.12 -> 9 - 4.24 = 4.76
+    assert floor(16, 16) == 14    # p = 1: the margin is at least 2 trials
+    assert floor(15, 16) == 13    # sqrt(16 * 15/16 * 1/16) = 0.97 < 1 -> 15 - 2
+    assert floor(16, 18) == 13    # sqrt(18 * 16/18 * 2/18) = 1.33 -> 16 - 2.67 = 13.33
+    assert floor(10, 18) == 5     # sqrt(18 * 10/18 * 8/18) = 2.11 -> 10 - 4.22 = 5.78
