@@ -211,7 +211,8 @@ def format_table(rows: list[dict]) -> str:
         pm = f"{1e3 * r['mean_planner_time']:.1f}" if r["mean_planner_time"] is not None else "-"
         lo, hi = r["success_ci95"]
         ci = f"{100 * lo:.0f}-{100 * hi:.0f}%"
-        lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['agent_model']:<10}{r['planner']:<12}{r['robot']:<10}{r['trials']:>6}"
+        lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['agent_model']:<10}{r['planner']:<12}{r['robot']:<10}"
+                     + f"{r['trials']:>6}"
                      + f"{r['success']:>6}{ci:>12}" + "".join(f"{r[k]:>6}" for k in OUTCOMES[1:])
                      + f"{r['collision_events']:>6}{r['contacts_drove_into']:>6}{r['contacts_struck']:>6}"
                      + f"{tg:>8}{ps:>7}{pm:>8}")
@@ -224,8 +225,8 @@ def format_table(rows: list[dict]) -> str:
 
 
 def write_outputs(rows: list[dict], results: list, args, protocol: dict) -> None:
-    trials = [{"env": s.scenario, "agents": s.agents, "agent_model": s.agent_model, "planner": s.planner, "robot": s.robot, "start": s.start,
-               "goal": s.goal, "seed": s.seed, **m.to_dict()} for s, m in results]
+    trials = [{"env": s.scenario, "agents": s.agents, "agent_model": s.agent_model, "planner": s.planner,
+               "robot": s.robot, "start": s.start, "goal": s.goal, "seed": s.seed, **m.to_dict()} for s, m in results]
     args.json.parent.mkdir(parents=True, exist_ok=True)
     with open(args.json, "w") as f:
         json.dump({"protocol": protocol, "results": rows, "trials": trials}, f, indent=1)

@@ -111,13 +111,15 @@ def aggregate(records: list[dict]) -> list[dict]:
 
 def format_table(rows: list[dict]) -> str:
     head = (f"{'variant':<16}{'trials':>7}" + "".join(f"{k[:6]:>8}" for k in ("succ", "tout", "fail", "f+to"))
-            + f"{'coll':>6}{'into':>6}{'strk':>6}{'popup':>6}{'t_goal':>8}{'d_succ':>8}{'skipped':>9}{'errors':>7}  description")
+            + f"{'coll':>6}{'into':>6}{'strk':>6}{'popup':>6}{'t_goal':>8}{'d_succ':>8}{'skipped':>9}{'errors':>7}"
+            + "  description")
     lines = [head, "-" * len(head)]
     for r in rows:
         tg = f"{r['mean_time_to_goal']:.1f}" if r.get("mean_time_to_goal") is not None else "-"
         ds = f"{r['success_delta']:+d}" if r["success_delta"] is not None else "-"
         lines.append(f"{r['variant']:<16}{r['trials']:>7}" + "".join(f"{r.get(k, 0):>8}" for k in OUTCOMES)
-                     + f"{r.get('collisions', 0):>6}{r.get('contacts_drove_into', 0):>6}{r.get('contacts_struck', 0):>6}"
+                     + f"{r.get('collisions', 0):>6}{r.get('contacts_drove_into', 0):>6}"
+                     + f"{r.get('contacts_struck', 0):>6}"
                      + f"{r['popup_contacts']:>6}{tg:>8}{ds:>8}"
                      + f"{r['skipped_cycles']:>9}{r['errors']:>7}  {r['description']}")
     lines.append("coll: collision events (static + agent); into / strk: agent contacts the robot drove into / was "
