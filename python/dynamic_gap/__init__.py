@@ -10,7 +10,8 @@ from dynamic_gap._core import InvalidConfig, InvalidInput  # noqa: F401 - named 
 
 def _version() -> str:
     """The installed distribution's version (the wheel's dist-info, catkin's egg-info), both
-    taken from package.xml at build time; package.xml itself in a source checkout."""
+    taken from package.xml at build time; package.xml itself in a source checkout or a catkin
+    devel space (whose package path holds the source directory, python/dynamic_gap)."""
     from importlib import metadata
 
     try:
@@ -19,9 +20,12 @@ def _version() -> str:
         import re
         from pathlib import Path
 
-        package_xml = Path(__file__).resolve().parents[2] / "package.xml"
-        found = re.search(r"<version>([^<]+)</version>", package_xml.read_text()) if package_xml.is_file() else None
-        return found.group(1) if found else "unknown"
+        roots = [Path(__file__).resolve().parents[2]] + [Path(p).resolve().parents[1] for p in __path__]
+        for package_xml in (r / "package.xml" for r in roots):
+            found = re.search(r"<version>([^<]+)</version>", package_xml.read_text()) if package_xml.is_file() else None
+            if found:
+                return found.group(1)
+        return "unknown"
 
 
 __version__ = _version()

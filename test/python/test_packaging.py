@@ -23,6 +23,16 @@ PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
 ROS_MODULE = re.compile(r"^(rospy|genpy|roslib|rosgraph|roslaunch|rospkg|actionlib|tf2_ros|\w+_msgs)(\.|$)")
 
 
+def installed_metadata():
+    """The installed distribution's metadata; None only in a catkin devel space (colcon test
+    imports the package from build/.../devel, which has no dist-info or egg-info)."""
+    try:
+        return metadata.metadata("dynamic-gap")
+    except metadata.PackageNotFoundError:
+        assert "devel" in Path(dynamic_gap.__file__).parts, f"no metadata for {dynamic_gap.__file__}"
+        return None
+
+
 def run_python(code: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
 
@@ -32,7 +42,8 @@ def test_version_is_package_xml_version():
     assert re.fullmatch(r"\d+\.\d+\.\d+", version), version
     assert dynamic_gap.__version__ == version
     # The installed distribution's metadata (wheel: dist-info, catkin: egg-info) says the same.
-    assert metadata.version("dynamic-gap") == version
+    meta = installed_metadata()
+    assert meta is None or meta["Version"] == version
 
 
 def test_pyproject_takes_its_version_from_package_xml():
@@ -47,9 +58,11 @@ def test_licence_and_name_are_package_xml_ones():
     # {text = ...}: the form Debian 12's setuptools accepts (catkin's setup.py run reads [project]).
     assert PYPROJECT["project"]["license"] == {"text": PACKAGE_XML.findtext("license")}
     assert PACKAGE_XML.findtext("license") == "BSD-3-Clause"
-    assert metadata.metadata("dynamic-gap")["License"] == "BSD-3-Clause"
     assert PYPROJECT["project"]["name"].replace("-", "_") == PACKAGE_XML.findtext("name")
-    assert metadata.metadata("dynamic-gap")["Name"].replace("-", "_").lower() == "dynamic_gap"
+    meta = installed_metadata()
+    if meta is not None:  # the wheel's and the install space's
+        assert meta["License"] == "BSD-3-Clause"
+        assert meta["Name"].replace("-", "_").lower() == "dynamic_gap"
 
 
 def test_cli_prints_the_version():
