@@ -84,6 +84,12 @@ class WaypointAgent:
                 s, self._dir = -s, 1.0
         self._s = s
 
+    def next_vertex(self) -> int:
+        """Index (into the path's vertices, closing vertex excluded) of the vertex the agent is
+        walking toward."""
+        i = self._segment(self._s) + (1 if self._dir > 0.0 else 0)
+        return i % len(self.path)
+
     def _segment(self, s: float) -> int:
         i = bisect.bisect_right(self._cum, s) - 1
         return min(max(i, 0), len(self._lengths) - 1)

@@ -29,7 +29,7 @@ def reacting(agent: WaypointAgent, robot_strength: float = 3.0) -> SocialForceAg
     if len(route) < 2 or looped.length <= 0.0:
         return SocialForceAgent(route[:1], agent.speed, radius=agent.radius, start=route[0],
                                 robot_strength=robot_strength)
-    nxt = (looped._segment(looped._s) + 1) % len(route)
+    nxt = looped.next_vertex()
     goals = np.vstack([route[nxt:], route[:nxt]])
     return SocialForceAgent(goals, agent.speed, radius=agent.radius, start=looped.position, loop=True,
                             max_speed=agent.max_speed, robot_strength=robot_strength)
