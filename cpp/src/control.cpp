@@ -63,6 +63,29 @@ Reference reference_at(const Trajectory& trajectory, double time) {
   return ref;
 }
 
+Trajectory remaining_in_robot_frame(const Trajectory& planned, double elapsed, const Vec2& position,
+                                    double yaw) {
+  Trajectory out;
+  out.source = planned.source;
+  out.index = planned.index;
+  if (planned.empty()) return out;
+  const Mat2 to_robot = rotation(-yaw);
+  const auto in_robot = [&](double time, const Vec2& p, double heading, const Vec2& v) {
+    return TrajectoryPoint{time, to_robot * (p - position), wrap_angle(heading - yaw), to_robot * v};
+  };
+  // A sample less than this after now is the reference itself: elapsed = 0.1 + 0.2 + 0.2
+  // lands a rounding error before the sample at 0.5 s, and a 1e-17 s interval to it would
+  // make its chord velocity (and yaw rate) the rounding error over 1e-17 s.
+  constexpr double kSameTime = 1e-9;  // s
+  const Reference now = reference_at(planned, elapsed);
+  out.points.push_back(in_robot(0.0, now.position, now.heading, now.velocity));
+  for (const TrajectoryPoint& p : planned.points) {
+    if (p.time > elapsed + kSameTime)
+      out.points.push_back(in_robot(p.time - elapsed, p.position, p.heading, p.velocity));
+  }
+  return out;
+}
+
 namespace {
 
 /// The holonomic law before acceleration limits: body velocity and yaw rate.

@@ -10,6 +10,8 @@ namespace dynamic_gap {
 void FeasibilityConfig::validate() const {
   require_config(std::isfinite(lifespan_margin) && lifespan_margin >= 0.0,
                  "feasibility.lifespan_margin", "finite and >= 0", lifespan_margin);
+  require_config(std::isfinite(static_speed) && static_speed >= 0.0, "feasibility.static_speed",
+                 "finite and >= 0", static_speed);
 }
 
 const char* to_string(Infeasibility reason) {
@@ -20,11 +22,22 @@ const char* to_string(Infeasibility reason) {
     case Infeasibility::Kinematic: return "kinematic";
     case Infeasibility::ClosesFirst: return "closes_first";
     case Infeasibility::PassesOutside: return "passes_outside";
+    case Infeasibility::Unreachable: return "unreachable";
   }
   return "unknown";
 }
 
 namespace {
+
+/// Whether the goal of the tube's segment k may be reached after the horizon: the last
+/// segment of an untruncated tube whose gap outlives the horizon (static, or every gap when
+/// the horizon is not to be treated as the gap's end).
+bool beyond_horizon_allowed(const GapTube& tube, long k, const FeasibilityConfig& config) {
+  if (k < 0 || k + 1 != static_cast<long>(tube.segments.size()) || tube.truncated) return false;
+  if (!config.reject_beyond_horizon) return true;
+  const Gap& g = tube.segments[static_cast<std::size_t>(k)].gap;
+  return g.right().velocity.norm() < config.static_speed && g.left().velocity.norm() < config.static_speed;
+}
 
 FeasibilityResult attempt(const GapTube& tube, std::size_t k, const Vec2& robot, double robot_speed,
                           std::optional<Vec2> waypoint, const FeasibilityConfig& config) {
@@ -54,8 +67,11 @@ FeasibilityResult attempt(const GapTube& tube, std::size_t k, const Vec2& robot,
     return r;
   }
   const bool last = k + 1 == tube.segments.size();
-  const bool open_ended = last && !tube.truncated && !config.reject_beyond_horizon;
-  if (!open_ended && r.interception.time > seg.lifespan - config.lifespan_margin) {
+  // The last segment of an untruncated tube ends at the horizon, where the gap does not die:
+  // no latency margin there.
+  const bool open_ended = last && !tube.truncated;
+  const double allowed = seg.lifespan - (open_ended ? 0.0 : config.lifespan_margin);
+  if (!beyond_horizon_allowed(tube, static_cast<long>(k), config) && r.interception.time > allowed) {
     r.failure = Infeasibility::ClosesFirst;
     const char* what = last ? (tube.truncated ? "changes" : "reaches the horizon")
                             : (tube.segments[k + 1].available ? "is interrupted" : "closes");
@@ -122,6 +138,62 @@ std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,
   std::vector<FeasibilityResult> out;
   out.reserve(tubes.size());
   for (const GapTube& t : tubes) out.push_back(evaluate_tube(t, robot_speed, waypoint, config));
+  return out;
+}
+
+FeasibilityResult evaluate_tube(const GapTube& tube, const RolloutConfig& robot,
+                                const StartMotion& start, std::optional<Vec2> waypoint,
+                                const FeasibilityConfig& config) {
+  robot.validate();
+  FeasibilityResult r = evaluate_tube(tube, robot.max_speed, waypoint, config);
+  if (!r.feasible) return r;
+  Trajectory limited;
+  try {
+    limited = rollout_tube(tube, robot, waypoint, start);
+  } catch (const InvalidInput&) {
+    // A segment the robot would still have to traverse has no goal (span >= pi).
+    r.feasible = false;
+    r.failure = Infeasibility::NotConvex;
+    r.reason = "a segment of the tube is not convex: no goal to roll out toward";
+    return r;
+  }
+  r.reach_time = limited.arrival_time;
+  std::ostringstream why;
+  why << "from its present speed " << start.velocity.norm() << " m/s, at most "
+      << robot.max_linear_acceleration << " m/s^2";
+  if (robot.model == RobotModel::DifferentialDrive) why << " and turning at most " << robot.max_angular_velocity << " rad/s";
+  if (!limited.arrival_time && beyond_horizon_allowed(tube, r.segment, config)) return r;
+  if (!limited.arrival_time) {
+    why << ", the robot does not reach the goal within the horizon (" << robot.horizon
+        << " s; PN at full speed from rest: t=" << r.arrival_time() << " s)";
+  } else {
+    const std::size_t k = static_cast<std::size_t>(limited.arrival_segment);
+    const TubeSegment& seg = tube.segments.at(k);
+    const bool open_ended = k + 1 == tube.segments.size() && !tube.truncated;
+    const double deadline =
+        open_ended ? robot.horizon : seg.start + seg.lifespan - config.lifespan_margin;
+    if (*limited.arrival_time <= deadline + 1e-9) return r;
+    why << ", the robot reaches the goal of segment " << k << " at t=" << *limited.arrival_time
+        << " s, after t=" << deadline << " s (the gap's end at t=" << seg.start + seg.lifespan
+        << " s minus feasibility.lifespan_margin)";
+  }
+  r.feasible = false;
+  r.failure = Infeasibility::Unreachable;
+  r.reason = why.str();
+  return r;
+}
+
+bool arrives_by(const Trajectory& limited, double deadline) {
+  return limited.arrival_time && *limited.arrival_time <= deadline + 1e-9;
+}
+
+std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,
+                                              const RolloutConfig& robot, const StartMotion& start,
+                                              std::optional<Vec2> waypoint,
+                                              const FeasibilityConfig& config) {
+  std::vector<FeasibilityResult> out;
+  out.reserve(tubes.size());
+  for (const GapTube& t : tubes) out.push_back(evaluate_tube(t, robot, start, waypoint, config));
   return out;
 }
 

@@ -26,6 +26,9 @@ constexpr double kMinEvasiveRun = 0.1;
 /// overflow (a finite path point at 1e300 m made every terminal cost infinite).
 constexpr double kMaxPathDistance = 1e6;
 
+/// How far the tracking reference may run ahead of the robot's progress along the plan (s).
+constexpr double kMaxReferenceLead = 0.2;
+
 /// Milliseconds since a start point; diagnostics only.
 class Stopwatch {
  public:
@@ -138,14 +141,25 @@ void GoalConfig::validate() const {
   require_positive(xy_tolerance, "goal.xy_tolerance");
 }
 
+PlannerConfig::PlannerConfig() {
+  perception.detection.min_gap_width = 0.0;  // kMinGapWidthPerRadius * robot.radius
+  rollout.pass_distance = 0.0;                // kPassDistancePerRadius * robot.radius
+}
+
 PlannerConfig PlannerConfig::resolved() const {
   PlannerConfig c = *this;
+  // 0 = not set: follows the robot's size.
+  if (c.perception.detection.min_gap_width == 0.0)
+    c.perception.detection.min_gap_width = kMinGapWidthPerRadius * robot.radius;
+  if (c.rollout.pass_distance == 0.0) c.rollout.pass_distance = kPassDistancePerRadius * robot.radius;
   c.manipulation.robot_radius = robot.radius;
   c.manipulation.inflation_ratio = robot.inflation_ratio;
   c.scoring.inflated_radius = c.projection.min_clearance = robot.radius * robot.inflation_ratio;
   c.rollout.model = c.control.model = robot.model;
   c.rollout.max_speed = c.control.max_linear_velocity = robot.max_linear_velocity;
   c.rollout.max_angular_velocity = c.control.max_angular_velocity = robot.max_angular_velocity;
+  c.rollout.max_linear_acceleration = c.control.max_linear_acceleration;
+  c.rollout.max_angular_acceleration = c.control.max_angular_acceleration;
   c.rollout.horizon = c.propagation.horizon = c.scan_propagation.horizon = horizon.horizon;
   c.rollout.step = c.scan_propagation.step = horizon.step;
   // Propagation samples events finer than the trajectory (it bisects each change); it must
@@ -181,10 +195,12 @@ void Planner::reset() {
   perception_.reset();
   current_.reset();
   perceived_.reset();
+  last_plan_time_.reset();
 }
 
 std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceived,
                                                  PlannerOutput& out, const Vec2& waypoint,
+                                                 const StartMotion& start,
                                                  std::vector<std::array<long, 2>>& ids) {
   Stopwatch watch;
   const bool dynamic = config_.mode != PlannerMode::StaticGap;
@@ -203,8 +219,7 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   out.tubes = propagate_gaps(manipulated, perceived.full_circle, config_.propagation);
   out.timings.propagation = watch.lap();
 
-  out.feasibility = evaluate_tubes(out.tubes, config_.robot.max_linear_velocity, waypoint,
-                                   config_.feasibility);
+  out.feasibility = evaluate_tubes(out.tubes, config_.rollout, start, waypoint, config_.feasibility);
   out.timings.feasibility = watch.lap();
 
   std::vector<Trajectory> candidates;
@@ -234,6 +249,8 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
     const std::optional<GapGoal> goal = place_ungap_goal(
         right_end, left_end, config_.manipulation.inflated_radius(), waypoint);
     if (!goal) continue;
+    // The same kinematic check as for tubes: reached from the present motion in the horizon.
+    if (!arrives_by(rollout_ungap(*goal, config_.rollout, start), config_.horizon.horizon)) continue;
     Trajectory t = rollout_ungap(*goal, config_.rollout);
     t.source = TrajectorySource::Ungap;
     t.index = static_cast<long>(u);
@@ -257,6 +274,7 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
 }
 
 long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
+                                     const StartMotion& start,
                                      std::vector<std::array<long, 2>>& ids) {
   // When staying put is itself unsafe, or when the robot is boxed in: every candidate
   // collides at its first pose, i.e. the robot stands so close to something (a table
@@ -283,6 +301,8 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     for (double fraction : kEvasiveStops) {
       const double d = fraction * run;
       if (d < kMinEvasiveRun) continue;
+      // Reached (at rest) from the present motion within the horizon, as for tubes.
+      if (!arrives_by(rollout_to_rest(d * u, config_.rollout, start), config_.horizon.horizon)) continue;
       Trajectory t = rollout_to_rest(d * u, config_.rollout);
       t.index = k;
       evasive.push_back(std::move(t));
@@ -301,24 +321,66 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   return best;
 }
 
+namespace {
+
+/// Time of the point of `plan` nearest to `p`, among the points planned up to `until`; the
+/// latest of equally near ones (a unicycle plan turning in place stays at one position).
+double progress_along(const Trajectory& plan, const Vec2& p, double until) {
+  const auto& pts = plan.points;
+  double best_time = pts.front().time;
+  double best = (pts.front().position - p).squaredNorm();
+  for (std::size_t k = 1; k < pts.size() && pts[k - 1].time < until; ++k) {
+    const TrajectoryPoint& a = pts[k - 1];
+    const TrajectoryPoint& b = pts[k];
+    const double t_end = std::min(b.time, until);
+    const double dt = b.time - a.time;
+    const Vec2 end = dt > 0.0 ? Vec2(a.position + (t_end - a.time) / dt * (b.position - a.position)) : b.position;
+    const Vec2 d = end - a.position;
+    const double len2 = d.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp((p - a.position).dot(d) / len2, 0.0, 1.0) : 1.0;
+    const double dist = (a.position + s * d - p).squaredNorm();
+    if (dist <= best + 1e-12) {
+      best = std::min(best, dist);
+      best_time = a.time + s * (t_end - a.time);
+    }
+  }
+  return best_time;
+}
+
+}  // namespace
+
 Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double time) const {
-  // Current robot pose in the planning frame of the tracked trajectory.
+  // Current robot pose in the planning frame of the tracked trajectory; the reference is the
+  // plan at its own time since planning, so an offset from it is fed back by the controller.
   const Mat2 to_planning = rotation(-t.origin.yaw);
   const Vec2 position = to_planning * (now.position - t.origin.position);
-  const double yaw = wrap_angle(now.yaw - t.origin.yaw);
-  const Mat2 to_now = rotation(-yaw);
   const double elapsed = time - t.planned_at;
-  Trajectory out;
-  out.source = t.trajectory.source;
-  out.index = t.trajectory.index;
-  out.points.push_back({0.0, Vec2::Zero(), 0.0, Vec2::Zero()});
-  for (const TrajectoryPoint& p : t.trajectory.points) {
-    if (p.time <= elapsed) continue;
-    out.points.push_back({p.time - elapsed, to_now * (p.position - position),
-                          wrap_angle(p.heading - yaw), to_now * p.velocity});
-  }
-  if (out.points.size() > 1) out.points.front().velocity = out.points[1].velocity;
-  return out;
+  // ... but at most kMaxReferenceLead ahead of the robot's progress along it. The rollout
+  // starts at full speed, which a robot under acceleration limits cannot: at 1 m/s and
+  // 1 m/s^2 it falls 0.5 m (0.5 s) behind, the tracker (already at the speed limit) never
+  // makes that up, and the remaining plan was re-scored as if the robot were 0.5 m further
+  // on. Tracked on the clock alone, the canonical intersection (holonomic) timed out and
+  // corridor_approaching collided; lateral and heading errors are fed back either way.
+  const double progress = t.trajectory.empty() ? elapsed : progress_along(t.trajectory, position, elapsed);
+  const double reference_time = std::min(elapsed, progress + kMaxReferenceLead);
+  return remaining_in_robot_frame(t.trajectory, reference_time, position,
+                                  wrap_angle(now.yaw - t.origin.yaw));
+}
+
+double Planner::command_period(double time) {
+  // The acceleration step is a * (time the command is held). That is the time to the next
+  // cycle, unknown yet: the time since the previous cycle stands in for it (a loop at 10 Hz
+  // with the fixed 0.2 s period accelerated at twice the limit). Bounded by control_period,
+  // which is also the value without a measurement: the first cycle, after reset(), after
+  // the clock went back, or after a pause longer than control_period (a stalled loop says
+  // nothing about the next hold, and a * pause would allow any jump).
+  const double nominal = config_.control.control_period;
+  if (!std::isfinite(time)) return nominal;
+  const std::optional<double> previous = last_plan_time_;
+  last_plan_time_ = time;
+  if (!previous) return nominal;
+  const double measured = time - *previous;
+  return measured > 0.0 && measured <= nominal ? measured : nominal;
 }
 
 bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
@@ -378,8 +440,9 @@ PlannerOutput Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& pat
     rule << "finite and >= the latest scan's time " << perceived_time_;
     return stopped(std::move(out), Status::InvalidTime, detail::describe("plan time", rule.str(), time));
   }
+  const double period = command_period(time);
   try {
-    out = plan_on(*perceived_, perceived_ego_, odom_pose, path, time);
+    out = plan_on(*perceived_, perceived_ego_, odom_pose, path, time, period);
   } catch (const InvalidInput& e) {
     // A stage refused data that passed the checks above (degenerate geometry): stop rather
     // than act on it, and say which check fired.
@@ -393,7 +456,8 @@ PlannerOutput Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& pat
 }
 
 PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& ego,
-                               const Pose2& odom_pose, const std::vector<Vec2>& path, double time) {
+                               const Pose2& odom_pose, const std::vector<Vec2>& path, double time,
+                               double period) {
   Stopwatch watch;
   PlannerOutput out;
   if (perceived.status != Status::Ok) {
@@ -425,7 +489,8 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
   out.waypoint = local_waypoint(path, config_.goal.waypoint_distance);
 
   std::vector<std::array<long, 2>> ids;
-  out.candidates = make_candidates(perceived, out, out.waypoint, ids);
+  const StartMotion start{ego.linear_velocity, ego.angular_velocity};
+  out.candidates = make_candidates(perceived, out, out.waypoint, start, ids);
   watch.lap();
 
   std::vector<GapPoint> points;
@@ -478,7 +543,7 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     // first benchmark run happened that way), so when the propagated scans say standing
     // still collides, straight escapes in every direction are scored as well and the best
     // safe one is taken; it is kept until a gap, ungap or waypoint trajectory is safe again.
-    chosen = add_evasive_candidates(*perceived.scan, out, ids);
+    chosen = add_evasive_candidates(*perceived.scan, out, start, ids);
   }
   if (out.switch_decision.switch_trajectory) {
     if (chosen < 0) {
@@ -499,7 +564,9 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
   RobotState state;
   state.velocity = ego.linear_velocity;
   state.angular_velocity = ego.angular_velocity;
-  const Command raw = track(out.chosen, 0.0, state, config_.control);
+  ControlConfig control = config_.control;
+  control.control_period = period;
+  const Command raw = track(out.chosen, 0.0, state, control);
   const ProjectionResult safe =
       project_command(raw, obstacle_points(*perceived.scan), config_.robot.model, config_.projection);
   out.command = safe.command;

@@ -24,6 +24,10 @@ void RolloutConfig::validate() const {
                  ">= 0", pass_distance);
   require_config(std::isfinite(trail_gain) && trail_gain >= 0.0, "rollout.trail_gain", ">= 0",
                  trail_gain);
+  require_config(std::isfinite(max_linear_acceleration) && max_linear_acceleration > 0.0,
+                 "rollout.max_linear_acceleration", "> 0", max_linear_acceleration);
+  require_config(std::isfinite(max_angular_acceleration) && max_angular_acceleration > 0.0,
+                 "rollout.max_angular_acceleration", "> 0", max_angular_acceleration);
 }
 
 namespace {
@@ -48,26 +52,54 @@ struct Tick {
 /// records trajectory points on the sample grid and at the start of every phase.
 class Roller {
  public:
-  explicit Roller(const RolloutConfig& c) : c_(c) { c_.validate(); }
+  Roller(const RolloutConfig& c, const std::optional<StartMotion>& start) : c_(c) {
+    c_.validate();
+    if (start) {
+      require_input(start->velocity.allFinite() && std::isfinite(start->angular_velocity),
+                    "start", "finite", start->velocity.transpose());
+      limited_ = true;
+      velocity_ = start->velocity;  // the body frame at planning time is the planning frame
+      speed_ = c_.model == RobotModel::DifferentialDrive ? start->velocity.x() : start->velocity.norm();
+      yaw_rate_ = start->angular_velocity;
+      if (c_.model == RobotModel::Holonomic && speed_ > kSpeedEps) yaw_ = bearing_of(velocity_);
+    }
+  }
 
   double time() const { return t_; }
   bool at_horizon() const { return t_ >= c_.horizon - kTimeEps; }
 
-  /// PN toward `goal` (at goal.position at time t0) until it is met or t_end.
+  /// PN toward `goal` (at goal.position at time t0) until it is met or t_end; with
+  /// `stop`, the robot is to stand at the (static) goal: a limited rollout brakes for it.
   /// @return whether the goal was met.
-  bool approach(const GapGoal& goal, double t0, double t_end) {
+  bool approach(const GapGoal& goal, double t0, double t_end, long segment = 0, bool stop = false) {
     new_phase();
     t_end = std::min(t_end, c_.horizon);
     pass_heading_ = yaw_;
     while (t_ < t_end - kTimeEps) {
       const Vec2 rel = goal_at(goal, t0, t_) - p_;
-      if (rel.norm() < 1e-9) return true;
+      if (rel.norm() < 1e-9) return arrived(segment);
       const Interception pn = parallel_navigation(rel, goal.velocity, c_.max_speed);
       // Where PN has no solution: re-aim at the goal's current position (pure pursuit).
       const double aim = pn.feasible ? pn.heading : bearing_of(rel);
       pass_heading_ = aim;
-      const Tick cmd = command(c_.max_speed * unit(aim), std::nullopt);
       double dt = tick_length(t_end);
+      if (limited_) {
+        const double speed = stop ? std::min(c_.max_speed, stopping_speed(rel.norm(), dt)) : c_.max_speed;
+        const Tick cmd = command(speed * unit(aim), std::nullopt, dt);
+        // Met where the goal comes closest within this tick, if that is within half a tick's
+        // travel at full speed (the relative motion is linear over a tick). A closest approach
+        // after the tick is left to the next tick, so the arrival time is that of the closest
+        // approach, not of the first tick that ends within the tolerance.
+        const Vec2 closing = goal.velocity - mean_velocity(cmd);
+        const double cc = closing.squaredNorm();
+        const double tau = cc > 0.0 ? std::max(0.0, -rel.dot(closing) / cc) : 0.0;
+        const bool met = tau <= dt && (rel + closing * tau).norm() <= 0.5 * c_.max_speed * c_.integration_step;
+        if (met) dt = tau;
+        if (dt > 0.0) advance(cmd, dt);
+        if (met) return arrived(segment);
+        continue;
+      }
+      const Tick cmd = command(c_.max_speed * unit(aim), std::nullopt, dt);
       bool met = false;
       if (pn.feasible && pn.time <= dt + kTimeEps) {
         // The intercept falls within this tick. Exact for the holonomic model; for the
@@ -79,12 +111,21 @@ class Roller {
       }
       if (!met && c_.model == RobotModel::DifferentialDrive &&
           rel.norm() <= 0.5 * c_.max_speed * c_.integration_step) {
-        return true;  // within half a tick's travel: met
+        return arrived(segment);  // within half a tick's travel: met
       }
       advance(cmd, dt);
-      if (met) return true;
+      if (met) return arrived(segment);
     }
     return false;
+  }
+
+  /// The speed to end a tick of length dt with so that braking at the limit from then on
+  /// stops the robot d metres from here: d - (v_now + v) dt / 2 = v^2 / (2 a) (the mean speed
+  /// over a tick is exact for constant acceleration, so the stop lands on the point).
+  double stopping_speed(double d, double dt) const {
+    const double a = c_.max_linear_acceleration;
+    const double rest = std::max(0.0, d - 0.5 * std::max(0.0, speed_) * dt);
+    return a * (std::sqrt(0.25 * dt * dt + 2.0 * rest / a) - 0.5 * dt);
   }
 
   /// Stands still until t_end; the unicycle turns in place toward `face` meanwhile.
@@ -94,7 +135,8 @@ class Roller {
     while (t_ < t_end - kTimeEps) {
       std::optional<double> face_bearing;
       if (face && (*face - p_).norm() > 1e-9) face_bearing = bearing_of(*face - p_);
-      advance(command(Vec2::Zero(), face_bearing), tick_length(t_end));
+      const double dt = tick_length(t_end);
+      advance(command(Vec2::Zero(), face_bearing, dt), dt);
     }
   }
 
@@ -103,9 +145,15 @@ class Roller {
     new_phase();
     double travelled = 0.0;
     while (!at_horizon() && travelled < c_.pass_distance - 1e-12) {
-      const Tick cmd = command(c_.max_speed * unit(pass_heading_), std::nullopt);
       double dt = tick_length(c_.horizon);
-      if (cmd.speed > kSpeedEps) dt = std::min(dt, (c_.pass_distance - travelled) / cmd.speed);
+      Tick cmd = command(c_.max_speed * unit(pass_heading_), std::nullopt, dt);
+      if (cmd.speed > kSpeedEps && cmd.speed * dt > c_.pass_distance - travelled) {
+        dt = (c_.pass_distance - travelled) / cmd.speed;
+        // A limited robot changes its speed by a * dt: recomputed for the shorter tick (it
+        // can only be slower, so the remaining distance is not overshot).
+        if (limited_) cmd = command(c_.max_speed * unit(pass_heading_), std::nullopt, dt);
+      }
+      if (cmd.speed > kSpeedEps && cmd.speed * dt < 1e-9) break;  // less than a nanometre left
       advance(cmd, dt);
       travelled += cmd.speed * dt;
     }
@@ -116,8 +164,16 @@ class Roller {
     new_phase();
     while (!at_horizon()) {
       const Vec2 desired = goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_);
-      advance(command(desired, std::nullopt), tick_length(c_.horizon));
+      const double dt = tick_length(c_.horizon);
+      advance(command(desired, std::nullopt, dt), dt);
     }
+  }
+
+  /// Records that the goal of `segment` is met now.
+  bool arrived(long segment) {
+    traj_.arrival_time = t_;
+    traj_.arrival_segment = segment;
+    return true;
   }
 
   Trajectory finish(TrajectorySource source) {
@@ -138,12 +194,18 @@ class Roller {
     return std::min({c_.integration_step, next - t_, t_end - t_});
   }
 
-  /// The control for one tick toward the desired world velocity.
-  Tick command(const Vec2& desired, std::optional<double> face_bearing) const {
+  /// The control for one tick of length dt toward the desired world velocity.
+  Tick command(const Vec2& desired, std::optional<double> face_bearing, double dt) const {
     Tick cmd;
     const double want = std::min(desired.norm(), c_.max_speed);
     if (c_.model == RobotModel::Holonomic) {
       if (want > kSpeedEps) cmd.velocity = desired.normalized() * want;
+      if (limited_) {  // the velocity vector changes by at most a dt
+        const Vec2 change = cmd.velocity - velocity_;
+        const double most = c_.max_linear_acceleration * dt;
+        cmd.velocity = change.norm() > most ? Vec2(velocity_ + change * (most / change.norm()))
+                                            : cmd.velocity;
+      }
       cmd.speed = cmd.velocity.norm();
       return cmd;
     }
@@ -157,13 +219,28 @@ class Roller {
     } else if (face_bearing) {
       error = wrap_angle(*face_bearing - yaw_);
     }
-    const double dt = c_.integration_step;
-    const double limit = std::min(c_.max_angular_velocity, std::abs(error) / dt);
+    double limit = std::min(c_.max_angular_velocity, std::abs(error) / c_.integration_step);
+    // Limited: no faster than a yaw rate that can still be braked to zero at the heading,
+    // omega^2 = 2 alpha |error|.
+    if (limited_) limit = std::min(limit, std::sqrt(2.0 * c_.max_angular_acceleration * std::abs(error)));
     cmd.yaw_rate = std::clamp(c_.heading_gain * error, -limit, limit);
     cmd.heading_error = error;
     cmd.speed = want > kSpeedEps ? want * std::max(0.0, std::cos(error)) : 0.0;
+    if (limited_) {
+      const double dw = c_.max_angular_acceleration * dt, dv = c_.max_linear_acceleration * dt;
+      cmd.yaw_rate = std::clamp(cmd.yaw_rate, yaw_rate_ - dw, yaw_rate_ + dw);
+      cmd.speed = std::clamp(cmd.speed, speed_ - dv, speed_ + dv);
+    }
     cmd.velocity = cmd.speed * unit(yaw_);
     return cmd;
+  }
+
+  /// The mean velocity over a tick: a limited robot changes its velocity at a constant rate
+  /// within the tick (exact for constant acceleration), the first-order one jumps to it.
+  Vec2 mean_velocity(const Tick& cmd) const {
+    if (!limited_) return cmd.velocity;
+    if (c_.model == RobotModel::Holonomic) return 0.5 * (velocity_ + cmd.velocity);
+    return 0.5 * (speed_ + cmd.speed) * unit(yaw_);
   }
 
   void advance(const Tick& cmd, double dt) {
@@ -172,14 +249,23 @@ class Roller {
       yaw_ = bearing_of(cmd.velocity);
     record(cmd.velocity, phase_start_);
     phase_start_ = false;
-    if (c_.model == RobotModel::Holonomic || std::abs(cmd.yaw_rate) < 1e-12) {
-      p_ += cmd.speed * dt * unit(yaw_);
-    } else {  // exact arc of a constant (v, omega)
-      const double w = cmd.yaw_rate, y1 = yaw_ + w * dt;
-      p_ += (cmd.speed / w) * Vec2(std::sin(y1) - std::sin(yaw_), std::cos(yaw_) - std::cos(y1));
-      yaw_ = wrap_angle(y1);
+    if (limited_ && c_.model == RobotModel::Holonomic) {
+      p_ += mean_velocity(cmd) * dt;
+    } else {
+      const double v = limited_ ? 0.5 * (speed_ + cmd.speed) : cmd.speed;
+      const double w = limited_ ? 0.5 * (yaw_rate_ + cmd.yaw_rate) : cmd.yaw_rate;
+      if (c_.model == RobotModel::Holonomic || std::abs(w) < 1e-12) {
+        p_ += v * dt * unit(yaw_);
+      } else {  // exact arc of a constant (v, omega)
+        const double y1 = yaw_ + w * dt;
+        p_ += (v / w) * Vec2(std::sin(y1) - std::sin(yaw_), std::cos(yaw_) - std::cos(y1));
+        yaw_ = wrap_angle(y1);
+      }
     }
     t_ += dt;
+    velocity_ = cmd.velocity;
+    speed_ = cmd.speed;
+    yaw_rate_ = cmd.yaw_rate;
     const double k = std::round(t_ / c_.step);
     if (std::abs(t_ - k * c_.step) < kTimeEps) t_ = k * c_.step;  // land exactly on samples
     if (std::abs(t_ - c_.horizon) < kTimeEps) t_ = c_.horizon;
@@ -207,23 +293,29 @@ class Roller {
   double pass_heading_ = 0.0;
   Vec2 last_velocity_ = Vec2::Zero();
   bool phase_start_ = true;
+  /// Started from a StartMotion: velocities change within the acceleration limits.
+  bool limited_ = false;
+  Vec2 velocity_ = Vec2::Zero();  ///< limited: the world velocity now (m/s)
+  double speed_ = 0.0;            ///< limited: the speed (unicycle: signed forward speed), m/s
+  double yaw_rate_ = 0.0;         ///< limited unicycle: the yaw rate now (rad/s)
   Trajectory traj_;
 };
 
 }  // namespace
 
-Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config) {
-  Roller r(config);
+Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config,
+                        const std::optional<StartMotion>& start) {
+  Roller r(config, start);
   if (r.approach(goal, 0.0, config.horizon)) r.pass();
   return r.finish(TrajectorySource::GapTube);
 }
 
 Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
-                        const RolloutConfig& config) {
+                        const RolloutConfig& config, const std::optional<StartMotion>& start) {
   require_input(goals.size() == tube.segments.size(), "goals.size()",
                 "the number of tube segments (" + std::to_string(tube.segments.size()) + ")",
                 goals.size());
-  Roller r(config);
+  Roller r(config, start);
   const std::size_t n = tube.segments.size();
   for (std::size_t i = 0; i < n && !r.at_horizon(); ++i) {
     const TubeSegment& seg = tube.segments[i];
@@ -238,7 +330,7 @@ Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
       r.hold(end, next_goal);
       continue;
     }
-    if (r.approach(goals[i], seg.start, end)) {
+    if (r.approach(goals[i], seg.start, end, static_cast<long>(i))) {
       r.pass();
       break;
     }
@@ -247,29 +339,31 @@ Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
 }
 
 Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
-                        std::optional<Vec2> waypoint) {
+                        std::optional<Vec2> waypoint, const std::optional<StartMotion>& start) {
   std::vector<GapGoal> goals(tube.segments.size());
   for (std::size_t i = 0; i < goals.size(); ++i)
     if (tube.segments[i].available) goals[i] = place_gap_goal(tube.segments[i].gap, waypoint);
-  return rollout_tube(tube, goals, config);
+  return rollout_tube(tube, goals, config, start);
 }
 
-Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config) {
-  Roller r(config);
+Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config,
+                         const std::optional<StartMotion>& start) {
+  Roller r(config, start);
   if (r.approach(ungap_goal, 0.0, config.horizon)) r.trail(ungap_goal, 0.0);
   return r.finish(TrajectorySource::Ungap);
 }
 
-Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config) {
+Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config,
+                           const std::optional<StartMotion>& start) {
   require_input(point.allFinite(), "point", "finite", point.transpose());
-  Roller r(config);
-  r.approach(GapGoal{point, Vec2::Zero(), 0.5}, 0.0, config.horizon);
+  Roller r(config, start);
+  r.approach(GapGoal{point, Vec2::Zero(), 0.5}, 0.0, config.horizon, 0, true);
   r.hold(config.horizon, std::nullopt);
   return r.finish(TrajectorySource::Evasive);
 }
 
 Trajectory idle_trajectory(const RolloutConfig& config) {
-  Roller r(config);
+  Roller r(config, std::nullopt);
   r.hold(config.horizon, std::nullopt);
   return r.finish(TrajectorySource::Idle);
 }

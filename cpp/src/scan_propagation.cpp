@@ -17,6 +17,18 @@ void ScanPropagationConfig::validate() const {
                  "finite and >= 0", min_speed);
   require_config(std::isfinite(surface_jump) && surface_jump >= 0.0,
                  "scan_propagation.surface_jump", "finite and >= 0", surface_jump);
+  require_config(std::isfinite(moving_extent) && moving_extent >= 0.0,
+                 "scan_propagation.moving_extent", "finite and >= 0", moving_extent);
+  require_config(std::isfinite(unknown_depth) && unknown_depth >= 0.0,
+                 "scan_propagation.unknown_depth", "finite and >= 0", unknown_depth);
+  require_config(std::isfinite(uncertainty_gain) && uncertainty_gain >= 0.0,
+                 "scan_propagation.uncertainty_gain", "finite and >= 0", uncertainty_gain);
+  require_config(std::isfinite(converged_velocity_std) && converged_velocity_std >= 0.0,
+                 "scan_propagation.converged_velocity_std", "finite and >= 0",
+                 converged_velocity_std);
+  require_config(std::isfinite(max_uncertainty_reach) && max_uncertainty_reach >= 0.0,
+                 "scan_propagation.max_uncertainty_reach", "finite and >= 0",
+                 max_uncertainty_reach);
 }
 
 namespace {
@@ -27,12 +39,100 @@ double offset_from(double bearing, double angle_min) {
   return wrap_angle(bearing - angle_min - kPi) + kPi;
 }
 
+constexpr double kHuge = 1e9;  // m/s: an unknown sigma_v, bounded by the reach cap
+
 bool has_point(BeamKind k) { return k == BeamKind::Hit || k == BeamKind::Filled; }
 bool is_obstacle(BeamKind k) { return k != BeamKind::NoReturn; }
 
 /// eq. isSimilar.
 bool are_similar(const Vec2& vl, const Vec2& vr, double v_min) {
   return vl.norm() >= v_min && vr.norm() >= v_min && vl.dot(vr) > 0.0;
+}
+
+/// Beam adjacency of a scan: the next / previous beam (wrapping on a full circle, -1 past the
+/// edge of a partial field of view) and whether two consecutive beams are one surface.
+class Surfaces {
+ public:
+  Surfaces(const PolarScan& scan, double jump) : scan_(scan), joined_(scan.size(), 0) {
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      const long j = next(i);
+      if (j < 0) continue;
+      const auto u = static_cast<std::size_t>(j);
+      joined_[i] = has_point(scan.kind(i)) && has_point(scan.kind(u)) &&
+                   std::abs(scan.range(i) - scan.range(u)) < jump;
+    }
+  }
+  long next(std::size_t i) const {
+    if (i + 1 < scan_.size()) return static_cast<long>(i + 1);
+    return scan_.full_circle() ? 0 : -1;
+  }
+  long prev(std::size_t i) const {
+    if (i > 0) return static_cast<long>(i - 1);
+    return scan_.full_circle() ? static_cast<long>(scan_.size() - 1) : -1;
+  }
+  /// Beams i and next(i) are returns of one surface.
+  bool joined_next(std::size_t i) const { return joined_[i] != 0; }
+  /// Beams i and prev(i) are returns of one surface.
+  bool joined_prev(std::size_t i) const {
+    const long p = prev(i);
+    return p >= 0 && joined_[static_cast<std::size_t>(p)] != 0;
+  }
+
+ private:
+  const PolarScan& scan_;
+  std::vector<char> joined_;
+};
+
+/// A gap point in beam b is evidence of its surface's motion unless b is an occlusion edge
+/// (see assign_scan_dynamics): on each side where the surface ends, the beam beside it must
+/// be farther, or free while b is clearly within range.
+bool is_motion_evidence(const PolarScan& scan, const Surfaces& surfaces, std::size_t b,
+                        double jump) {
+  for (int side = 0; side < 2; ++side) {
+    if (side == 0 ? surfaces.joined_prev(b) : surfaces.joined_next(b)) continue;
+    const long nb = side == 0 ? surfaces.prev(b) : surfaces.next(b);
+    if (nb < 0) return false;  // the edge of a partial field of view
+    const auto u = static_cast<std::size_t>(nb);
+    if (scan.kind(u) == BeamKind::NoReturn) {
+      if (scan.range(b) >= scan.range_max() - jump) return false;
+    } else if (scan.range(u) < scan.range(b)) {
+      return false;  // occluded on that side by a nearer obstacle
+    }
+  }
+  return true;
+}
+
+/// The nearest evidence point on the beam's surface in one direction, and the arc length to it.
+struct Candidate {
+  long point = -1;
+  double arc = 0.0;
+};
+
+/// For every beam, the nearest marked point of its surface at or before it in the sweep's
+/// direction (forward: increasing index, i.e. clockwise of the beam). A full circle is swept
+/// twice so that surfaces across the scan's start (or all round) are seen whole.
+std::vector<Candidate> nearest_along(const PolarScan& scan, const Surfaces& surfaces,
+                                     const std::vector<long>& mark, bool forward) {
+  const std::size_t n = scan.size();
+  std::vector<Candidate> out(n);
+  const std::size_t passes = scan.full_circle() ? 2 : 1;
+  Candidate cur;
+  long prev = -1;
+  for (std::size_t s = 0; s < passes * n; ++s) {
+    const std::size_t i = forward ? s % n : n - 1 - s % n;
+    if (prev >= 0) {
+      const bool joined = forward ? surfaces.joined_prev(i) : surfaces.joined_next(i);
+      if (!joined) {
+        cur = Candidate{};
+      } else if (cur.point >= 0) {
+        cur.arc += (scan.point(i) - scan.point(static_cast<std::size_t>(prev))).norm();
+      }
+    }
+    if (mark[i] >= 0) cur = Candidate{mark[i], 0.0};
+    if (s + n >= passes * n) out[i] = cur;
+    prev = static_cast<long>(i);
+  }
+  return out;
 }
 
 }  // namespace
@@ -61,8 +161,22 @@ std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
     const long b = scan.beam_at(bearing_of(points[j].position));
     if (b < 0) continue;
     long& o = own[static_cast<std::size_t>(b)];
-    const double r = points[j].position.norm();
-    if (o < 0 || r < points[static_cast<std::size_t>(o)].position.norm()) o = static_cast<long>(j);
+    if (o < 0) {
+      o = static_cast<long>(j);
+      continue;
+    }
+    // The nearest; among points at one range (the two gap ends of a single-beam return,
+    // tracked by two filters), the slower, then the less certain: a rule that does not
+    // depend on the order of the list, which a mirrored scene reverses.
+    const GapPoint& a = points[j];
+    const GapPoint& c = points[static_cast<std::size_t>(o)];
+    const double ra = a.position.norm(), rc = c.position.norm();
+    const double sa = a.velocity.norm(), sc = c.velocity.norm();
+    if (ra < rc - 1e-9 ||
+        (ra <= rc + 1e-9 &&
+         (sa < sc || (sa == sc && a.velocity_std.maxCoeff() > c.velocity_std.maxCoeff())))) {
+      o = static_cast<long>(j);
+    }
   }
   const std::size_t m = order.size();
   std::size_t next = 0;  // first sorted point with offset > the beam's
@@ -74,26 +188,71 @@ std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
     else if (scan.full_circle()) rhs = static_cast<long>(order[m - 1]);
     if (next < m) lhs = static_cast<long>(order[next]);
     else if (scan.full_circle()) lhs = static_cast<long>(order[0]);
-    BeamDynamics& d = out[i];
-    d.right_neighbour = rhs;
-    d.left_neighbour = lhs;
+    out[i].right_neighbour = rhs;
+    out[i].left_neighbour = lhs;
+  }
+  // Which gap points say that their surface moves, and the nearest of them each way along
+  // every surface (see the header).
+  const Surfaces surfaces(scan, config.surface_jump);
+  std::vector<long> mark(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (own[i] >= 0 && has_point(scan.kind(i)) &&
+        is_motion_evidence(scan, surfaces, i, config.surface_jump)) {
+      mark[i] = own[i];
+    }
+  }
+  const std::vector<Candidate> right = nearest_along(scan, surfaces, mark, true);
+  const std::vector<Candidate> left = nearest_along(scan, surfaces, mark, false);
+  auto velocity_of = [&](long j) -> const Vec2& {
+    return points[static_cast<std::size_t>(j)].velocity;
+  };
+  auto std_of = [&](long j) {
+    const Vec2& sd = points[static_cast<std::size_t>(j)].velocity_std;
+    // A NaN or negative sigma (a broken input) counts as unknown: the initial 1 m/s is not
+    // known here, so the largest finite reach is taken through the cap.
+    return sd.allFinite() && sd.minCoeff() >= 0.0 ? sd.maxCoeff() : kHuge;
+  };
+  auto is_moving = [&](long j) {
+    const double s = velocity_of(j).norm();
+    return s >= config.min_speed && s > 0.0;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
     if (!has_point(scan.kind(i))) continue;
-    if (own[i] >= 0) {
-      // Deviation: the beam of a gap point takes that point's own model (static if slower
-      // than v_min). Algorithm 3's "<=" makes the point its own right neighbour and the next
-      // gap point (often on another obstacle) its left one, which left the left edge beam
-      // of every moving obstacle static whenever the next obstacle moved differently.
-      const Vec2& vo = points[static_cast<std::size_t>(own[i])].velocity;
-      if (vo.norm() < config.min_speed || vo.norm() == 0.0) continue;
+    BeamDynamics& d = out[i];
+    const Candidate& r = right[i];
+    const Candidate& l = left[i];
+    if (r.point >= 0 && l.point >= 0 && r.point != l.point &&
+        are_similar(velocity_of(l.point), velocity_of(r.point), config.min_speed)) {
+      d.model_point = r.arc <= l.arc ? r.point : l.point;  // diagnostics only
+      d.velocity_std = std::max(std_of(r.point), std_of(l.point));
       d.dynamic = true;
-      d.velocity = vo;
+      d.velocity = 0.5 * (velocity_of(l.point) + velocity_of(r.point));
     } else {
-      if (rhs < 0 || lhs < 0) continue;
-      const Vec2& vr = points[static_cast<std::size_t>(rhs)].velocity;
-      const Vec2& vl = points[static_cast<std::size_t>(lhs)].velocity;
-      if (!are_similar(vl, vr, config.min_speed)) continue;
+      // The nearer along the surface (the beam's own point has arc 0). Arcs within 1e-6 m
+      // are a tie (sums of chords in opposite directions round apart, and a mirrored scan
+      // rounds the other way): it goes to the slower, with the larger sigma_v of the two, and
+      // with equal speeds to neither (static), so the mirrored scene gives the mirrored
+      // assignment.
+      Candidate c = r.point >= 0 ? r : l;
+      double sigma = c.point >= 0 ? std_of(c.point) : 0.0;
+      bool still = false;
+      if (r.point >= 0 && l.point >= 0 && r.point != l.point) {
+        const double sr = velocity_of(r.point).norm(), sl = velocity_of(l.point).norm();
+        if (l.arc < r.arc - 1e-6) {
+          c = l;
+          sigma = std_of(l.point);
+        } else if (l.arc <= r.arc + 1e-6) {
+          c = sl < sr ? l : r;
+          sigma = std::max(std_of(l.point), std_of(r.point));
+          still = sl == sr;
+        }
+      }
+      if (c.point < 0 || c.arc > config.moving_extent) continue;
+      d.model_point = c.point;
+      d.velocity_std = sigma;
+      if (still || !is_moving(c.point)) continue;
       d.dynamic = true;
-      d.velocity = 0.5 * (vl + vr);
+      d.velocity = velocity_of(c.point);
     }
     const Vec2 p = scan.point(i);
     const double r2 = p.squaredNorm();
@@ -126,6 +285,85 @@ long PropagatedScans::beam_at(double b) const {
   return (i >= 0 && i < n) ? i : -1;
 }
 
+std::vector<Background> vacated_background(const PolarScan& scan,
+                                           const std::vector<BeamDynamics>& dyn,
+                                           const ScanPropagationConfig& config) {
+  const std::size_t n = scan.size();
+  std::vector<Background> out(n);
+  const Surfaces surfaces(scan, config.surface_jump);
+  auto is_static_return = [&](long b) {
+    return b >= 0 && has_point(scan.kind(static_cast<std::size_t>(b))) &&
+           !dyn[static_cast<std::size_t>(b)].dynamic;
+  };
+  // The beam beside a run's end if it is background (see the header), else -1.
+  auto beside = [&](std::size_t end, long nb) -> long {
+    if (!is_static_return(nb)) return -1;
+    const double r = scan.range(static_cast<std::size_t>(nb));
+    return r >= scan.range(end) - config.surface_jump ? nb : -1;
+  };
+  // Where beam i's axis crosses the line (or, if segment, the segment) through q and q + e.
+  auto crossing = [&](std::size_t i, const Vec2& q, const Vec2& e, bool segment) {
+    const Vec2& u = scan.axis(i);
+    const double den = cross(u, e);
+    if (std::abs(den) < 1e-12) return -1.0;
+    const double on = cross(q, u) / den;
+    if (segment && (on < -1e-9 || on > 1.0 + 1e-9)) return -1.0;
+    return cross(q, e) / den;
+  };
+  std::vector<char> done(n, 0);
+  for (std::size_t i0 = 0; i0 < n; ++i0) {
+    if (!dyn[i0].dynamic || done[i0]) continue;
+    // The run through i0: back to its first beam, then forward to its last.
+    std::size_t a = i0, b = i0, len = 1;
+    auto dynamic_at = [&](long j) { return j >= 0 && dyn[static_cast<std::size_t>(j)].dynamic; };
+    while (len < n && surfaces.joined_prev(a) && dynamic_at(surfaces.prev(a))) {
+      a = static_cast<std::size_t>(surfaces.prev(a));
+      ++len;
+    }
+    while (len < n && surfaces.joined_next(b) && dynamic_at(surfaces.next(b))) {
+      b = static_cast<std::size_t>(surfaces.next(b));
+      ++len;
+    }
+    const long right = len < n ? beside(a, surfaces.prev(a)) : -1;
+    const long left = len < n ? beside(b, surfaces.next(b)) : -1;
+    // One side seen: its surface continued straight, through its two beams next to the run.
+    long one = right >= 0 ? right : left, further = -1;
+    if ((right >= 0) != (left >= 0)) {
+      const auto o = static_cast<std::size_t>(one);
+      const bool joined = right >= 0 ? surfaces.joined_prev(o) : surfaces.joined_next(o);
+      const long f = right >= 0 ? surfaces.prev(o) : surfaces.next(o);
+      if (joined && is_static_return(f)) further = f;
+    }
+    std::size_t i = a;
+    for (std::size_t s = 0; s < len; ++s) {
+      done[i] = 1;
+      const double old = scan.range(i);
+      Background& g = out[i];
+      g.range = old + config.unknown_depth;  // unknown: behind where the moving surface was
+      if (right >= 0 && left >= 0) {
+        const auto r = static_cast<std::size_t>(right), l = static_cast<std::size_t>(left);
+        const double far = std::max(scan.range(r), scan.range(l));
+        const double along = crossing(i, scan.point(r), scan.point(l) - scan.point(r), true);
+        g.range = std::max(old, along > 0.0 ? std::min(along, far) : far);
+        g.seen = true;
+      } else if (one >= 0) {
+        const auto o = static_cast<std::size_t>(one);
+        double along = -1.0;
+        if (further >= 0) {
+          const Vec2& q = scan.point(o);
+          along = crossing(i, q, scan.point(static_cast<std::size_t>(further)) - q, false);
+        }
+        g.range = std::max(old, along > 0.0 ? along : scan.range(o));
+        g.seen = true;
+      }
+      g.range = std::min(g.range, scan.range_max());
+      if (s + 1 == len) break;
+      i = static_cast<std::size_t>(surfaces.next(i));
+    }
+  }
+  return out;
+}
+
 PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
                                const ScanPropagationConfig& config) {
   config.validate();
@@ -140,6 +378,16 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.step_ = config.step;
   out.dynamics_ = assign_scan_dynamics(scan, points, config);
   const auto& dyn = out.dynamics_;
+  // Track uncertainty (ScanPropagationConfig::uncertainty_gain): the reach rate of each beam.
+  out.reach_rate_.assign(n, 0.0);
+  out.reach_cap_ = config.max_uncertainty_reach;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double excess = dyn[i].velocity_std - config.converged_velocity_std;
+    if (excess > 0.0 && config.uncertainty_gain > 0.0) {
+      out.reach_rate_[i] = std::min(kHuge, config.uncertainty_gain * excess);
+      out.max_reach_rate_ = std::max(out.max_reach_rate_, out.reach_rate_[i]);
+    }
+  }
 
   const std::size_t steps =
       static_cast<std::size_t>(std::floor(config.horizon / config.step + 1e-9)) + 1;
@@ -182,6 +430,8 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   }
   std::vector<bool> in_surface(n, false);
   for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = true;
+  const std::vector<Background> background = vacated_background(scan, dyn, config);
+  out.hidden_begin_.assign(steps + 1, 0);
 
   const long max_fill = std::max<long>(1, static_cast<long>(n) / 4);
   struct Landing {
@@ -198,6 +448,8 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     auto deposit = [&](long beam, const Vec2& p, double r, long source) {
       const auto b = static_cast<std::size_t>(beam);
       if (src[b] != -1 && r >= rng[b]) return;  // the nearest point of the beam wins
+      // A static point covered by a moving one is kept for scoring (hidden).
+      if (src[b] != -1 && src[b] == base_source[b]) out.hidden_.push_back(pts[b]);
       rng[b] = std::min(r, out.range_max_);
       pts[b] = p;
       src[b] = static_cast<std::int32_t>(source);
@@ -208,6 +460,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
         const auto b = static_cast<long>(i);
         deposit(b, scan.point(i), scan.range(i), b);
       }
+      out.hidden_begin_[1] = out.hidden_.size();
       continue;
     }
     for (std::size_t i : moving) {
@@ -250,6 +503,19 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
       if (in_surface[i] && src[b] != base_source[b]) continue;
       deposit(land[i].beam, land[i].at, land[i].at.norm(), static_cast<long>(i));
     }
+    // Last, the beams the moving surfaces vacated: their background (vacated_background).
+    for (std::size_t i : moving) {
+      const Background& g = background[i];
+      const Vec2 at = g.range * scan.axis(i);
+      if (src[i] == -1) {
+        rng[i] = g.range;
+        pts[i] = at;
+        src[i] = static_cast<std::int32_t>(PropagatedScans::kBackground);
+      } else if (g.seen && g.range > rng[i]) {
+        out.hidden_.push_back(at);  // seen background behind a moving point
+      }
+    }
+    out.hidden_begin_[k + 1] = out.hidden_.size();
   }
   return out;
 }

@@ -52,21 +52,44 @@ void for_each_beam_near(const PropagatedScans& scans, const NearBeams& near, std
   for_each_beam_near(scans, p, radius, f);
 }
 
-/// d(p; L_k) below cutoff (+inf if none) over the beams that visit(f) calls f with.
+/// d(p; L_k) below cutoff (+inf if none) over the beams that visit(f) calls f with, and the
+/// hidden points of L_k. A point with a reach (an unconverged track) counts as |q - p| less
+/// its reach (negative: p is within it); visit must cover cutoff + scans.max_reach(k).
 template <typename Visit>
 double distance_over(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff,
                      Visit&& visit) {
   double best2 = cutoff * cutoff;
   bool found = false;
-  visit([&](std::size_t b) {
-    if (!scans.occupied(k, b)) return;
-    const double d2 = (scans.point(k, b) - p).squaredNorm();
+  auto take_static = [&](const Vec2& q) {
+    const double d2 = (q - p).squaredNorm();
     if (d2 < best2) {
       best2 = d2;
       found = true;
     }
+  };
+  // Static points a moving point covers at t_k (a few per person): all of them.
+  const Vec2* hidden = scans.hidden(k);
+  if (!(scans.max_reach(k) > 0.0)) {
+    visit([&](std::size_t b) {
+      if (scans.occupied(k, b)) take_static(scans.point(k, b));
+    });
+    for (std::size_t j = 0, m = scans.hidden_count(k); j < m; ++j) take_static(hidden[j]);
+    return found ? std::sqrt(best2) : kInf;
+  }
+  double best = cutoff;  // below 0 once p is within some point's reach
+  auto take = [&](const Vec2& q, double reach) {
+    const double d2 = (q - p).squaredNorm();
+    if (reach == 0.0) {
+      if (best > 0.0 && d2 < best * best) best = std::sqrt(d2), found = true;
+    } else if (const double d = std::sqrt(d2) - reach; d < best) {
+      best = d, found = true;
+    }
+  };
+  visit([&](std::size_t b) {
+    if (scans.occupied(k, b)) take(scans.point(k, b), scans.reach(k, b));
   });
-  return found ? std::sqrt(best2) : kInf;
+  for (std::size_t j = 0, m = scans.hidden_count(k); j < m; ++j) take(hidden[j], 0.0);
+  return found ? best : kInf;
 }
 
 bool is_moving(const PropagatedScans& scans, std::size_t k, std::size_t beam) {
@@ -108,8 +131,9 @@ double relative_velocity_cost(const Vec2& robot_position, const Vec2& robot_velo
 }
 
 double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff) {
+  const double radius = cutoff + scans.max_reach(k);
   return distance_over(scans, k, p, cutoff,
-                       [&](auto&& f) { for_each_beam_near(scans, p, cutoff, f); });
+                       [&](auto&& f) { for_each_beam_near(scans, p, radius, f); });
 }
 
 void NearBeams::reset(const PropagatedScans& scans, double radius) {
@@ -138,7 +162,11 @@ PoseWiseScorer::PoseWiseScorer(const ScoringConfig& config) : config_(config) {
 
 void PoseWiseScorer::prepare(const ScoringContext& context) {
   Scorer::prepare(context);
-  if (context.scans != nullptr) near_.reset(*context.scans, 2.0 * config_.max_distance);
+  if (context.scans == nullptr) return;
+  const PropagatedScans& scans = *context.scans;
+  // Every pose's search radius, max_distance + the reach of L_k, is within this one's half.
+  const double reach = scans.steps() > 0 ? scans.max_reach(scans.steps() - 1) : 0.0;
+  near_.reset(scans, 2.0 * (config_.max_distance + reach));
 }
 
 void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) const {
@@ -153,9 +181,10 @@ void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) c
     const std::size_t at = scans.index_at(pts[k].time);
     const Vec2& p = pts[k].position;
     const double cutoff = config_.max_distance;
+    const double radius = cutoff + scans.max_reach(at);
     // scan_distance, with the beams of a pose near the robot from near_ (see NearBeams).
     const double d = distance_over(scans, at, p, cutoff, [&](auto&& f) {
-      for_each_beam_near(scans, near_, at, p, cutoff, f);
+      for_each_beam_near(scans, near_, at, p, radius, f);
     });
     cost.min_distance = std::min(cost.min_distance, d);
     const double c = obstacle_cost(d, config_);

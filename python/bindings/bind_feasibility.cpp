@@ -15,6 +15,7 @@ void bind_feasibility(py::module_& m) {
       .def_readwrite("lifespan_margin", &FeasibilityConfig::lifespan_margin)
       .def_readwrite("require_passing", &FeasibilityConfig::require_passing)
       .def_readwrite("reject_beyond_horizon", &FeasibilityConfig::reject_beyond_horizon)
+      .def_readwrite("static_speed", &FeasibilityConfig::static_speed)
       .def("validate", &FeasibilityConfig::validate);
   py::enum_<Infeasibility>(m, "Infeasibility")
       .value("NONE", Infeasibility::None)
@@ -22,7 +23,8 @@ void bind_feasibility(py::module_& m) {
       .value("NOT_CONVEX", Infeasibility::NotConvex)
       .value("KINEMATIC", Infeasibility::Kinematic)
       .value("CLOSES_FIRST", Infeasibility::ClosesFirst)
-      .value("PASSES_OUTSIDE", Infeasibility::PassesOutside);
+      .value("PASSES_OUTSIDE", Infeasibility::PassesOutside)
+      .value("UNREACHABLE", Infeasibility::Unreachable);
   py::class_<FeasibilityResult>(m, "FeasibilityResult")
       .def_readonly("feasible", &FeasibilityResult::feasible)
       .def_readonly("failure", &FeasibilityResult::failure)
@@ -32,6 +34,7 @@ void bind_feasibility(py::module_& m) {
       .def_readonly("start_position", &FeasibilityResult::start_position)
       .def_readonly("goal", &FeasibilityResult::goal)
       .def_readonly("interception", &FeasibilityResult::interception)
+      .def_readonly("reach_time", &FeasibilityResult::reach_time)
       .def_property_readonly("arrival_time", &FeasibilityResult::arrival_time)
       .def("__bool__", [](const FeasibilityResult& r) { return r.feasible; })
       .def("__repr__", [](const FeasibilityResult& r) {
@@ -42,10 +45,24 @@ void bind_feasibility(py::module_& m) {
   py::class_<FeasibleTube>(m, "FeasibleTube")
       .def_readonly("tube", &FeasibleTube::tube)
       .def_readonly("result", &FeasibleTube::result);
-  m.def("evaluate_tube", &evaluate_tube, py::arg("tube"), py::arg("robot_speed"),
+  using PnTube = FeasibilityResult (*)(const GapTube&, double, std::optional<Vec2>,
+                                       const FeasibilityConfig&);
+  using KinematicTube = FeasibilityResult (*)(const GapTube&, const RolloutConfig&, const StartMotion&,
+                                              std::optional<Vec2>, const FeasibilityConfig&);
+  using PnTubes = std::vector<FeasibilityResult> (*)(const std::vector<GapTube>&, double,
+                                                     std::optional<Vec2>, const FeasibilityConfig&);
+  using KinematicTubes = std::vector<FeasibilityResult> (*)(const std::vector<GapTube>&, const RolloutConfig&,
+                                                            const StartMotion&, std::optional<Vec2>,
+                                                            const FeasibilityConfig&);
+  m.def("evaluate_tube", static_cast<PnTube>(&evaluate_tube), py::arg("tube"), py::arg("robot_speed"),
         py::arg("waypoint") = py::none(), py::arg("config") = FeasibilityConfig{});
-  m.def("evaluate_tubes", &evaluate_tubes, py::arg("tubes"), py::arg("robot_speed"),
+  m.def("evaluate_tube", static_cast<KinematicTube>(&evaluate_tube), py::arg("tube"), py::arg("robot"),
+        py::arg("start"), py::arg("waypoint") = py::none(), py::arg("config") = FeasibilityConfig{});
+  m.def("evaluate_tubes", static_cast<PnTubes>(&evaluate_tubes), py::arg("tubes"), py::arg("robot_speed"),
         py::arg("waypoint") = py::none(), py::arg("config") = FeasibilityConfig{});
+  m.def("evaluate_tubes", static_cast<KinematicTubes>(&evaluate_tubes), py::arg("tubes"), py::arg("robot"),
+        py::arg("start"), py::arg("waypoint") = py::none(), py::arg("config") = FeasibilityConfig{});
+  m.def("arrives_by", &arrives_by, py::arg("limited"), py::arg("deadline"));
   m.def("prune_infeasible", &prune_infeasible, py::arg("tubes"), py::arg("results"));
 }
 

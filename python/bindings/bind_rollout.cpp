@@ -26,17 +26,30 @@ void bind_rollout(py::module_& m) {
       .def_readwrite("integration_step", &RolloutConfig::integration_step)
       .def_readwrite("pass_distance", &RolloutConfig::pass_distance)
       .def_readwrite("trail_gain", &RolloutConfig::trail_gain)
+      .def_readwrite("max_linear_acceleration", &RolloutConfig::max_linear_acceleration)
+      .def_readwrite("max_angular_acceleration", &RolloutConfig::max_angular_acceleration)
       .def("validate", &RolloutConfig::validate);
 
-  m.def("rollout_goal", &rollout_goal, py::arg("goal"), py::arg("config") = RolloutConfig{});
+  py::class_<StartMotion>(m, "StartMotion", "The robot's motion at planning time (body frame).")
+      .def(py::init([](const Vec2& velocity, double angular_velocity) {
+             return StartMotion{velocity, angular_velocity};
+           }),
+           py::arg("velocity") = Vec2::Zero(), py::arg("angular_velocity") = 0.0)
+      .def_readwrite("velocity", &StartMotion::velocity)
+      .def_readwrite("angular_velocity", &StartMotion::angular_velocity);
+  const auto no_start = py::arg("start") = py::none();
+
+  m.def("rollout_goal", &rollout_goal, py::arg("goal"), py::arg("config") = RolloutConfig{}, no_start);
   m.def("rollout_tube",
-        py::overload_cast<const GapTube&, const std::vector<GapGoal>&, const RolloutConfig&>(
-            &rollout_tube),
-        py::arg("tube"), py::arg("goals"), py::arg("config") = RolloutConfig{});
+        py::overload_cast<const GapTube&, const std::vector<GapGoal>&, const RolloutConfig&,
+                          const std::optional<StartMotion>&>(&rollout_tube),
+        py::arg("tube"), py::arg("goals"), py::arg("config") = RolloutConfig{}, no_start);
   m.def("rollout_tube",
-        py::overload_cast<const GapTube&, const RolloutConfig&, std::optional<Vec2>>(&rollout_tube),
-        py::arg("tube"), py::arg("config") = RolloutConfig{}, py::arg("waypoint") = py::none());
-  m.def("rollout_ungap", &rollout_ungap, py::arg("ungap_goal"), py::arg("config") = RolloutConfig{});
+        py::overload_cast<const GapTube&, const RolloutConfig&, std::optional<Vec2>,
+                          const std::optional<StartMotion>&>(&rollout_tube),
+        py::arg("tube"), py::arg("config") = RolloutConfig{}, py::arg("waypoint") = py::none(), no_start);
+  m.def("rollout_ungap", &rollout_ungap, py::arg("ungap_goal"), py::arg("config") = RolloutConfig{}, no_start);
+  m.def("rollout_to_rest", &rollout_to_rest, py::arg("point"), py::arg("config") = RolloutConfig{}, no_start);
   m.def("idle_trajectory", &idle_trajectory, py::arg("config") = RolloutConfig{});
 }
 

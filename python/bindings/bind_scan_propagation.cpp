@@ -17,6 +17,11 @@ void bind_scan_propagation(py::module_& m) {
       .def_readwrite("horizon", &ScanPropagationConfig::horizon)
       .def_readwrite("min_speed", &ScanPropagationConfig::min_speed)
       .def_readwrite("surface_jump", &ScanPropagationConfig::surface_jump)
+      .def_readwrite("moving_extent", &ScanPropagationConfig::moving_extent)
+      .def_readwrite("unknown_depth", &ScanPropagationConfig::unknown_depth)
+      .def_readwrite("uncertainty_gain", &ScanPropagationConfig::uncertainty_gain)
+      .def_readwrite("converged_velocity_std", &ScanPropagationConfig::converged_velocity_std)
+      .def_readwrite("max_uncertainty_reach", &ScanPropagationConfig::max_uncertainty_reach)
       .def("validate", &ScanPropagationConfig::validate);
 
   py::class_<BeamDynamics>(m, "BeamDynamics")
@@ -25,7 +30,9 @@ void bind_scan_propagation(py::module_& m) {
       .def_readonly("range_rate", &BeamDynamics::range_rate)
       .def_readonly("bearing_rate", &BeamDynamics::bearing_rate)
       .def_readonly("right_neighbour", &BeamDynamics::right_neighbour)
-      .def_readonly("left_neighbour", &BeamDynamics::left_neighbour);
+      .def_readonly("left_neighbour", &BeamDynamics::left_neighbour)
+      .def_readonly("model_point", &BeamDynamics::model_point)
+      .def_readonly("velocity_std", &BeamDynamics::velocity_std);
 
   m.def("assign_scan_dynamics", &assign_scan_dynamics, py::arg("scan"), py::arg("points"),
         py::arg("config") = ScanPropagationConfig{});
@@ -66,6 +73,27 @@ void bind_scan_propagation(py::module_& m) {
       .def("occupied", &PropagatedScans::occupied, py::arg("k"), py::arg("beam"))
       .def("point", &PropagatedScans::point, py::arg("k"), py::arg("beam"))
       .def("source", &PropagatedScans::source, py::arg("k"), py::arg("beam"))
+      .def("background", &PropagatedScans::background, py::arg("k"), py::arg("beam"))
+      .def("reach", &PropagatedScans::reach, py::arg("k"), py::arg("beam"))
+      .def("max_reach", &PropagatedScans::max_reach, py::arg("k"))
+      .def("background_mask", [](const PropagatedScans& s, std::size_t k) {
+        if (k >= s.steps()) throw py::index_error("scan index out of range");
+        py::array_t<bool> out(static_cast<py::ssize_t>(s.beams()));
+        auto v = out.mutable_unchecked<1>();
+        for (std::size_t b = 0; b < s.beams(); ++b) v(static_cast<py::ssize_t>(b)) = s.background(k, b);
+        return out;
+      }, py::arg("k"), "True where the beam holds the background of a vacated beam.")
+      .def("hidden", [](const PropagatedScans& s, std::size_t k) {
+        if (k >= s.steps()) throw py::index_error("scan index out of range");
+        const auto m = static_cast<py::ssize_t>(s.hidden_count(k));
+        py::array_t<double> out({m, py::ssize_t{2}});
+        auto v = out.mutable_unchecked<2>();
+        for (py::ssize_t j = 0; j < m; ++j) {
+          v(j, 0) = s.hidden(k)[j].x();
+          v(j, 1) = s.hidden(k)[j].y();
+        }
+        return out;
+      }, py::arg("k"), "Mx2 array of the static points moving ones cover at t_k (m).")
       .def("velocity", &PropagatedScans::velocity, py::arg("k"), py::arg("beam"))
       .def_property_readonly("dynamics", &PropagatedScans::dynamics)
       .def_property_readonly("dynamic_beams", &PropagatedScans::dynamic_beams)

@@ -41,6 +41,8 @@ void bind_trajectory(py::module_& m) {
       .def_readwrite("points", &Trajectory::points)
       .def_readwrite("source", &Trajectory::source)
       .def_readwrite("index", &Trajectory::index)
+      .def_readwrite("arrival_time", &Trajectory::arrival_time)
+      .def_readwrite("arrival_segment", &Trajectory::arrival_segment)
       .def("empty", &Trajectory::empty)
       .def_property_readonly("duration", &Trajectory::duration)
       .def("__len__", [](const Trajectory& t) { return t.points.size(); });

@@ -1,5 +1,7 @@
 // Gap trajectory tracking [paper: Gap Trajectory Tracking]: holonomic feedforward +
 // feedback with a heading loop; differential drive with Kanayama's law and rotate-in-place.
+// Every command is computed as the Planner computes it (track_as_planner): the plan in the
+// robot's current frame, tracked at time 0 from the origin.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,6 +55,16 @@ void apply(RobotState& x, const Command& c, double period) {
   x.angular_velocity = w;
 }
 
+/// What the Planner does every cycle: the plan re-expressed in the robot's current frame from
+/// its own time base (remaining_in_robot_frame), tracked at time 0 from the origin with the
+/// measured twist. `x` is the robot's state in the planning frame.
+Command track_as_planner(const Trajectory& plan, double t, const RobotState& x, const ControlConfig& cfg) {
+  RobotState body;
+  body.velocity = x.velocity;
+  body.angular_velocity = x.angular_velocity;
+  return track(remaining_in_robot_frame(plan, t, x.position, x.yaw), 0.0, body, cfg);
+}
+
 /// Every limit, against the state the command was computed from.
 void expect_within_limits(const Command& c, const RobotState& x, const ControlConfig& cfg) {
   const double T = cfg.control_period;
@@ -74,7 +86,7 @@ RobotState simulate(const Trajectory& traj, RobotState x, const ControlConfig& c
   const double T = cfg.control_period;
   for (int k = 0; k * T < until - 1e-9; ++k) {
     const double t = k * T;
-    const Command c = track(traj, t, x, cfg);
+    const Command c = track_as_planner(traj, t, x, cfg);
     expect_within_limits(c, x, cfg);
     apply(x, c, T);
     each(t + T, x);
@@ -108,6 +120,27 @@ TEST(ControlReference, InterpolatesWithChordVelocity) {
   EXPECT_THROW(reference_at(Trajectory{}, 0.0), InvalidInput);
 }
 
+TEST(ControlReference, RemainingPlanStartsWhereThePlanSaysTheRobotShouldBe) {
+  // Straight at 0.3 m/s along +x, samples every 0.5 s. At 0.7 s the plan is at (0.21, 0);
+  // a robot at (0.2, 0.05) yawed 0.1 rad sees that point at R(-0.1) (0.01, -0.05), not at
+  // its own origin (the Planner made it the origin before, so no error was ever fed back).
+  const Trajectory plan = straight(0.3, 5.0);
+  const Trajectory now = remaining_in_robot_frame(plan, 0.7, Vec2(0.2, 0.05), 0.1);
+  ASSERT_EQ(now.points.size(), 1u + 9u);  // the reference, then the samples at 1.0 ... 5.0 s
+  EXPECT_EQ(now.points[0].time, 0.0);
+  EXPECT_NEAR((now.points[0].position - rotation(-0.1) * Vec2(0.01, -0.05)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(now.points[0].heading, -0.1, 1e-12);
+  EXPECT_NEAR((now.points[0].velocity - rotation(-0.1) * Vec2(0.3, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(now.points[1].time, 0.3, 1e-12);
+  EXPECT_NEAR((now.points[1].position - rotation(-0.1) * Vec2(0.1, -0.05)).norm(), 0.0, 1e-12);
+  // Past the end: the last point alone, at rest; empty stays empty.
+  const Trajectory after = remaining_in_robot_frame(plan, 9.0, Vec2::Zero(), 0.0);
+  ASSERT_EQ(after.points.size(), 1u);
+  EXPECT_NEAR((after.points[0].position - Vec2(1.5, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(after.points[0].velocity, Vec2::Zero());
+  EXPECT_TRUE(remaining_in_robot_frame(Trajectory{}, 0.0, Vec2::Zero(), 0.0).empty());
+}
+
 TEST(Control, ValidateNamesTheField) {
   ControlConfig c;
   c.control_period = -0.1;
@@ -133,7 +166,7 @@ TEST(ControlHolonomic, FeedforwardPlusProportionalFeedbackInTheBodyFrame) {
   RobotState x;
   x.position = {1.0, 0.1};
   x.yaw = kPi / 2;
-  const Command cmd = track(straight(0.3, 5), 2.0, x, c);
+  const Command cmd = track_as_planner(straight(0.3, 5), 2.0, x, c);
   EXPECT_NEAR((cmd.linear_velocity - Vec2(-0.1, 0.1)).norm(), 0.0, 1e-12);
   EXPECT_EQ(cmd.angular_velocity, 0.0);
 }
@@ -143,7 +176,7 @@ TEST(ControlHolonomic, HeadingLoopTurnsTowardTheDirectionOfTravel) {
   // the acceleration step 2.0 * 0.2 = 0.4 rad/s from rest. The original commanded 0.
   Trajectory t;
   for (int k = 0; k <= 10; ++k) t.points.push_back({0.5 * k, Vec2(0.0, 0.15 * k), kPi / 2, Vec2(0.0, 0.3)});
-  const Command cmd = track(t, 0.0, RobotState{}, config_for(RobotModel::Holonomic));
+  const Command cmd = track_as_planner(t, 0.0, RobotState{}, config_for(RobotModel::Holonomic));
   EXPECT_NEAR(cmd.angular_velocity, 0.4, 1e-12);
   EXPECT_GT(cmd.linear_velocity.y(), 0.0);
 }
@@ -154,17 +187,17 @@ TEST(ControlDifferentialDrive, RotatesInPlaceWhenTheTargetIsBehind) {
   for (int k = 0; k <= 10; ++k) t.points.push_back({0.5 * k, Vec2(-0.15 * k, 0.0), kPi, Vec2(-0.3, 0.0)});
   const ControlConfig c = config_for(RobotModel::DifferentialDrive);
   RobotState x;
-  Command cmd = track(t, 0.0, x, c);
+  Command cmd = track_as_planner(t, 0.0, x, c);
   EXPECT_EQ(cmd.linear_velocity, Vec2::Zero());
   EXPECT_NEAR(cmd.angular_velocity, 0.4, 1e-12);  // 2.0 rad/s^2 * 0.2 s
   x.angular_velocity = 0.4;
-  cmd = track(t, 0.0, x, c);
+  cmd = track_as_planner(t, 0.0, x, c);
   EXPECT_NEAR(cmd.angular_velocity, 0.8, 1e-12);
   // Once facing the reference it drives.
   x = RobotState{};
   x.yaw = kPi;
   x.velocity = {0.3, 0.0};
-  cmd = track(t, 1.0, x, c);
+  cmd = track_as_planner(t, 1.0, x, c);
   EXPECT_GT(cmd.linear_velocity.x(), 0.2);
 }
 
@@ -177,13 +210,13 @@ TEST(ControlDifferentialDrive, SlowsDownToKeepTheCurvatureWhenTurnIsSaturated) {
   for (int k = 0; k <= 10; ++k) t.points.push_back({0.5 * k, Vec2(0.3 + 0.15 * k, 0.3), 0.0, Vec2(0.3, 0.0)});
   // At t = 0: e = (0.3, 0.3), e_th = 0, v_r = 0.3: v = 0.3 + 1 * 0.3 = 0.6 -> 0.4,
   // omega = 0.3 * 6 * 0.3 = 0.54: not saturated.
-  Command cmd = track(t, 0.0, RobotState{}, c);
+  Command cmd = track_as_planner(t, 0.0, RobotState{}, c);
   EXPECT_NEAR(cmd.linear_velocity.x(), 0.4, 1e-12);
   EXPECT_NEAR(cmd.angular_velocity, 0.54, 1e-12);
   // With the robot yawed -0.5 rad: e = R(0.5) (0.3, 0.3), e_th = 0.5.
   RobotState x;
   x.yaw = -0.5;
-  cmd = track(t, 0.0, x, c);
+  cmd = track_as_planner(t, 0.0, x, c);
   const Vec2 e = rotation(0.5) * Vec2(0.3, 0.3);
   const double v = 0.3 * std::cos(0.5) + e.x(), w = 0.3 * (6.0 * e.y() + 5.0 * std::sin(0.5));
   ASSERT_GT(w, 0.8);
@@ -230,7 +263,7 @@ TEST_P(TrackingModels, AccelerationLimitsHoldStepToStep) {
   for (int k = 0; k <= 6; ++k) traj.points.push_back({0.5 * k, Vec2(0.4 * 0.5 * k, 0.0), 0.0, {}});
   for (int k = 1; k <= 6; ++k)
     traj.points.push_back({3.0 + 0.5 * k, Vec2(1.2 - 0.2 * k, 0.3), kPi, {}});
-  Command first = track(traj, 0.0, RobotState{}, c);
+  Command first = track_as_planner(traj, 0.0, RobotState{}, c);
   EXPECT_LE(first.linear_velocity.norm(), 0.2 + 1e-12);  // 1.0 m/s^2 * 0.2 s from rest
   int steps = 0;
   simulate(traj, RobotState{}, c, 8.0, [&](double, const RobotState&) { ++steps; });
@@ -240,7 +273,7 @@ TEST_P(TrackingModels, AccelerationLimitsHoldStepToStep) {
   fast.velocity = {0.4, 0.0};
   Trajectory idle;
   idle.points = {{0.0, Vec2::Zero(), 0.0, {}}};
-  const Command brake = track(idle, 0.0, fast, c);
+  const Command brake = track_as_planner(idle, 0.0, fast, c);
   expect_within_limits(brake, fast, c);
   EXPECT_NEAR(brake.linear_velocity.norm(), 0.2, 1e-12);
 }

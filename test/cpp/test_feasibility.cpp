@@ -10,6 +10,7 @@
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/feasibility.hpp"
 #include "dynamic_gap/propagation.hpp"
+#include "dynamic_gap/rollout.hpp"
 
 using namespace dynamic_gap;
 
@@ -38,6 +39,9 @@ TEST(FeasibilityConfig, InvalidMarginNamesFieldAndValue) {
   EXPECT_NO_THROW(FeasibilityConfig{}.validate());
   FeasibilityConfig c;
   c.lifespan_margin = -0.5;
+  FeasibilityConfig negative_static;
+  negative_static.static_speed = -0.1;
+  EXPECT_THROW(negative_static.validate(), InvalidConfig);
   try {
     c.validate();
     FAIL();
@@ -109,7 +113,7 @@ TEST(Feasibility, ClosedThenReopenedGapIsReachedAfterWaiting) {
   const GapTube& a = tubes[1];
   ASSERT_EQ(a.segments.size(), 4u);
   FeasibilityConfig strict;
-  strict.reject_beyond_horizon = true;  // make the reopened segment's end (5 s) count
+  strict.reject_beyond_horizon = true;  // the reopened segment's end (5 s) counts (default)
   // At 1 m/s segment 0 fails: goal (2.5, 0.25) moving (0, -0.125) needs ~2.5 s > 5/3 s, so
   // the robot flies that PN heading for 5/3 s, holds while A is closed, and at 7/3 s aims from
   // there at the reopened goal: the middle of (3, -0.05) and (2, -1/30), moving (0, -0.125).
@@ -137,21 +141,147 @@ TEST(Feasibility, ClosedThenReopenedGapIsReachedAfterWaiting) {
   EXPECT_EQ(slow.segment, 0);
   EXPECT_TRUE(has(slow.reason, "and 1 later available segment")) << slow.reason;
   // Without the strict horizon the reopened segment is the last one and open-ended.
-  EXPECT_TRUE(evaluate_tube(a, 0.4).feasible);
+  FeasibilityConfig open;
+  open.reject_beyond_horizon = false;
+  EXPECT_TRUE(evaluate_tube(a, 0.4, std::nullopt, open).feasible);
 }
 
-TEST(Feasibility, HorizonIsNotTheGapsDeath) {
-  // Static goal 3 m ahead: 7.5 s at 0.4 m/s, beyond the 5 s horizon, but the gap never ends.
-  const Gap g = gap(pt(polar_point(3 / std::cos(0.3), -0.3), kStill), pt(polar_point(3 / std::cos(0.3), 0.3), kStill));
-  const std::vector<GapTube> tubes = propagate_gaps({g}, false);
-  const FeasibilityResult r = evaluate_tube(tubes[0], 0.4);
-  EXPECT_TRUE(r.feasible) << r.reason;
-  EXPECT_NEAR(r.interception.time, 7.5, 1e-12);
-  FeasibilityConfig strict;
+TEST(Feasibility, InterceptBeyondTheHorizonIsRejected) {
+  // Issue 11: the last segment accepted any intercept time. A gap 2 cos(0.3) = 1.911 m ahead
+  // receding at 0.99 m/s from a 1 m/s robot: PN closes at 0.01 m/s, t = 191 s >> T = 5 s.
+  const Vec2 v(0.99, 0.0);
+  const std::vector<GapTube> receding =
+      propagate_gaps({gap(pt(polar_point(2, -0.3), v), pt(polar_point(2, 0.3), v))}, true);
+  ASSERT_EQ(receding[0].segments.size(), 1u);
+  FeasibilityConfig strict;  // reject_beyond_horizon is off by default: see its comment
   strict.reject_beyond_horizon = true;
-  const FeasibilityResult s = evaluate_tube(tubes[0], 0.4, std::nullopt, strict);
+  const FeasibilityResult r = evaluate_tube(receding[0], 1.0, std::nullopt, strict);
+  EXPECT_FALSE(r.feasible) << "intercept at t=" << r.arrival_time() << " s accepted";
+  EXPECT_NEAR(r.interception.time, 2 * std::cos(0.3) / 0.01, 1e-6);
+  EXPECT_EQ(r.failure, Infeasibility::ClosesFirst);
+  EXPECT_TRUE(has(r.reason, "reaches the horizon")) << r.reason;
+  // A static goal 3 m ahead: 7.5 s at 0.4 m/s, also beyond the horizon, but a static gap
+  // outlives the horizon (feasibility.static_speed): still feasible, also for the kinematic
+  // check, which the robot cannot pass within 5 s either. With static_speed = 0 it is not.
+  const Gap g = gap(pt(polar_point(3 / std::cos(0.3), -0.3), kStill), pt(polar_point(3 / std::cos(0.3), 0.3), kStill));
+  const std::vector<GapTube> far = propagate_gaps({g}, false);
+  EXPECT_TRUE(evaluate_tube(far[0], 0.4, std::nullopt, strict).feasible);
+  RolloutConfig turtlebot;  // 0.4 m/s, 1 m/s^2
+  const FeasibilityResult k = evaluate_tube(far[0], turtlebot, StartMotion{}, std::nullopt, strict);
+  EXPECT_TRUE(k.feasible) << k.reason;
+  EXPECT_FALSE(k.reach_time.has_value());
+  FeasibilityConfig literal = strict;
+  literal.static_speed = 0.0;
+  const FeasibilityResult s = evaluate_tube(far[0], 0.4, std::nullopt, literal);
   EXPECT_EQ(s.failure, Infeasibility::ClosesFirst);
-  EXPECT_TRUE(has(s.reason, "reaches the horizon")) << s.reason;
+  EXPECT_NEAR(s.interception.time, 7.5, 1e-12);
+  EXPECT_FALSE(evaluate_tube(far[0], turtlebot, StartMotion{}, std::nullopt, literal).feasible);
+  // Points just at static_speed are moving: the 0.99 m/s gap with static_speed = 1 is static.
+  FeasibilityConfig fast = strict;
+  fast.static_speed = 1.0;
+  EXPECT_TRUE(evaluate_tube(receding[0], 1.0, std::nullopt, fast).feasible);
+  // The reading before issue 11 is still available.
+  FeasibilityConfig open;
+  open.reject_beyond_horizon = false;
+  EXPECT_TRUE(evaluate_tube(receding[0], 1.0, std::nullopt, open).feasible);
+  EXPECT_TRUE(evaluate_tube(far[0], 0.4, std::nullopt, open).feasible);
+}
+
+TEST(Feasibility, DefaultMarginCoversTheControlLatency) {
+  // The crossing pair closes at t_c = 2 sin(0.3) / 0.5 = 1.182 s; a robot whose PN intercept
+  // comes 0.1 s before that has less time to spare than one control period plus the scan
+  // latency (0.2 s): issue 11 measured feasibility.lifespan_margin = 0.
+  const double tc = 2 * std::sin(0.3) / 0.5;
+  const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), {0.0, 0.5}), pt(polar_point(2, 0.3), {0.0, -0.5}))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, false, fine());
+  const double speed = 2 * std::cos(0.3) / (tc - 0.1);
+  EXPECT_GE(FeasibilityConfig{}.lifespan_margin, 0.2);
+  const FeasibilityResult r = evaluate_tube(tubes[0], speed);
+  EXPECT_EQ(r.failure, Infeasibility::ClosesFirst) << "intercept at " << r.arrival_time() << " s, closes at " << tc;
+  FeasibilityConfig none;
+  none.lifespan_margin = 0.0;
+  EXPECT_TRUE(evaluate_tube(tubes[0], speed, std::nullopt, none).feasible);
+}
+
+namespace {
+RolloutConfig robot_of(RobotModel model, double max_speed) {
+  RolloutConfig c;  // horizon 5 s, step 0.5 s, integration step 0.05 s
+  c.model = model;
+  c.max_speed = max_speed;
+  c.max_angular_velocity = 1.0;
+  c.max_linear_acceleration = 1.0;
+  c.max_angular_acceleration = 2.0;
+  return c;
+}
+}  // namespace
+
+TEST(FeasibilityKinematic, AccelerationFromRestMissesAGapThatFullSpeedMakes) {
+  // The crossing pair (closes at 1.182 s, static goal 1.911 m ahead) for a 2 m/s robot: PN at
+  // full speed from t = 0 intercepts at 0.955 s, within the margin. From rest at 1 m/s^2 the
+  // robot needs sqrt(2 * 1.911 / 1) = 1.955 s (still below 2 m/s then): too late.
+  const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), {0.0, 0.5}), pt(polar_point(2, 0.3), {0.0, -0.5}))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, false, fine());
+  EXPECT_TRUE(evaluate_tube(tubes[0], 2.0).feasible);  // PN alone: full speed from rest
+  const RolloutConfig robot = robot_of(RobotModel::Holonomic, 2.0);
+  const FeasibilityResult rest = evaluate_tube(tubes[0], robot, StartMotion{}, std::nullopt);
+  EXPECT_FALSE(rest.feasible);
+  EXPECT_EQ(rest.failure, Infeasibility::Unreachable);
+  EXPECT_STREQ(to_string(rest.failure), "unreachable");
+  EXPECT_TRUE(has(rest.reason, "present speed 0 m/s")) << rest.reason;
+  // Already at 2 m/s toward it: it arrives when PN says, 2 cos(0.3) / 2 = 0.955 s.
+  const FeasibilityResult moving = evaluate_tube(tubes[0], robot, StartMotion{{2.0, 0.0}, 0.0}, std::nullopt);
+  ASSERT_TRUE(moving.feasible) << moving.reason;
+  ASSERT_TRUE(moving.reach_time.has_value());
+  EXPECT_NEAR(*moving.reach_time, std::cos(0.3), 1e-6);
+}
+
+TEST(FeasibilityKinematic, DifferentialDriveFacingAwayCannotTurnInTime) {
+  // A gap behind-left (centre bearing 2.6 rad, 1.529 m away) whose points meet at its centre
+  // at t = 2.5 s. Holonomic PN: 1.529 s; holonomic from rest at 1 m/s^2 (1 m/s top speed):
+  // 1 s to reach 1 m/s over 0.5 m, then 1.029 m: 2.029 s <= 2.5 - 0.2. A unicycle facing +x
+  // makes no forward progress until it has turned 2.6 - pi/2 = 1.03 rad (>= 1.03 s at
+  // 1 rad/s) and then drives 1.529 m (>= 1.529 s): >= 2.56 s > 2.3 s.
+  const Vec2 pr = polar_point(1.6, 2.6 - 0.3), pl = polar_point(1.6, 2.6 + 0.3);
+  const Vec2 centre = 0.5 * (pr + pl);
+  const std::vector<Gap> g = {gap(pt(pr, (centre - pr) / 2.5), pt(pl, (centre - pl) / 2.5))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, true, fine());
+  ASSERT_GE(tubes[0].segments.size(), 1u);
+  EXPECT_NEAR(tubes[0].segments[0].lifespan, 2.5, 1e-3);
+  EXPECT_TRUE(evaluate_tube(tubes[0], 1.0).feasible);  // PN alone judges both robots alike
+  const FeasibilityResult holo =
+      evaluate_tube(tubes[0], robot_of(RobotModel::Holonomic, 1.0), StartMotion{}, std::nullopt);
+  ASSERT_TRUE(holo.feasible) << holo.reason;
+  EXPECT_NEAR(*holo.reach_time, 1.0 + (centre.norm() - 0.5), 1e-6);
+  const FeasibilityResult diff =
+      evaluate_tube(tubes[0], robot_of(RobotModel::DifferentialDrive, 1.0), StartMotion{}, std::nullopt);
+  EXPECT_FALSE(diff.feasible);
+  EXPECT_EQ(diff.failure, Infeasibility::Unreachable);
+  EXPECT_TRUE(has(diff.reason, "turning at most 1 rad/s")) << diff.reason;
+}
+
+TEST(FeasibilityKinematic, StaticGapWithinReachStaysFeasible) {
+  // Static gaps live until the horizon: a goal 1.911 m ahead, 1 m/s, from rest: 2.411 s.
+  const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), kStill), pt(polar_point(2, 0.3), kStill))};
+  const std::vector<GapTube> tubes = propagate_gaps(g, true);
+  for (RobotModel m : {RobotModel::Holonomic, RobotModel::DifferentialDrive}) {
+    const FeasibilityResult r = evaluate_tube(tubes[0], robot_of(m, 1.0), StartMotion{}, std::nullopt);
+    ASSERT_TRUE(r.feasible) << r.reason;
+    EXPECT_NEAR(*r.reach_time, 1.0 + (2 * std::cos(0.3) - 0.5), 1e-6);
+  }
+}
+
+TEST(FeasibilityKinematic, ArrivesByNeedsTheGoalMetInTime) {
+  RolloutConfig c = robot_of(RobotModel::Holonomic, 1.0);
+  // To rest 2 m ahead from rest: 1 s up to 1 m/s (0.5 m), 1 m at 1 m/s, 1 s braking (0.5 m).
+  const Trajectory near = rollout_to_rest({2.0, 0.0}, c, StartMotion{});
+  ASSERT_TRUE(near.arrival_time.has_value());
+  EXPECT_NEAR(*near.arrival_time, 3.0, 0.1);
+  EXPECT_TRUE(arrives_by(near, 5.0));
+  EXPECT_FALSE(arrives_by(near, 2.5));
+  // 4.9 m: 5.9 s > 5 s although the first-order robot gets there at 4.9 s.
+  EXPECT_TRUE(arrives_by(rollout_to_rest({4.9, 0.0}, c), 5.0));
+  EXPECT_FALSE(arrives_by(rollout_to_rest({4.9, 0.0}, c, StartMotion{}), 5.0));
+  EXPECT_FALSE(arrives_by(idle_trajectory(c), 5.0));  // no goal
 }
 
 TEST(Feasibility, TruncatedTubeRejectsLateIntercept) {

@@ -4,12 +4,17 @@
 #include <limits>
 #include <string>
 
+#include <complex>
+#include <tuple>
+
 #include "config_testing.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/planner.hpp"
+#include "planner_loop.hpp"
 #include "synthetic_scene.hpp"
 
 using namespace dynamic_gap;
+using dynamic_gap::testing::PlannerLoop;
 using dynamic_gap::testing::Scene;
 
 namespace {
@@ -68,6 +73,27 @@ TEST(PlannerConfig, SharedFieldsAreWrittenIntoTheStages) {
   EXPECT_TRUE(r.propagation.truncate_at_first_change);  // the earlier version
   c.mode = PlannerMode::DynamicGapPlus;
   EXPECT_FALSE(c.resolved().propagation.truncate_at_first_change);
+}
+
+TEST(PlannerConfig, GapWidthAndPassDistanceFollowTheRobotRadiusUnlessSet) {
+  // detection.min_gap_width = 3 r and rollout.pass_distance = 2.5 r unless set: today's
+  // 0.6 m and 0.5 m at the default 0.2 m. They stayed at 0.6 and 0.5 for any robot before.
+  PlannerConfig c;
+  EXPECT_DOUBLE_EQ(c.resolved().perception.detection.min_gap_width, 0.6);
+  EXPECT_DOUBLE_EQ(c.resolved().rollout.pass_distance, 0.5);
+  c.robot.radius = 0.3;
+  EXPECT_DOUBLE_EQ(c.resolved().perception.detection.min_gap_width, 0.9);
+  EXPECT_DOUBLE_EQ(c.resolved().rollout.pass_distance, 0.75);
+  EXPECT_DOUBLE_EQ(Planner(c).config().perception.detection.min_gap_width, 0.9);
+  EXPECT_DOUBLE_EQ(Planner(c).config().rollout.pass_distance, 0.75);
+  // Set explicitly: kept whatever the radius.
+  c.perception.detection.min_gap_width = 0.7;
+  c.rollout.pass_distance = 0.4;
+  EXPECT_DOUBLE_EQ(c.resolved().perception.detection.min_gap_width, 0.7);
+  EXPECT_DOUBLE_EQ(c.resolved().rollout.pass_distance, 0.4);
+  // Still validated: a negative value names its field.
+  c.perception.detection.min_gap_width = -1.0;
+  EXPECT_EQ(config_error(c), "detection.min_gap_width must be finite and > 0 (got -1)");
 }
 
 TEST(PlannerConfig, InvalidValuesNameTheField) {
@@ -160,4 +186,290 @@ TEST(Planner, BlockedEverywhereStops) {
   EXPECT_FALSE(out.reason.empty());
   EXPECT_EQ(out.command.linear_velocity, Vec2::Zero());
   EXPECT_EQ(out.command.angular_velocity, 0.0);
+}
+
+// ---------------------------------------------------------------------------------------
+// Tracking feedback: the controller follows where the plan says the robot should be now
+// [paper: Gap Trajectory Tracking], so an offset from the plan (odometry drift, latency,
+// wheel slip) is corrected by the configured gains.
+
+namespace {
+
+std::string model_label(RobotModel m) {
+  return m == RobotModel::Holonomic ? "Holonomic" : "DifferentialDrive";
+}
+
+PlannerConfig tracking_config(RobotModel model) {
+  PlannerConfig c;
+  c.robot.model = model;
+  return c;
+}
+
+/// A room 5.5 x 4 m whose walls are all within range: no gap, so the only candidate is the
+/// waypoint trajectory, kept while its corridor stays clear (a gap tube's trajectory is
+/// replaced when its gap's tracks change, which would reset the reference).
+Scene closed_room() {
+  Scene s;
+  s.segments = {{{-1.5, -2.0}, {4.0, -2.0}}, {{4.0, -2.0}, {4.0, 2.0}},
+                {{4.0, 2.0}, {-1.5, 2.0}}, {{-1.5, 2.0}, {-1.5, -2.0}}};
+  return s;
+}
+
+/// Goal 3 m straight ahead in the closed room: the plan runs along +x at full speed
+/// (0.4 m/s) for the whole 5 s horizon.
+PlannerLoop straight_ahead(const PlannerConfig& c) {
+  PlannerLoop loop(c, closed_room(), Vec2(3.0, 0.0));
+  loop.twist.linear_velocity = {c.robot.max_linear_velocity, 0.0};  // already at plan speed
+  return loop;
+}
+
+struct OffsetCommand {
+  Reference reference;  ///< the plan at 0.2 s (odometry frame = planning frame)
+  Command command;      ///< the second cycle's command
+  bool switched = true;
+};
+
+/// Plans at the origin, then 0.2 s later odometry puts the robot `offset` (x ahead, y left,
+/// in the plan's heading frame) and `yaw_offset` away from the plan's reference, moving
+/// with the plan's velocity: the second command is the controller's answer to that error.
+OffsetCommand command_at_offset(const PlannerConfig& c, const Vec2& offset, double yaw_offset) {
+  PlannerLoop loop = straight_ahead(c);
+  const PlannerOutput first = loop.cycle();
+  OffsetCommand r;
+  if (first.status != Status::Ok) return r;
+  r.reference = reference_at(first.chosen, 0.2);
+  loop.pose = {r.reference.position + rotation(r.reference.heading) * offset,
+               r.reference.heading + yaw_offset};
+  loop.twist = Command{};
+  loop.twist.linear_velocity = rotation(-loop.pose.yaw) * r.reference.velocity;
+  loop.time = 0.2;
+  const PlannerOutput second = loop.cycle();
+  r.command = second.command;
+  r.switched = second.switched || second.status != Status::Ok;
+  return r;
+}
+
+}  // namespace
+
+TEST(PlannerTrackingFeedback, HolonomicGainsActOnTheOffsetFromThePlan) {
+  // v = v_ref + position_gain (p_ref - p), omega = omega_ref + heading_gain (theta_ref - theta).
+  // 2 cm to the left of the plan: the body velocity is (v_r, -0.02 * position_gain), scaled
+  // back to the 0.4 m/s limit (the plan already runs at full speed). Before the fix the
+  // lateral part was -0.02 / 0.3 (the chord from the robot to the next sample) for every
+  // gain, 0, 1 or 5.
+  for (double k : {0.0, 1.0, 5.0}) {
+    PlannerConfig c = tracking_config(RobotModel::Holonomic);
+    c.control.position_gain = k;
+    const OffsetCommand r = command_at_offset(c, Vec2(0.0, 0.02), 0.0);
+    ASSERT_FALSE(r.switched) << "k = " << k;
+    const double v_r = r.reference.velocity.norm();
+    ASSERT_NEAR(v_r, 0.4, 1e-9);
+    const Vec2 wanted(v_r, -0.02 * k);
+    const Vec2 expected = wanted * std::min(1.0, 0.4 / wanted.norm());
+    EXPECT_NEAR(r.command.linear_velocity.x(), expected.x(), 1e-9) << "k = " << k;
+    EXPECT_NEAR(r.command.linear_velocity.y(), expected.y(), 1e-9) << "k = " << k;
+    EXPECT_NEAR(r.command.angular_velocity, r.reference.yaw_rate, 1e-9) << "k = " << k;
+  }
+  // Yawed 0.03 rad to the left of the direction of travel: omega = -0.03 * heading_gain.
+  for (double k : {0.0, 1.0, 5.0}) {
+    PlannerConfig c = tracking_config(RobotModel::Holonomic);
+    c.control.heading_gain = k;
+    const OffsetCommand r = command_at_offset(c, Vec2::Zero(), 0.03);
+    ASSERT_FALSE(r.switched) << "k = " << k;
+    EXPECT_NEAR(r.command.angular_velocity, r.reference.yaw_rate - 0.03 * k, 1e-9) << "k = " << k;
+  }
+}
+
+TEST(PlannerTrackingFeedback, DifferentialDriveGainsActOnTheOffsetFromThePlan) {
+  // Kanayama: v = v_r cos(e_th) + gain_x e_x, omega = omega_r + v_r (gain_y e_y + gain_theta
+  // sin(e_th)), e in the body frame. Before the fix every e was 0: omega = 0 for a robot 2 cm
+  // beside its plan, whatever the gains.
+  const auto with = [](void (*set)(ControlConfig&, double), double k) {
+    PlannerConfig c = tracking_config(RobotModel::DifferentialDrive);
+    set(c.control, k);
+    return c;
+  };
+  // 2 cm left of the plan, aligned: e_y = -0.02.
+  for (double k : {0.0, 6.0, 30.0}) {
+    const OffsetCommand r = command_at_offset(
+        with([](ControlConfig& cc, double g) { cc.gain_y = g; }, k), Vec2(0.0, 0.02), 0.0);
+    ASSERT_FALSE(r.switched) << "gain_y = " << k;
+    const double v_r = r.reference.velocity.norm();
+    ASSERT_NEAR(v_r, 0.4, 1e-9);
+    EXPECT_NEAR(r.command.angular_velocity, r.reference.yaw_rate + v_r * k * -0.02, 1e-9)
+        << "gain_y = " << k;
+    EXPECT_NEAR(r.command.linear_velocity.x(), v_r, 1e-9) << "gain_y = " << k;
+  }
+  // Yawed 0.03 rad left of the plan's heading: e_th = -0.03.
+  for (double k : {0.0, 5.0, 25.0}) {
+    const OffsetCommand r = command_at_offset(
+        with([](ControlConfig& cc, double g) { cc.gain_theta = g; }, k), Vec2::Zero(), 0.03);
+    ASSERT_FALSE(r.switched) << "gain_theta = " << k;
+    const double v_r = r.reference.velocity.norm();
+    EXPECT_NEAR(r.command.angular_velocity,
+                r.reference.yaw_rate + v_r * k * std::sin(-0.03), 1e-9)
+        << "gain_theta = " << k;
+    EXPECT_NEAR(r.command.linear_velocity.x(), v_r * std::cos(0.03), 1e-9) << "gain_theta = " << k;
+  }
+  // 3 cm ahead of the plan: e_x = -0.03, the robot slows down by 0.03 * gain_x.
+  for (double k : {0.0, 1.0, 5.0}) {
+    const OffsetCommand r = command_at_offset(
+        with([](ControlConfig& cc, double g) { cc.gain_x = g; }, k), Vec2(0.03, 0.0), 0.0);
+    ASSERT_FALSE(r.switched) << "gain_x = " << k;
+    const double v_r = r.reference.velocity.norm();
+    EXPECT_NEAR(r.command.linear_velocity.x(), v_r - 0.03 * k, 1e-9) << "gain_x = " << k;
+  }
+}
+
+namespace {
+
+/// The robot's offset from the first plan, sampled after every cycle of a 10 Hz loop in
+/// which the robot slips by (0, y0) and yaw0 right after the first command.
+struct Deviation {
+  double time, lateral, heading;
+};
+
+std::vector<Deviation> slip_response(const PlannerConfig& c, double y0, double yaw0,
+                                     double duration) {
+  constexpr double T = 0.1;
+  PlannerLoop loop = straight_ahead(c);
+  PlannerOutput out = loop.cycle();
+  EXPECT_EQ(out.status, Status::Ok) << out.reason;
+  const Trajectory plan = out.chosen;  // planned at the origin: odometry frame
+  loop.hold(out.command, T);
+  loop.pose.position += rotation(loop.pose.yaw) * Vec2(0.0, y0);
+  loop.pose.yaw += yaw0;
+  std::vector<Deviation> seen;
+  while (loop.time < duration - 1e-9) {
+    const Reference ref = reference_at(plan, loop.time);
+    const Vec2 e = rotation(-ref.heading) * (loop.pose.position - ref.position);
+    seen.push_back({loop.time, e.y(), wrap_angle(loop.pose.yaw - ref.heading)});
+    out = loop.cycle();
+    EXPECT_EQ(out.status, Status::Ok) << out.reason;
+    EXPECT_FALSE(out.switched) << "t = " << loop.time << ": " << out.switch_decision.detail;
+    loop.hold(out.command, T);
+  }
+  return seen;
+}
+
+}  // namespace
+
+TEST(PlannerTrackingFeedback, HolonomicSlipDecaysAtTheRateOfTheGains) {
+  // Holding v = v_ref + k_p e for T shrinks the lateral error by (1 - k_p T) per cycle, and
+  // omega = omega_ref + k_h e_th the heading error by (1 - k_h T): geometric decay at
+  // exactly the configured rates. Before the fix the controller steered toward the next
+  // trajectory sample instead, at a rate set by the cycle phase (1/0.4 s ... 1/0.1 s).
+  for (const auto& [kp, kh] : {std::pair{1.0, 1.0}, std::pair{2.0, 3.0}}) {
+    PlannerConfig c = tracking_config(RobotModel::Holonomic);
+    c.control.position_gain = kp;
+    c.control.heading_gain = kh;
+    // Small enough that neither limit binds: the plan runs at the 0.4 m/s limit, so a
+    // lateral correction k_p y is scaled back by 1 - (k_p y)^2 / 0.32 (0.1 % here), and the
+    // first yaw-rate step k_h yaw0 stays under 2 rad/s^2 * 0.1 s.
+    const double y0 = 0.01, yaw0 = 0.05;
+    const std::vector<Deviation> seen = slip_response(c, y0, yaw0, 3.0);
+    ASSERT_GT(seen.size(), 25u);
+    for (std::size_t n = 0; n < seen.size(); ++n) {
+      const double lateral = y0 * std::pow(1.0 - kp * 0.1, static_cast<double>(n));
+      const double heading = yaw0 * std::pow(1.0 - kh * 0.1, static_cast<double>(n));
+      EXPECT_NEAR(seen[n].lateral, lateral, 0.02 * y0) << "k_p " << kp << ", t = " << seen[n].time;
+      EXPECT_NEAR(seen[n].heading, heading, 0.02 * yaw0) << "k_h " << kh << ", t = " << seen[n].time;
+    }
+  }
+}
+
+TEST(PlannerTrackingFeedback, DifferentialDriveSlipDecaysAsKanayamasLinearization) {
+  // Linearized about a straight line at speed v, Kanayama's law gives the lateral error
+  // y'' + v k_th y' + v^2 k_y y = 0 with y(0) = y0, y'(0) = v yaw0 (body yawed away from the
+  // line). The 10 Hz loop follows the solution within the discretization error (a few % of
+  // y0); before the fix omega was 0 and the robot drifted off along its yawed heading.
+  for (const auto& [ky, kth] : {std::pair{6.0, 5.0}, std::pair{12.0, 4.0}}) {
+    PlannerConfig c = tracking_config(RobotModel::DifferentialDrive);
+    c.control.gain_y = ky;
+    c.control.gain_theta = kth;
+    const double y0 = 0.02, yaw0 = 0.04, v = c.robot.max_linear_velocity;
+    // Roots of s^2 + v k_th s + v^2 k_y (complex when underdamped).
+    const std::complex<double> disc = std::sqrt(std::complex<double>(v * v * kth * kth - 4.0 * v * v * ky));
+    const std::complex<double> r1 = (-v * kth + disc) / 2.0, r2 = (-v * kth - disc) / 2.0;
+    const std::complex<double> a = (v * yaw0 - r2 * y0) / (r1 - r2), b = y0 - a;
+    const std::vector<Deviation> seen = slip_response(c, y0, yaw0, 4.0);
+    ASSERT_GT(seen.size(), 35u);
+    const double t0 = seen.front().time;
+    double worst = 0.0;
+    for (const Deviation& d : seen) {
+      const double s = d.time - t0;
+      const double predicted = (a * std::exp(r1 * s) + b * std::exp(r2 * s)).real();
+      worst = std::max(worst, std::abs(d.lateral - predicted));
+    }
+    EXPECT_LT(worst, 0.1 * y0) << "k_y " << ky << ", k_th " << kth;
+    // And it has decayed: under a quarter of y0 after 4 s.
+    EXPECT_LT(std::abs(seen.back().lateral), 0.25 * y0) << "k_y " << ky << ", k_th " << kth;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// The acceleration step uses the time between planning cycles, not a fixed period.
+
+class PlannerRates : public ::testing::TestWithParam<std::tuple<RobotModel, double>> {};
+
+TEST_P(PlannerRates, AccelerationLimitHoldsAtEveryRate) {
+  // From rest toward a goal 4 m ahead: with control.control_period = 0.2 s and a 10 Hz
+  // loop, the commands used to change by a * 0.2 every 0.1 s: twice the limit.
+  const auto [model, rate] = GetParam();
+  PlannerConfig c = tracking_config(model);
+  PlannerLoop loop(c, closed_room(), Vec2(3.0, 0.0));
+  const ControlConfig& limits = Planner(c).config().control;
+  const double dt = 1.0 / rate;
+  double fastest = 0.0;
+  for (int k = 0; loop.time < 3.0; ++k) {
+    const Command before = loop.twist;
+    const PlannerOutput out = loop.cycle();
+    ASSERT_EQ(out.status, Status::Ok) << out.reason;
+    // The first cycle has no previous one to measure: it assumes control_period.
+    const double period = k == 0 ? limits.control_period : dt;
+    EXPECT_LE((out.command.linear_velocity - before.linear_velocity).norm(),
+              limits.max_linear_acceleration * period + 1e-9)
+        << rate << " Hz, cycle " << k;
+    EXPECT_LE(std::abs(out.command.angular_velocity - before.angular_velocity),
+              limits.max_angular_acceleration * period + 1e-9)
+        << rate << " Hz, cycle " << k;
+    fastest = std::max(fastest, out.command.linear_velocity.norm());
+    loop.hold(out.command, dt);
+  }
+  EXPECT_GT(fastest, 0.3);  // it did accelerate: the limit was exercised
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ModelsAndRates, PlannerRates,
+    ::testing::Combine(::testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
+                       ::testing::Values(5.0, 10.0, 20.0)),
+    [](const ::testing::TestParamInfo<PlannerRates::ParamType>& info) {
+      return model_label(std::get<0>(info.param)) + "_" +
+             std::to_string(static_cast<int>(std::get<1>(info.param))) + "Hz";
+    });
+
+TEST(PlannerRates, FirstCycleAfterResetOrPauseAssumesTheControlPeriod) {
+  // No measurement to go by: the first cycle, the first after reset(), and one after a pause
+  // longer than control_period (a stalled loop) all limit the step to a * control_period.
+  PlannerConfig c = tracking_config(RobotModel::Holonomic);
+  c.control.control_period = 0.15;
+  const double step = c.control.max_linear_acceleration * 0.15;
+  PlannerLoop loop(c, closed_room(), Vec2(3.0, 0.0));
+  PlannerOutput out = loop.cycle();
+  ASSERT_EQ(out.status, Status::Ok) << out.reason;
+  EXPECT_NEAR(out.command.linear_velocity.norm(), step, 1e-9);
+  // 0.05 s later: a * 0.05 more.
+  loop.hold(out.command, 0.05);
+  out = loop.cycle();
+  EXPECT_NEAR(out.command.linear_velocity.norm(), step + c.control.max_linear_acceleration * 0.05, 1e-9);
+  // A 2 s pause at that speed: the next step is a * control_period, not a * 2 s.
+  loop.hold(out.command, 2.0);
+  const double speed = loop.twist.linear_velocity.norm();
+  out = loop.cycle();
+  EXPECT_NEAR(out.command.linear_velocity.norm() - speed, step, 1e-9);
+  // After reset(): as on the first cycle.
+  loop.planner.reset();
+  loop.hold(Command{}, 0.05);
+  out = loop.cycle();
+  EXPECT_NEAR(out.command.linear_velocity.norm(), step, 1e-9);
 }

@@ -105,6 +105,13 @@ TEST(PlannerSplit, PlanBeforeAnyScanRefuses) {
 
 TEST(PlannerSplit, PlanEarlierThanTheScanRefusesNamingTheTime) {
   Planner p;
+  // Six scans at 10 Hz: after a single one every track is new (sigma_v 0.7-1 m/s) and could
+  // reach anything near the robot (scan_propagation.uncertainty_gain); by the sixth the
+  // filters have converged (sigma_v below 0.2 m/s).
+  for (int k = 5; k < 10; ++k) {
+    const PlannerInput before = input_at(0.1 * k);
+    ASSERT_EQ(p.perceive(before.scan, before.ego, before.time).status, Status::Ok);
+  }
   const PlannerInput in = input_at(1.0);
   EXPECT_EQ(p.perceive(in.scan, in.ego, in.time).status, Status::Ok);
   PlannerOutput out = p.plan(in.odom_pose, in.path, 0.9);

@@ -306,3 +306,74 @@ TEST_P(RolloutModels, TubeIdlesWhileClosed) {
 INSTANTIATE_TEST_SUITE_P(Models, RolloutModels,
                          testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
                          model_name);
+
+// Issue 11: rollouts from the robot's present motion under its acceleration limits, used by
+// feasibility's kinematic check. Constant acceleration within a tick is integrated exactly.
+namespace {
+RolloutConfig limited_config(RobotModel m) {
+  RolloutConfig c = config_for(m);
+  c.max_speed = 1.0;
+  c.max_angular_velocity = 1.0;
+  c.max_linear_acceleration = 1.0;
+  c.max_angular_acceleration = 2.0;
+  return c;
+}
+}  // namespace
+
+TEST_P(RolloutModels, FromRestAcceleratesAtTheLimit) {
+  // Goal 2 m ahead, 1 m/s, 1 m/s^2: x(t) = t^2 / 2 until t = 1 s, then x = t - 0.5; met at
+  // 2.5 s (the first-order robot: at 2 s).
+  const RolloutConfig c = limited_config(GetParam());
+  const Trajectory t = rollout_goal(goal_at({2.0, 0.0}), c, StartMotion{});
+  expect_times_increase(t);
+  EXPECT_NEAR(point_at(t, 0.5)->position.x(), 0.125, 1e-9);
+  EXPECT_NEAR(point_at(t, 1.0)->position.x(), 0.5, 1e-9);
+  EXPECT_NEAR(point_at(t, 2.0)->position.x(), 1.5, 1e-9);
+  ASSERT_TRUE(t.arrival_time.has_value());
+  EXPECT_NEAR(*t.arrival_time, 2.5, 1e-9);
+  EXPECT_EQ(t.arrival_segment, 0);
+  const Trajectory first_order = rollout_goal(goal_at({2.0, 0.0}), c);
+  EXPECT_NEAR(*first_order.arrival_time, 2.0, 1e-9);
+}
+
+TEST(Rollout, PresentVelocityAwayFromTheGoalMustBeReversedFirst) {
+  // Moving at 1 m/s along +x, goal 1 m behind: v = 1 - t, x = t - t^2 / 2, so the robot
+  // turns round at x = 0.5 (t = 1 s), is back at x = 0 at t = 2 s at 1 m/s, and at -1 at 3 s.
+  const RolloutConfig c = limited_config(RobotModel::Holonomic);
+  const Trajectory t = rollout_goal(goal_at({-1.0, 0.0}), c, StartMotion{{1.0, 0.0}, 0.0});
+  EXPECT_NEAR(point_at(t, 1.0)->position.x(), 0.5, 1e-9);
+  EXPECT_NEAR(point_at(t, 2.0)->position.x(), 0.0, 1e-9);
+  ASSERT_TRUE(t.arrival_time.has_value());
+  EXPECT_NEAR(*t.arrival_time, 3.0, 1e-9);
+}
+
+TEST(RolloutUnicycle, FromRestTurnsWithinTheYawAccelerationLimit) {
+  // A goal behind: the turn cannot start faster than 2 rad/s^2 allows, and the robot never
+  // exceeds its limits between samples.
+  const RolloutConfig c = limited_config(RobotModel::DifferentialDrive);
+  const Trajectory t = rollout_goal(goal_at({-2.0, 0.1}), c, StartMotion{});
+  // After 0.5 s: yaw at most alpha t^2 / 2 = 0.25 rad.
+  EXPECT_LE(std::abs(point_at(t, 0.5)->heading), 0.25 + 1e-9);
+  ASSERT_TRUE(t.arrival_time.has_value());
+  // No forward motion until the error is below 90 degrees: a turn of 3.0916 - pi/2 = 1.521 rad
+  // at <= 1 rad/s after 0.5 s of yaw acceleration (0.25 rad): >= 1.771 s; then >= 2 m at
+  // <= 1 m/s.
+  EXPECT_GE(*t.arrival_time, 0.5 + (std::atan2(0.1, -2.0) - kPi / 2 - 0.25) + 2.0);
+  for (std::size_t k = 1; k < t.points.size(); ++k) {
+    const double dt = t.points[k].time - t.points[k - 1].time;
+    EXPECT_LE(std::abs(wrap_angle(t.points[k].heading - t.points[k - 1].heading)), 1.0 * dt + 1e-9);
+  }
+}
+
+TEST(Rollout, ToRestFromPresentMotionBrakesToStandAtThePoint) {
+  // 2 m ahead from rest: 0.5 m accelerating, 1 m cruising, 0.5 m braking: 3 s.
+  const RolloutConfig c = limited_config(RobotModel::Holonomic);
+  const Trajectory t = rollout_to_rest({2.0, 0.0}, c, StartMotion{});
+  ASSERT_TRUE(t.arrival_time.has_value());
+  EXPECT_NEAR(*t.arrival_time, 3.0, 0.1);
+  EXPECT_NEAR(t.points.back().position.x(), 2.0, 0.03);
+  EXPECT_NEAR(t.points.back().velocity.norm(), 0.0, 1e-9);
+  StartMotion bad;
+  bad.velocity.x() = std::nan("");
+  EXPECT_THROW(rollout_to_rest({2.0, 0.0}, c, bad), InvalidInput);
+}

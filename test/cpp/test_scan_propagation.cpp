@@ -32,8 +32,11 @@ using dynamic_gap::testing::run_edges;
 
 /// Compares L_k with the ray-cast of the disc moved by v t_k: every propagated point lies on
 /// the moved disc (1 cm), ranges agree to 1 cm on beams both hit except at the two edge beams
-/// of the true footprint, and the footprints agree to within one beam at each end.
+/// of the true footprint, and the footprints agree to within one beam at each end. Beams the
+/// disc vacated hold its old range (nothing is beside the disc: the space behind it is
+/// unknown) and are left out of the footprint.
 void expect_matches_moved_disc(const PropagatedScans& s, const Disc& disc, const Vec2& v, int n) {
+  const PolarScan start(Scene{{disc}, {}}.full_scan(n));
   for (std::size_t k = 0; k < s.steps(); ++k) {
     const double t = s.time(k);
     const Disc moved{disc.center + v * t, disc.radius};
@@ -42,7 +45,12 @@ void expect_matches_moved_disc(const PropagatedScans& s, const Disc& disc, const
     long first_true = -1, last_true = -1, first_prop = -1, last_prop = -1;
     for (std::size_t b = 0; b < s.beams(); ++b) {
       const bool hit_true = !expected.is_free(b);
-      const bool hit_prop = s.occupied(k, b);
+      if (s.background(k, b)) {
+        EXPECT_FALSE(start.is_free(b)) << "k=" << k << " beam " << b;
+        EXPECT_EQ(s.range(k, b), start.range(b)) << "k=" << k << " beam " << b;
+        EXPECT_EQ(s.velocity(k, b), Vec2::Zero());
+      }
+      const bool hit_prop = s.occupied(k, b) && !s.background(k, b);
       if (hit_true) last_true = static_cast<long>(b), first_true = first_true < 0 ? static_cast<long>(b) : first_true;
       if (hit_prop) last_prop = static_cast<long>(b), first_prop = first_prop < 0 ? static_cast<long>(b) : first_prop;
       if (hit_prop) {
@@ -56,7 +64,7 @@ void expect_matches_moved_disc(const PropagatedScans& s, const Disc& disc, const
     EXPECT_LE(std::abs(last_prop - last_true), 1) << "k=" << k;
     for (long b = first_true + 1; b < last_true; ++b) {
       const auto u = static_cast<std::size_t>(b);
-      ASSERT_TRUE(s.occupied(k, u)) << "hole at k=" << k << " beam " << b;
+      ASSERT_TRUE(s.occupied(k, u) && !s.background(k, u)) << "hole at k=" << k << " beam " << b;
       EXPECT_NEAR(s.range(k, u), expected.range(u), 0.01) << "k=" << k << " beam " << b;
     }
   }
@@ -73,6 +81,14 @@ TEST(ScanPropagationConfig, InvalidFieldsNameFieldAndValue) {
             "scan_propagation.min_speed must be finite and >= 0 (got -0.1)");
   EXPECT_EQ(message([](auto& c) { c.surface_jump = std::nan(""); }),
             "scan_propagation.surface_jump must be finite and >= 0 (got nan)");
+  EXPECT_EQ(message([](auto& c) { c.moving_extent = -1.0; }),
+            "scan_propagation.moving_extent must be finite and >= 0 (got -1)");
+  EXPECT_EQ(message([](auto& c) { c.uncertainty_gain = -1.0; }),
+            "scan_propagation.uncertainty_gain must be finite and >= 0 (got -1)");
+  EXPECT_EQ(message([](auto& c) { c.converged_velocity_std = -0.1; }),
+            "scan_propagation.converged_velocity_std must be finite and >= 0 (got -0.1)");
+  EXPECT_EQ(message([](auto& c) { c.max_uncertainty_reach = std::nan(""); }),
+            "scan_propagation.max_uncertainty_reach must be finite and >= 0 (got nan)");
 }
 
 TEST(ScanPropagation, TimesAreMultiplesOfTheStepUpToTheHorizon) {
@@ -153,7 +169,11 @@ TEST(ScanPropagation, GapPointBeamTakesItsOwnModel) {
   const auto slow = assign_scan_dynamics(
       scan, {at_beam(scan, 100, a), at_beam(scan, 110, {0.05, 0.0}), at_beam(scan, 150, b)}, {});
   EXPECT_FALSE(slow[110].dynamic);
-  EXPECT_FALSE(slow[105].dynamic);  // between 100 and 110: 0.05 m/s < v_min, not similar
+  // Between 100 and 110 (0.05 m/s < v_min, not similar) each beam takes the nearer point
+  // along the surface; 105 is as far from both, and a tie goes to the slower.
+  EXPECT_TRUE(slow[104].dynamic);
+  EXPECT_FALSE(slow[105].dynamic);
+  EXPECT_FALSE(slow[106].dynamic);
 }
 
 TEST(ScanPropagation, PartialScanBeamsOutsideTheGapPointsAreStatic) {
@@ -161,7 +181,11 @@ TEST(ScanPropagation, PartialScanBeamsOutsideTheGapPointsAreStatic) {
   const PolarScan scan(Scene{{{{0.0, 0.0}, 2.0}}, {}}.scan(181, -kPi / 2, kDeg));
   ASSERT_FALSE(scan.full_circle());
   const Vec2 v(0.4, 0.0);
+  // Beyond the first and last point one moving point alone carries its velocity along the
+  // surface only up to moving_extent (1 m): beams 10 and 150 are 40 and 30 beams (1.40 m,
+  // 1.05 m of arc at 2 m) from it.
   const auto d = assign_scan_dynamics(scan, {at_beam(scan, 50, v), at_beam(scan, 120, v)}, {});
+  EXPECT_TRUE(d[25].dynamic);    // 0.87 m from beam 50
   EXPECT_FALSE(d[10].dynamic);   // no right neighbour
   EXPECT_EQ(d[10].right_neighbour, -1);
   EXPECT_TRUE(d[80].dynamic);
@@ -182,8 +206,15 @@ TEST(ScanPropagation, PointsLeavingAPartialFieldOfViewAreDropped) {
   c.horizon = 2.0;
   const PropagatedScans s = propagate_scan(scan, {at_beam(scan, 170, v), at_beam(scan, 175, v)}, c);
   EXPECT_EQ(s.dynamic_beams(), 6u);
+  // The vacated beams hold the old range (free beside them: behind is unknown), as static
+  // background; no other beam is occupied.
   for (std::size_t k = 1; k < s.steps(); ++k) {
-    for (std::size_t b = 0; b < s.beams(); ++b) EXPECT_FALSE(s.occupied(k, b)) << k << " " << b;
+    for (std::size_t b = 0; b < s.beams(); ++b) {
+      const bool vacated = b >= 170 && b <= 175;
+      EXPECT_EQ(s.occupied(k, b), vacated) << k << " " << b;
+      EXPECT_EQ(s.background(k, b), vacated) << k << " " << b;
+      if (vacated) EXPECT_EQ(s.range(k, b), 2.0);
+    }
   }
 }
 
@@ -237,8 +268,14 @@ TEST(ScanPropagation, TangentialPointLandsInTheBeamOfItsNewBearing) {
   EXPECT_EQ(s.source(1, 190), 180);
   EXPECT_EQ(s.source(1, 191), 181);
   EXPECT_EQ(s.source(1, 192), 182);
-  // The old beams are empty (free): nothing was added in place, unlike the brute force.
-  for (std::size_t b : {180u, 181u, 182u, 189u, 193u}) {
+  // The old beams hold the background: free beside the run, so unknown behind it, taken as
+  // an obstacle where the points were (static, not a copy of the moving point).
+  for (std::size_t b : {180u, 181u, 182u}) {
+    EXPECT_TRUE(s.background(1, b)) << b;
+    EXPECT_EQ(s.range(1, b), 2.0) << b;
+    EXPECT_EQ(s.velocity(1, b), Vec2::Zero()) << b;
+  }
+  for (std::size_t b : {189u, 193u}) {
     EXPECT_FALSE(s.occupied(1, b)) << b;
     EXPECT_EQ(s.range(1, b), 5.0) << b;
   }
@@ -299,13 +336,15 @@ TEST(ScanPropagation, DiscMovingTangentiallyMatchesRayCast) {
   // The footprint centre moved from beam 256 to the beam of bearing 9.46 deg.
   const long expected_centre = scan.beam_at(std::atan2(0.5, 3.0));
   EXPECT_TRUE(s.occupied(10, static_cast<std::size_t>(expected_centre)));
-  EXPECT_FALSE(s.occupied(10, 256));
+  EXPECT_TRUE(s.background(10, 256));  // vacated: the disc's old range (nothing beside it)
+  EXPECT_EQ(s.range(10, 256), scan.range(256));
 }
 
 TEST(ScanPropagation, MovingDiscInFrontOfStaticWall) {
   // The wall keeps its beams where the disc has left (its edges are static gap points, so
-  // the wall beams outside the disc are static); behind the disc the wall was never seen and
-  // the vacated beams are free.
+  // the wall beams outside the disc are static); behind the disc the wall was never seen: the
+  // vacated beams take the wall beside the disc's silhouette (a straight segment between
+  // the two wall beams beside it, exact here).
   const Disc disc{{2.0, 0.0}, 0.3};
   const Vec2 v(0.0, 0.3);
   const Scene scene{{disc}, {{{4.0, -4.0}, {4.0, 4.0}}}};
@@ -327,8 +366,9 @@ TEST(ScanPropagation, MovingDiscInFrontOfStaticWall) {
   const PropagatedScans s = propagate_scan(scan, pts, {});
   const long centre0 = scan.beam_at(0.0);
   const std::size_t k = s.steps() - 1;  // t = 5 s: disc centre at (2, 1.5)
-  // Beam at bearing 0 was on the disc: now it is free (wall behind the disc unseen).
-  EXPECT_FALSE(s.occupied(k, static_cast<std::size_t>(centre0)));
+  // Beam at bearing 0 was on the disc: now it holds the wall, 4 m away.
+  EXPECT_TRUE(s.background(k, static_cast<std::size_t>(centre0)));
+  EXPECT_NEAR(s.range(k, static_cast<std::size_t>(centre0)), 4.0, 1e-9);
   // A wall beam far from the disc is unchanged.
   const long wall = scan.beam_at(-0.8);
   EXPECT_EQ(s.range(k, static_cast<std::size_t>(wall)), scan.range(static_cast<std::size_t>(wall)));

@@ -37,7 +37,8 @@ LaserScan random_scan(std::mt19937& rng, std::size_t beams, bool full) {
   return s;
 }
 
-/// Gap points on random beams, half of them moving up to 1 m/s.
+/// Gap points on random beams, half of them moving up to 1 m/s; a third with an unconverged
+/// velocity (sigma_v up to 1 m/s), so that points have a reach.
 std::vector<GapPoint> random_points(std::mt19937& rng, const PolarScan& scan) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<std::size_t> beam(0, scan.size() - 1);
@@ -46,6 +47,7 @@ std::vector<GapPoint> random_points(std::mt19937& rng, const PolarScan& scan) {
     const std::size_t b = beam(rng);
     const Vec2 v = j % 2 == 0 ? Vec2(u(rng), u(rng)) : Vec2::Zero();
     pts.push_back(dynamic_gap::testing::at_beam(scan, b, v));
+    if (j % 3 == 0) pts.back().velocity_std = Vec2(std::abs(u(rng)), std::abs(u(rng)));
   }
   return pts;
 }
@@ -77,7 +79,12 @@ TrajectoryCost reference_cost(const PropagatedScans& scans, const Trajectory& t,
     const std::size_t at = scans.index_at(pts[k].time);
     double d = kInf;
     for (std::size_t b = 0; b < scans.beams(); ++b) {
-      if (scans.occupied(at, b)) d = std::min(d, (scans.point(at, b) - pts[k].position).norm());
+      if (scans.occupied(at, b)) {
+        d = std::min(d, (scans.point(at, b) - pts[k].position).norm() - scans.reach(at, b));
+      }
+    }
+    for (std::size_t j = 0; j < scans.hidden_count(at); ++j) {
+      d = std::min(d, (scans.hidden(at)[j] - pts[k].position).norm());
     }
     if (d >= c.max_distance) d = kInf;
     cost.min_distance = std::min(cost.min_distance, d);
@@ -121,11 +128,12 @@ TEST(SpeedupReference, ScorerMatchesBruteForceOverEveryBeam) {
   std::mt19937 rng(7);
   ScoringConfig c;
   c.social_weight = 0.7;
-  long near_poses = 0, collisions = 0, finite = 0;
+  long near_poses = 0, collisions = 0, finite = 0, reaching = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const PolarScan scan(random_scan(rng, trial % 3 == 0 ? 360 : 512, trial % 4 != 3));
     ScanPropagationConfig pc;
     const PropagatedScans scans = propagate_scan(scan, random_points(rng, scan), pc);
+    reaching += scans.max_reach(scans.steps() - 1) > 0.0;
     TrajectoryScorer scorer(c);
     const Vec2 waypoint(2.0, 0.5);
     scorer.prepare(scans, waypoint);
@@ -147,10 +155,11 @@ TEST(SpeedupReference, ScorerMatchesBruteForceOverEveryBeam) {
     }
   }
   // The inputs exercise every branch: poses near the robot (near-beam lists), collisions,
-  // and finite non-zero obstacle costs.
+  // and finite non-zero obstacle costs; and points with a reach.
   EXPECT_GT(near_poses, 500);
   EXPECT_GT(collisions, 50);
-  EXPECT_GT(finite, 20);
+  EXPECT_GT(finite, 10);  // 18 with the points' reach (more of the costs are collisions)
+  EXPECT_GT(reaching, 10);
 }
 
 TEST(SpeedupReference, ScanPointsAndBearingsMatchSinCosPerBeam) {

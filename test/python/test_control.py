@@ -33,12 +33,20 @@ def config(model):
     return c
 
 
+def track_as_planner(plan, t, x, c):
+    """What the Planner does every cycle: the plan in the robot's current frame from its own
+    time base, tracked at time 0 from the origin with the measured twist."""
+    now = dg.remaining_in_robot_frame(plan, t, np.asarray(x.position, dtype=float), x.yaw)
+    return dg.track(now, 0.0, dg.RobotState(velocity=np.asarray(x.velocity, dtype=float),
+                                            angular_velocity=x.angular_velocity), c)
+
+
 def simulate(traj, c, until, x=None):
     """Perfect actuation; checks every limit; returns the visited (t, state) pairs."""
     x = x or dg.RobotState()
     out, T = [], c.control_period
     for k in range(int(round(until / T))):
-        cmd = dg.track(traj, k * T, x, c)
+        cmd = track_as_planner(traj, k * T, x, c)
         v, w = np.array(cmd.linear_velocity), cmd.angular_velocity
         assert np.linalg.norm(v) <= c.max_linear_velocity + 1e-12
         assert abs(w) <= c.max_angular_velocity + 1e-12
@@ -69,16 +77,27 @@ def test_reference_uses_the_chord_velocity():
         dg.reference_at(dg.Trajectory(), 0.0)
 
 
+def test_remaining_plan_starts_where_the_plan_says_the_robot_should_be():
+    plan = straight(0.3, 5.0)
+    now = dg.remaining_in_robot_frame(plan, 0.7, np.array([0.2, 0.05]), 0.1)
+    c, s = math.cos(0.1), math.sin(0.1)
+    assert len(now.points) == 10 and now.points[0].time == 0.0
+    assert np.allclose(now.points[0].position, [c * 0.01 + s * -0.05, -s * 0.01 + c * -0.05], atol=1e-12)
+    assert now.points[0].heading == pytest.approx(-0.1)
+    assert now.points[1].time == pytest.approx(0.3)
+    assert len(dg.remaining_in_robot_frame(plan, 9.0, np.zeros(2), 0.0).points) == 1
+
+
 def test_holonomic_body_frame_feedback():
     c = config(dg.RobotModel.HOLONOMIC)
     c.max_linear_acceleration, c.heading_gain = 10.0, 0.0
-    cmd = dg.track(straight(0.3, 5), 2.0, dg.RobotState(np.array([1.0, 0.1]), math.pi / 2), c)
+    cmd = track_as_planner(straight(0.3, 5), 2.0, dg.RobotState(np.array([1.0, 0.1]), math.pi / 2), c)
     assert np.allclose(cmd.linear_velocity, [-0.1, 0.1], atol=1e-12)
 
 
 def test_diff_drive_rotates_in_place_when_behind():
     pts = [dg.TrajectoryPoint(0.5 * k, np.array([-0.15 * k, 0.0]), math.pi) for k in range(11)]
-    cmd = dg.track(dg.Trajectory(pts), 0.0, dg.RobotState(), config(dg.RobotModel.DIFFERENTIAL_DRIVE))
+    cmd = track_as_planner(dg.Trajectory(pts), 0.0, dg.RobotState(), config(dg.RobotModel.DIFFERENTIAL_DRIVE))
     assert np.allclose(cmd.linear_velocity, 0.0) and cmd.angular_velocity == pytest.approx(0.4)
 
 

@@ -63,3 +63,47 @@ def test_config_and_prune():
     with pytest.raises(dg.InvalidInput):
         dg.prune_infeasible(tubes, results[:1])
     assert dg.evaluate_tube(dg.GapTube(), 1.0).failure == dg.Infeasibility.NO_AVAILABLE_SEGMENT
+
+
+def test_intercept_beyond_the_horizon_is_rejected():
+    # Issue 11: the last segment accepted a 191 s intercept against a 5 s horizon.
+    v = (0.99, 0.0)
+    (tube,) = dg.propagate_gaps([gap(pt(polar(2, -0.3), v), pt(polar(2, 0.3), v))], True)
+    strict = dg.FeasibilityConfig()
+    strict.reject_beyond_horizon = True  # off by default, see FeasibilityConfig
+    r = dg.evaluate_tube(tube, 1.0, None, strict)
+    assert r.interception.time == pytest.approx(2 * math.cos(0.3) / 0.01)
+    assert not r and r.failure == dg.Infeasibility.CLOSES_FIRST and "reaches the horizon" in r.reason
+    old = dg.FeasibilityConfig()
+    old.reject_beyond_horizon = False
+    assert dg.evaluate_tube(tube, 1.0, None, old).feasible
+
+
+def robot(model, max_speed=1.0):
+    c = dg.RolloutConfig()
+    c.model, c.max_speed, c.max_angular_velocity = model, max_speed, 1.0
+    c.max_linear_acceleration, c.max_angular_acceleration = 1.0, 2.0
+    return c
+
+
+def test_acceleration_from_rest_misses_a_gap_that_full_speed_makes():
+    # Closes at 1.182 s; 2 m/s PN from t = 0: 0.955 s. From rest at 1 m/s^2: 1.955 s.
+    g = gap(pt(polar(2, -0.3), (0, 0.5)), pt(polar(2, 0.3), (0, -0.5)))
+    (tube,) = dg.propagate_gaps([g], False, fine())
+    assert dg.evaluate_tube(tube, 2.0).feasible
+    holo = robot(dg.RobotModel.HOLONOMIC, 2.0)
+    rest = dg.evaluate_tube(tube, holo, dg.StartMotion())
+    assert not rest and rest.failure == dg.Infeasibility.UNREACHABLE
+    moving = dg.evaluate_tube(tube, holo, dg.StartMotion(np.array([2.0, 0.0])))
+    assert moving and moving.reach_time == pytest.approx(math.cos(0.3), abs=1e-6)
+
+
+def test_differential_drive_facing_away_cannot_turn_in_time():
+    pr, pl = np.array(polar(1.6, 2.3)), np.array(polar(1.6, 2.9))
+    c = 0.5 * (pr + pl)
+    (tube,) = dg.propagate_gaps([gap(pt(pr, (c - pr) / 2.5), pt(pl, (c - pl) / 2.5))], True, fine())[:1]
+    assert dg.evaluate_tube(tube, 1.0).feasible
+    holo = dg.evaluate_tube(tube, robot(dg.RobotModel.HOLONOMIC), dg.StartMotion())
+    assert holo and holo.reach_time == pytest.approx(1.0 + np.linalg.norm(c) - 0.5, abs=1e-6)
+    diff = dg.evaluate_tube(tube, robot(dg.RobotModel.DIFFERENTIAL_DRIVE), dg.StartMotion())
+    assert not diff and diff.failure == dg.Infeasibility.UNREACHABLE

@@ -210,3 +210,138 @@ def test_robot_steps_aside_in_a_room_too_small_for_a_straight_escape():
     assert closest > 0.0, f"the person reached the robot (closest {closest:.3f} m)"
     inside = [p for p in poses if p.position[0] < 1.3]  # before it leaves through the door
     assert all(float(np.max(np.abs(p.position))) < 1.5 - 0.2 for p in inside), "the escape drove into a wall"
+
+
+# Tracking feedback and the control rate: mirrors PlannerTrackingFeedback and PlannerRates in
+# test/cpp/test_planner.cpp.
+
+# Walls all within range: no gap, so the waypoint trajectory is the only candidate and is kept
+# (a gap tube's trajectory is replaced when its gap's tracks change, resetting the reference).
+CLOSED_ROOM = box(-1.5, -2.0, 4.0, 2.0)
+
+
+def _loop_cycle(planner, pose, twist, t, goal_world=(3.0, 0.0)):
+    from dynamic_gap.scene import ScanGeometry
+
+    scene = Scene(walls=CLOSED_ROOM)
+    goal = pose.to_body(np.array([goal_world]))[0]
+    return planner.update(dg.PlannerInput(scene.scan(pose, t, ScanGeometry.full_circle(512)),
+                                          dg.EgoMotion([twist.vx, twist.vy], twist.omega),
+                                          dg.Pose2(pose.position, pose.yaw), [goal], t))
+
+
+def _command_at_offset(config, offset, yaw_offset):
+    """Plans at the origin moving at 0.4 m/s along +x; 0.2 s later odometry puts the robot at
+    `offset` (ahead, left) and `yaw_offset` from the plan's reference, moving with it."""
+    from dynamic_gap.scene import Twist
+
+    planner = dg.Planner(config)
+    first = _loop_cycle(planner, Pose(), Twist(0.4, 0.0, 0.0), 0.0)
+    assert first.status == dg.Status.OK, first.reason
+    ref = dg.reference_at(first.chosen, 0.2)
+    c, s = math.cos(ref.heading), math.sin(ref.heading)
+    p = np.array(ref.position) + np.array([c * offset[0] - s * offset[1], s * offset[0] + c * offset[1]])
+    yaw = ref.heading + yaw_offset
+    v = np.array(ref.velocity)
+    body = np.array([math.cos(yaw) * v[0] + math.sin(yaw) * v[1], -math.sin(yaw) * v[0] + math.cos(yaw) * v[1]])
+    second = _loop_cycle(planner, Pose(float(p[0]), float(p[1]), yaw), Twist(float(body[0]), float(body[1]), 0.0), 0.2)
+    assert second.status == dg.Status.OK and not second.switched, second.reason
+    return ref, second.command
+
+
+@pytest.mark.parametrize("gain", [0.0, 1.0, 5.0])
+def test_holonomic_position_and_heading_gains_act_on_the_offset_from_the_plan(gain):
+    c = planner_config(dg.RobotModel.HOLONOMIC)
+    c = cfg.apply(c, {"control": {"position_gain": gain}})
+    ref, cmd = _command_at_offset(c, (0.0, 0.02), 0.0)
+    wanted = np.array([np.linalg.norm(ref.velocity), -0.02 * gain])  # scaled back to the 0.4 m/s limit
+    expected = wanted * min(1.0, 0.4 / np.linalg.norm(wanted))
+    assert np.allclose(cmd.linear_velocity, expected, atol=1e-9)  # lateral was -0.02/0.3 for any gain
+    c = cfg.apply(planner_config(dg.RobotModel.HOLONOMIC), {"control": {"heading_gain": gain}})
+    ref, cmd = _command_at_offset(c, (0.0, 0.0), 0.03)
+    assert cmd.angular_velocity == pytest.approx(ref.yaw_rate - 0.03 * gain, abs=1e-9)
+
+
+@pytest.mark.parametrize("scale", [0.0, 1.0, 5.0])
+def test_diffdrive_kanayama_gains_act_on_the_offset_from_the_plan(scale):
+    base = dg.ControlConfig()
+    ky, kth, kx = base.gain_y * scale, base.gain_theta * scale, base.gain_x * scale
+    dd = dg.RobotModel.DIFFERENTIAL_DRIVE
+    ref, cmd = _command_at_offset(cfg.apply(planner_config(dd), {"control": {"gain_y": ky}}), (0.0, 0.02), 0.0)
+    v_r = float(np.linalg.norm(ref.velocity))
+    assert cmd.angular_velocity == pytest.approx(ref.yaw_rate - v_r * ky * 0.02, abs=1e-9)  # was 0
+    ref, cmd = _command_at_offset(cfg.apply(planner_config(dd), {"control": {"gain_theta": kth}}),
+                                  (0.0, 0.0), 0.03)
+    assert cmd.angular_velocity == pytest.approx(ref.yaw_rate + v_r * kth * math.sin(-0.03), abs=1e-9)
+    ref, cmd = _command_at_offset(cfg.apply(planner_config(dd), {"control": {"gain_x": kx}}), (0.03, 0.0), 0.0)
+    assert cmd.linear_velocity[0] == pytest.approx(v_r - 0.03 * kx, abs=1e-9)
+
+
+@pytest.mark.parametrize("model", MODELS, ids=["holonomic", "diffdrive"])
+@pytest.mark.parametrize("rate", [5.0, 10.0, 20.0])
+def test_acceleration_limit_holds_at_every_planning_rate(model, rate):
+    """From rest toward a goal 4 m ahead, the command changes by at most a / rate per cycle
+    (the first cycle, with nothing to measure, by a * control_period). With the fixed 0.2 s
+    period a 10 Hz loop accelerated at twice the limit."""
+    from dynamic_gap.scene import Twist, integrate_pose
+
+    config = planner_config(model)
+    limits = dg.Planner(config).config.control
+    planner, pose, twist, dt = dg.Planner(config), Pose(), Twist(), 1.0 / rate
+    fastest = 0.0
+    for k in range(int(round(3.0 * rate))):
+        out = _loop_cycle(planner, pose, twist, k * dt)
+        assert out.status == dg.Status.OK, out.reason
+        period = limits.control_period if k == 0 else dt
+        v = np.array(out.command.linear_velocity, dtype=float)
+        assert np.linalg.norm(v - [twist.vx, twist.vy]) <= limits.max_linear_acceleration * period + 1e-9, k
+        assert abs(out.command.angular_velocity - twist.omega) <= limits.max_angular_acceleration * period + 1e-9, k
+        fastest = max(fastest, float(np.linalg.norm(v)))
+        twist = Twist(float(v[0]), float(v[1]), float(out.command.angular_velocity))
+        pose = integrate_pose(pose, twist, dt)
+    assert fastest > 0.3
+
+
+def test_gap_width_and_pass_distance_follow_the_robot_radius_unless_set(tmp_path):
+    """3 r and 2.5 r (0.6 m and 0.5 m at the default 0.2 m); a value set in YAML is kept."""
+    r = dg.PlannerConfig().resolved()
+    assert r.perception.detection.min_gap_width == pytest.approx(0.6)
+    assert r.rollout.pass_distance == pytest.approx(0.5)
+    path = tmp_path / "planner.yaml"
+    path.write_text("robot:\n  radius: 0.3\n")
+    r = cfg.load_yaml(path, dg.PlannerConfig()).resolved()
+    assert r.perception.detection.min_gap_width == pytest.approx(0.9)
+    assert r.rollout.pass_distance == pytest.approx(0.75)
+    path.write_text("robot:\n  radius: 0.3\nperception:\n  detection:\n    min_gap_width: 0.7\n"
+                    "rollout:\n  pass_distance: 0.4\n")
+    r = cfg.load_yaml(path, dg.PlannerConfig()).resolved()
+    assert r.perception.detection.min_gap_width == pytest.approx(0.7)
+    assert r.rollout.pass_distance == pytest.approx(0.4)
+
+
+@pytest.mark.parametrize("robot", ["holonomic", "diffdrive"])
+@pytest.mark.parametrize("rate", [5.0, 10.0, 20.0])
+def test_simulator_executes_the_planners_commands_unclipped(robot, rate):
+    """The simulator limits acceleration over its step 1/rate as the planner does over the
+    measured time between its cycles, so from the second cycle on the executed twist is the
+    commanded one (with the fixed 0.2 s period, the simulator at 10 Hz clipped every ramp)."""
+    from dynamic_gap.scenarios import load_scenario
+    from dynamic_gap.trial import run_trial
+
+    seen = []
+    run_trial(load_scenario("factory", 0), 1, 0, "dgap+", robot, seed=0, time_limit=6.0, rate=rate,
+              observer=lambda obs, out: seen.append((np.array(obs.odom_twist.linear_velocity, dtype=float),
+                                                     obs.odom_twist.angular_velocity, out)))
+    clipped = []
+    for k in range(1, len(seen) - 1):
+        out = seen[k][2]
+        if out.status != dg.Status.OK:
+            continue
+        v, w = seen[k + 1][0], seen[k + 1][1]
+        cmd = np.array(out.command.linear_velocity, dtype=float)
+        if robot == "diffdrive":
+            cmd[1] = 0.0
+        if not (np.allclose(v, cmd, atol=1e-9) and abs(w - out.command.angular_velocity) <= 1e-9):
+            clipped.append((k, cmd, v))
+    assert len(seen) > 0.9 * 6.0 * rate
+    assert not clipped, clipped[:3]

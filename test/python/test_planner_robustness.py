@@ -45,4 +45,9 @@ def test_random_inputs_give_safe_commands(model):
             assert out.reason and np.allclose(cmd, 0.0) and out.command.angular_velocity == 0.0
         if model == dg.RobotModel.DIFFERENTIAL_DRIVE:
             assert cmd[1] == 0.0
-    assert dg.Status.OK in statuses and len(statuses) >= 3, statuses
+    # Every scan is new, so every track is unconverged (sigma_v 0.7-1 m/s) and could reach
+    # the robot (scan_propagation.uncertainty_gain): a safe plan among random clutter is
+    # found for the holonomic robot, not for the differential-drive one, which cannot side-step.
+    assert len(statuses) >= 3, statuses
+    if model == dg.RobotModel.HOLONOMIC:
+        assert dg.Status.OK in statuses, statuses

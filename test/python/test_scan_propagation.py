@@ -16,6 +16,8 @@ DEG = math.pi / 180
         ("step", 0.0, "scan_propagation.step must be finite and > 0 (got 0)"),
         ("horizon", -1.0, "scan_propagation.horizon must be finite and >= 0 (got -1)"),
         ("min_speed", -0.1, "scan_propagation.min_speed must be finite and >= 0 (got -0.1)"),
+        ("moving_extent", -1.0, "scan_propagation.moving_extent must be finite and >= 0 (got -1)"),
+        ("unknown_depth", -1.0, "scan_propagation.unknown_depth must be finite and >= 0 (got -1)"),
     ],
 )
 def test_invalid_config(field, value, message):
@@ -72,7 +74,11 @@ def test_tangential_point_lands_in_later_beam():
     assert s.range(1, 190) == pytest.approx(2.030830, abs=1e-6)
     assert s.range(1, 191) == pytest.approx(2.037022, abs=1e-6)
     assert s.range(1, 192) == pytest.approx(2.042391, abs=1e-6)
+    # The vacated beams hold the background: nothing beside them, so unknown, taken as an
+    # obstacle where the points were (static).
     for b in (180, 181, 182):
+        assert s.background(1, b) and s.range(1, b) == 2.0 and tuple(s.velocity(1, b)) == (0.0, 0.0)
+    for b in (189, 193):
         assert not s.occupied(1, b) and s.range(1, b) == 5.0
 
 
@@ -87,13 +93,15 @@ def test_moving_disc_matches_ray_cast(disc, v):
         cx, cy = disc[0] + v[0] * t, disc[1] + v[1] * t
         truth = dg.PolarScan(Scene(discs=[(cx, cy, disc[2])]).full_scan(n))
         hit_true = np.array([not truth.is_free(b) for b in range(n)])
-        hit_prop = s.occupied_mask(k)
+        back = s.background_mask(k)  # vacated: the disc's old range (nothing beside it)
+        np.testing.assert_array_equal(s.ranges(k)[back], scan.ranges[back])
+        hit_prop = s.occupied_mask(k) & ~back
         idx_t, idx_p = np.flatnonzero(hit_true), np.flatnonzero(hit_prop)
         assert abs(idx_t[0] - idx_p[0]) <= 1 and abs(idx_t[-1] - idx_p[-1]) <= 1
         inner = np.arange(idx_t[0] + 1, idx_t[-1])
         assert hit_prop[inner].all()
         np.testing.assert_allclose(s.ranges(k)[inner], truth.ranges[inner], atol=0.01)
-        pts = s.points(k)
+        pts = s.points(k)[~back[s.occupied_mask(k)]]
         np.testing.assert_allclose(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy), disc[2], atol=0.01)
 
 
@@ -120,4 +128,7 @@ def test_points_leaving_partial_fov_are_dropped():
     c.step, c.horizon = 1.0, 2.0
     s = dg.propagate_scan(scan, [at_beam(scan, 170, (-0.4, 0)), at_beam(scan, 175, (-0.4, 0))], c)
     assert s.dynamic_beams == 6
-    assert not s.occupied_mask(1).any() and not s.occupied_mask(2).any()
+    # Only the vacated beams are occupied, by their old range as background.
+    for k in (1, 2):
+        np.testing.assert_array_equal(np.flatnonzero(s.occupied_mask(k)), np.arange(170, 176))
+        assert s.background_mask(k)[170:176].all()

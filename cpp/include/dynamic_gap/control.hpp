@@ -25,7 +25,12 @@ struct ControlConfig {
   double max_linear_acceleration = 1.0;
   /// Change of the yaw rate per second (rad/s^2).
   double max_angular_acceleration = 2.0;
-  /// Time a command is held (s); the acceleration limits allow a change of a*period.
+  /// Time a command is held (s): the acceleration limits allow a change of a * period, and
+  /// the holonomic law turns the world velocity into the body frame at mid-period. track()
+  /// uses this value as given; the Planner passes the measured time between its planning
+  /// cycles instead, at most this long, and this value itself on its first cycle, after
+  /// reset() and after a longer pause (see Planner::plan()). So it is the longest hold the
+  /// planner assumes: set it to the controller's period or longer.
   double control_period = 0.2;
   /// Holonomic: v = v_ref + position_gain (p_ref - p) (1/s).
   double position_gain = 1.0;
@@ -80,6 +85,19 @@ struct Reference {
 ///        derivative. Before the first point: the first point, at rest; after the last: the
 ///        last point, at rest. Throws InvalidInput for an empty trajectory.
 Reference reference_at(const Trajectory& trajectory, double time);
+
+/// @brief What the controller tracks `elapsed` seconds after `planned` was planned, for a
+///        robot at (`position`, `yaw`) of the planning frame: the rest of the plan in the
+///        robot's current frame, its times counted from now.
+///
+/// The first point is where the plan says the robot should be now, reference_at(planned,
+/// elapsed), with its chord velocity; then every planned point after `elapsed`. Tracked at
+/// time 0 from the origin, its position and heading errors are the robot's offset from the
+/// plan (odometry drift, latency, slip), which the gains correct. (Making the robot's own
+/// pose the first point, as before, left nothing to correct: the feedback never acted.)
+/// After the plan's end: its last point alone, at rest. An empty plan gives an empty result.
+Trajectory remaining_in_robot_frame(const Trajectory& planned, double elapsed, const Vec2& position,
+                                    double yaw);
 
 /// @brief The command that tracks `trajectory` `time` seconds after it was planned.
 ///

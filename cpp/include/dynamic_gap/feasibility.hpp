@@ -15,13 +15,22 @@
 /// (or whose gap is not convex, or whose course crosses the gap's line outside it) makes the
 /// tube infeasible: rollout would fall back to pure pursuit there, which nothing guarantees.
 ///
+/// Kinematic reachability (the overload taking a RolloutConfig and a StartMotion; the one the
+/// planner uses). PN assumes the paper's first-order robot, at full speed from t = 0 along any
+/// heading; a real robot starts from its present velocity, accelerates within its limits and
+/// (differential drive) must first turn. On top of the PN conditions, the tube is rolled out
+/// exactly as rollout_tube drives it but from the present motion under the acceleration
+/// limits (rollout.hpp, StartMotion), and it is feasible only if that robot meets a segment's
+/// goal no later than min(horizon, the segment's end - lifespan_margin); the end of the last
+/// segment of an untruncated tube is the horizon, where the gap does not die, so the horizon
+/// alone bounds the arrival there, and not even that for a static gap (static_speed), which
+/// outlives the horizon. lifespan_margin covers what happens between the scan and
+/// the command (control period + scan latency).
+///
 /// Deviations from the paper: (1) "a tube is feasible if all gaps within the tube are
 /// feasible" is read as all gaps the robot traverses up to the intercept (segments after it
-/// are behind the robot); (2) the last segment of an untruncated tube ends at the horizon,
-/// not at a death of the gap: an intercept after the horizon is accepted there (a static gap
-/// 3 m away stays feasible for a 0.4 m/s robot and a 5 s horizon); reject_beyond_horizon
-/// restores the literal t_f = T; (3) the passage check of passes_between (Theorem 1's
-/// implicit assumption) is applied, see require_passing.
+/// are behind the robot); (2) the passage check of passes_between (Theorem 1's implicit
+/// assumption) is applied, see require_passing; (3) the kinematic reachability above.
 #pragma once
 
 #include <cstddef>
@@ -32,17 +41,35 @@
 #include "dynamic_gap/gap_tube.hpp"
 #include "dynamic_gap/goals.hpp"
 #include "dynamic_gap/pursuit_guidance.hpp"
+#include "dynamic_gap/rollout.hpp"
+#include "dynamic_gap/trajectory.hpp"
 
 namespace dynamic_gap {
 
 struct FeasibilityConfig {
-  /// The intercept must happen at least this long before the gap dies (s, >= 0).
-  double lifespan_margin = 0.0;
+  /// The intercept must happen at least this long before the gap dies (s, >= 0): the time
+  /// from the scan to the command that acts on it (one control period, 0.1 s at 10 Hz, plus
+  /// the scan's latency and age, up to 0.1 s).
+  double lifespan_margin = 0.2;
   /// Also require that the robot meets the line between the gap points first at the goal
   /// (passes_between), i.e. passes between the points rather than round one of them.
   bool require_passing = true;
-  /// Treat the horizon as the end of the last segment's gap (the literal t_f = T).
+  /// Treat the horizon as the end of the last segment's gap (the literal t_f = T): the goal
+  /// must be reached within the horizon, unless the gap is static (static_speed). When
+  /// false, an intercept after the horizon is accepted on the last segment of any untruncated
+  /// tube (the acceleration check still applies to segments that end earlier), which accepts
+  /// e.g. a 30,000 s intercept against a 5 s horizon. Off by default, measured (issue 11):
+  /// on, a hard threshold on the arrival time flips with velocity noise of about static_speed
+  /// (Factory, 0 agents, start 0 -> goal 1, seed 1, holonomic: 84 m of wandering and a
+  /// timeout at 180 s; success in 85 s with it off) and with the perception's mirror
+  /// asymmetry (test_closed_loop_is_mirror_symmetric[holonomic] diverged at cycle 76).
   bool reject_beyond_horizon = false;
+  /// A gap whose two points are both slower than this is static (m/s, >= 0): under the
+  /// constant-velocity model it outlives the horizon, so on the last segment of an
+  /// untruncated tube its goal may be reached after the horizon (a doorway 3 m ahead of a
+  /// 0.4 m/s robot stays feasible). Default: the v_min below which scan propagation and ungap
+  /// detection call a gap point static. 0: no gap is static, the literal t_f = T.
+  double static_speed = 0.1;
 
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
@@ -56,10 +83,12 @@ enum class Infeasibility {
   Kinematic,           ///< the PN conditions cannot be met (goal too fast for the robot)
   ClosesFirst,         ///< PN intercepts only after the gap closes or changes
   PassesOutside,       ///< the PN course crosses the gap's line outside the gap
+  Unreachable,         ///< from its present motion, within its acceleration limits and
+                       ///< kinematics, the robot does not reach the goal in time
 };
 
 /// @brief Short name ("none", "no_available_segment", "not_convex", "kinematic",
-///        "closes_first", "passes_outside").
+///        "closes_first", "passes_outside", "unreachable").
 const char* to_string(Infeasibility reason);
 
 /// @brief The verdict on one tube. When infeasible, segment, goal and interception describe
@@ -75,7 +104,10 @@ struct FeasibilityResult {
   /// PN from start_position at start_time; time is relative to start_time, point is in the
   /// planning frame (where the goal is met).
   Interception interception;
-  /// @brief When the robot reaches the goal (s after planning time).
+  /// Kinematic check: when the robot, rolled out from its present motion, meets a goal of
+  /// the tube (s after planning time); empty when not checked or not met.
+  std::optional<double> reach_time;
+  /// @brief When the robot reaches the goal (s after planning time) under PN.
   double arrival_time() const { return start_time + interception.time; }
 };
 
@@ -86,10 +118,29 @@ FeasibilityResult evaluate_tube(const GapTube& tube, double robot_speed,
                                 std::optional<Vec2> waypoint = std::nullopt,
                                 const FeasibilityConfig& config = {});
 
+/// @brief evaluate_tube (PN at robot.max_speed) and then the kinematic reachability check:
+///        the tube rolled out by `robot` from `start` must meet a segment's goal no later than
+///        min(horizon, segment end - lifespan_margin) (Infeasibility::Unreachable otherwise).
+FeasibilityResult evaluate_tube(const GapTube& tube, const RolloutConfig& robot,
+                                const StartMotion& start, std::optional<Vec2> waypoint,
+                                const FeasibilityConfig& config = {});
+
+/// @brief The kinematic check for a trajectory that is not through a tube (ungap, escape):
+///        whether `limited`, rolled out from the robot's present motion (rollout with a
+///        StartMotion), met its goal no later than `deadline` (s).
+bool arrives_by(const Trajectory& limited, double deadline);
+
 /// @brief evaluate_tube for each tube, in order.
 std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,
                                               double robot_speed,
                                               std::optional<Vec2> waypoint = std::nullopt,
+                                              const FeasibilityConfig& config = {});
+
+/// @brief The kinematic evaluate_tube for each tube, in order.
+std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,
+                                              const RolloutConfig& robot,
+                                              const StartMotion& start,
+                                              std::optional<Vec2> waypoint,
                                               const FeasibilityConfig& config = {});
 
 /// @brief A tube that passed, with its verdict (the rollout needs both).

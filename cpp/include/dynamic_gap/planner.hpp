@@ -66,7 +66,20 @@ struct GoalConfig {
 /// `robot` and `horizon`; the planner writes them into the stage configs (resolved()), so
 /// their copies there (rollout.max_speed, control.max_linear_velocity, scoring.inflated_radius,
 /// propagation.horizon, ...) are ignored when the planner is used.
+///
+/// Two sizes scale with the robot unless set: perception.detection.min_gap_width and
+/// rollout.pass_distance are 0 here, which resolved() replaces by
+/// kMinGapWidthPerRadius * robot.radius and kPassDistancePerRadius * robot.radius (0.6 m and
+/// 0.5 m for the default 0.2 m robot, the stages' own defaults); a value > 0 is used as set.
 struct PlannerConfig {
+  /// min_gap_width = 3 r: the authors' code's entrance width of about three inscribed radii.
+  static constexpr double kMinGapWidthPerRadius = 3.0;
+  /// pass_distance = 2.5 r: two TurtleBot2 inflated radii (2 * 1.25 r) past the intercept.
+  static constexpr double kPassDistancePerRadius = 2.5;
+
+  /// The defaults, with the two radius-derived sizes unset (0).
+  PlannerConfig();
+
   PlannerMode mode = PlannerMode::DynamicGapPlus;
   RobotConfig robot;
   HorizonConfig horizon;
@@ -147,7 +160,9 @@ class Planner {
   ///        robot at `time`, which must not precede the latest scan's time; the gaps are
   ///        used as that scan saw them (no extrapolation), so callers that want no latency
   ///        error pass the scan's time and the odometry pose at it. The tracking controller
-  ///        starts from the ego twist given to perceive(). Never throws.
+  ///        starts from the ego twist given to perceive(); its acceleration limits assume
+  ///        the command is held as long as the time since the previous plan(), at most
+  ///        control.control_period (that value on the first cycle and after reset()). Never throws.
   PlannerOutput plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time);
   /// @brief The latest perceive() result, if any.
   const std::optional<PerceptionOutput>& perceived() const { return perceived_; }
@@ -165,17 +180,25 @@ class Planner {
   };
 
   PlannerOutput plan_on(const PerceptionOutput& perceived, const EgoMotion& ego,
-                        const Pose2& odom_pose, const std::vector<Vec2>& path, double time);
+                        const Pose2& odom_pose, const std::vector<Vec2>& path, double time,
+                        double period);
+  /// `start`: the robot's present motion, for the kinematic feasibility checks.
   std::vector<Trajectory> make_candidates(const PerceptionOutput& perceived,
                                           PlannerOutput& out, const Vec2& waypoint,
+                                          const StartMotion& start,
                                           std::vector<std::array<long, 2>>& ids);
   /// When standing still would collide, scores straight escapes that stop short of the
   /// returns of `scan` in every direction, appends
   /// the safe ones to the candidates and returns the index of the best; -1 otherwise.
-  long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
+  /// Escapes the robot cannot reach from `start` within the horizon are not candidates.
+  long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out, const StartMotion& start,
                               std::vector<std::array<long, 2>>& ids);
   Trajectory in_current_frame(const Tracked& t, const Pose2& now, double time) const;
   bool still_feasible(const Tracked& t, const PlannerOutput& out) const;
+  /// The hold time the acceleration limits assume for this cycle's command (s): the time
+  /// since the previous plan() when in (0, control.control_period], else control_period.
+  /// Records `time` as the latest cycle.
+  double command_period(double time);
 
   PlannerConfig config_;  ///< resolved
   GapPerception perception_;
@@ -185,6 +208,7 @@ class Planner {
   EgoMotion perceived_ego_;
   double perceived_time_ = 0.0;
   double perception_ms_ = 0.0;
+  std::optional<double> last_plan_time_;  ///< time of the latest plan() (s)
 };
 
 }  // namespace dynamic_gap

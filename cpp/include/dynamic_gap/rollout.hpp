@@ -48,8 +48,27 @@ struct RolloutConfig {
   double pass_distance = 0.5;
   /// Ungap trailing: commanded velocity v_g + trail_gain * (goal - robot) (1/s).
   double trail_gain = 1.0;
+  /// Acceleration limit of a rollout from the robot's present motion (a StartMotion is
+  /// given): the norm of the velocity change for the holonomic robot, of the forward speed's
+  /// change for the unicycle (m/s^2). Default: ControlConfig's.
+  double max_linear_acceleration = 1.0;
+  /// Yaw-rate change limit of the unicycle from a StartMotion (rad/s^2).
+  double max_angular_acceleration = 2.0;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
+};
+
+/// @brief The robot's motion at planning time, from which a rollout may start.
+///
+/// Without one, a rollout is the paper's first-order robot: it has any commanded velocity
+/// the moment it is commanded (Theorem 1's assumption). With one, the robot starts with this
+/// velocity and changes it at most by max_linear_acceleration (and, for the unicycle, its yaw
+/// rate by max_angular_acceleration); an approach to a point where the robot must stop
+/// (rollout_to_rest) brakes in time. Feasibility uses such rollouts to check that the robot
+/// really arrives in time (reachability.hpp).
+struct StartMotion {
+  Vec2 velocity = Vec2::Zero();   ///< body velocity (v_x, v_y) at planning time, m/s
+  double angular_velocity = 0.0;  ///< yaw rate, rad/s
 };
 
 /// @brief Parallel-navigation trajectory toward a gap goal moving with constant velocity.
@@ -63,7 +82,8 @@ struct RolloutConfig {
 /// against obstacles it has nothing to do with) or at the horizon if that comes first.
 /// Where PN has no solution the course is re-aimed at the goal's current position every
 /// step (pure pursuit); feasibility analysis is expected to have rejected such goals.
-Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config);
+Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config,
+                        const std::optional<StartMotion>& start = std::nullopt);
 
 /// @brief Trajectory through a gap tube, chaining its segments (goals[i] is segment i's goal
 ///        at the segment's start time; ignored for unavailable segments).
@@ -77,23 +97,27 @@ Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config);
 /// earlier for a truncated tube: nothing is known about the gap beyond it).
 /// Throws InvalidInput when goals.size() != tube.segments.size().
 Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
-                        const RolloutConfig& config);
+                        const RolloutConfig& config,
+                        const std::optional<StartMotion>& start = std::nullopt);
 
 /// @brief rollout_tube with each available segment's goal placed by place_gap_goal (which
 ///        throws InvalidInput for a segment whose span is not in (0, pi)).
 Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
-                        std::optional<Vec2> waypoint = std::nullopt);
+                        std::optional<Vec2> waypoint = std::nullopt,
+                        const std::optional<StartMotion>& start = std::nullopt);
 
 /// @brief Trajectory trailing a receding obstacle inside an ungap: PN toward the (inward
 ///        inflated) ungap goal, then shadowing it with its velocity (clipped to max_speed)
 ///        until the horizon.
-Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config);
+Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config,
+                         const std::optional<StartMotion>& start = std::nullopt);
 
 /// @brief Straight to a static point at max_speed, then standing there until the horizon
 ///        (source Evasive; the unicycle turns toward the point first, as in rollout_goal).
 ///        An escape that stops short of the walls: one that drives on to the horizon
 ///        leaves a corridor through its end wall, so every such escape would be unsafe.
-Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config);
+Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config,
+                           const std::optional<StartMotion>& start = std::nullopt);
 
 /// @brief The robot standing at the origin until the horizon (source Idle).
 Trajectory idle_trajectory(const RolloutConfig& config);

@@ -4,6 +4,7 @@
 ///        velocity models, for pose-wise scoring.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -26,31 +27,75 @@ struct ScanPropagationConfig {
   /// when they move apart (an obstacle approaching the robot subtends a wider angle), the
   /// beams between their propagated points are filled from the segment joining them (m).
   double surface_jump = 0.3;
+  /// How far along its surface (arc length over the surface's returns) one moving tracked
+  /// point carries its velocity when no second moving point of that surface bounds the
+  /// motion (m). It must cover what is seen of one person: half a circle, pi r, is 0.94 m for
+  /// r = 0.3 m. Beyond it the surface (a wall the person touches) stays static.
+  double moving_extent = 1.0;
+  /// A beam a moving surface vacates whose background the scan never showed (free space or
+  /// other moving things on both sides) is an obstacle this far behind the moving surface's
+  /// old range (m), at most range_max: 0 puts it where the person was (a ghost that blocks
+  /// passing behind every person walking in the open).
+  double unknown_depth = 0.0;
+  /// Track uncertainty: a beam whose model point has posterior sigma_v (its larger axis)
+  /// above converged_velocity_std is scored as if its point could be anywhere within
+  ///   reach(t) = min(max_uncertainty_reach, uncertainty_gain (sigma_v - converged_velocity_std) t)
+  /// of where the model puts it (see PropagatedScans::reach). A new track starts at zero
+  /// velocity with sigma_v = estimation.initial_velocity_std (1 m/s): a person stepping out
+  /// from behind an obstacle was planned as static for the scans its filter needs to
+  /// converge. uncertainty_gain: multiple of the excess sigma_v (1 = one standard
+  /// deviation); 0 turns the reach off.
+  double uncertainty_gain = 1.0;
+  /// sigma_v of a converged track (m/s): the default filter settles at 0.13-0.16 m/s (process
+  /// noise 0.1, 3 cm measurements at 25 Hz), so converged walls do not grow; a new track
+  /// passes below it within about 8 scans (0.3 s at 25 Hz).
+  double converged_velocity_std = 0.2;
+  /// Bound on the reach (m): how far beyond its model an unconverged point is assumed to
+  /// get (a person from rest at up to 1 m/s for half a second; the filter has converged
+  /// long before the planner acts on the later poses).
+  double max_uncertainty_reach = 0.5;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
 
 /// @brief The scan dynamics of one beam (one entry of L-dot).
 struct BeamDynamics {
-  bool dynamic = false;           ///< areSimilar held for the beam's two neighbouring gap points
-  Vec2 velocity = Vec2::Zero();   ///< mean of the two neighbours' gap-only velocities (m/s)
+  bool dynamic = false;           ///< the beam's surface moves (see assign_scan_dynamics)
+  Vec2 velocity = Vec2::Zero();   ///< its gap-only velocity (m/s); zero when static
   double range_rate = 0.0;        ///< r-dot of that velocity at the beam's point (m/s)
   double bearing_rate = 0.0;      ///< beta-dot of that velocity at the beam's point (rad/s)
   long right_neighbour = -1;      ///< index into the gap-point list: nearest at bearing <= beam's
   long left_neighbour = -1;       ///< nearest at bearing > beam's (-1 where none)
+  /// Index into the gap-point list of the tracked point whose model the beam takes (the
+  /// nearer one when two are averaged); -1 when no tracked point of its surface is near.
+  long model_point = -1;
+  /// Posterior sigma_v of the model point (its larger axis; of the two, the larger) (m/s).
+  double velocity_std = 0.0;
 };
 
 /// @brief Assignment part of Algorithm 3: the dynamics of every beam of the scan.
 ///
-/// A beam between two gap points takes the mean of their velocities if areSimilar holds,
-/// else it is static. Deviation: the beam a gap point lies in takes that point's own model
-/// (static below v_min); as written, the algorithm pairs it with the next gap point, which
-/// for the left edge beam of a moving obstacle is usually on another obstacle.
+/// Deviation from the paper, whose areSimilar gives every beam between two similarly moving
+/// gap points their mean velocity: between two people walking side by side that is the wall
+/// behind them (42 wall beams at 0.5 m/s in a measured scene), which then walked off with
+/// them. Here a return moves only when a tracked point says that its own surface moves:
+///  - A surface is a maximal run of consecutive returns (Hit or Filled) whose ranges differ
+///    by less than surface_jump; a wall seen past a person is another surface than the person.
+///  - A gap point is evidence of its surface's motion unless it is an occlusion edge: the
+///    end of a surface next to a nearer obstacle (a wall's edge beside a person slides along
+///    the wall as the person moves; it is tracked as moving, up to 1 m/s was measured, but the
+///    wall does not move), next to free beams at range_max (where a surface leaves the range,
+///    its visible end slides as the robot moves) or at the edge of a partial field of view.
+///  - The beam of an evidence point takes that point's model (static below v_min).
+///  - A beam between the two nearest evidence points of its surface (one each side, along the
+///    surface), both moving and similar (eq. isSimilar), takes their mean: the two ends of one
+///    person, or of a group of people walking together that the scan merges into one surface.
+///  - Otherwise it takes the model of the nearer of the two (by arc length along the surface;
+///    a tie goes to the slower) if that one is within moving_extent, else it is static: a
+///    person touching a wall is one surface with it, and moves, but the wall beyond does not.
 ///
-/// Runs in O(P log P + beams) (one sort of the P gap points, then one sweep), not the
-/// O(beams * P) double loop of the algorithm as written. On a full-circle scan the
-/// neighbours wrap across the scan's start; on a partial scan a beam outside the first and
-/// last gap point has one neighbour only and stays static. Free beams (no return) and
+/// Runs in O(P log P + beams) (one sort of the P gap points, then sweeps over the beams).
+/// On a full-circle scan surfaces wrap across the scan's start. Free beams (no return) and
 /// Blocked/TooClose beams (no real point) are always static.
 std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
                                                const std::vector<GapPoint>& points,
@@ -74,20 +119,47 @@ class PropagatedScans {
   /// @brief Ranges of L_k (m), beams() values; range_max where the beam is free.
   const double* ranges(std::size_t k) const { return &ranges_[k * beam_count_]; }
   double range(std::size_t k, std::size_t beam) const { return ranges_[k * beam_count_ + beam]; }
+  /// @brief Source of a background point: a beam a moving surface vacated (static).
+  static constexpr long kBackground = -2;
   /// @brief True when an obstacle point lies in the beam at t_k.
-  bool occupied(std::size_t k, std::size_t beam) const { return source(k, beam) >= 0; }
+  bool occupied(std::size_t k, std::size_t beam) const { return source(k, beam) != -1; }
+  /// @brief True when the beam's point at t_k is the background of a vacated beam.
+  bool background(std::size_t k, std::size_t beam) const {
+    return source(k, beam) == kBackground;
+  }
   /// @brief The obstacle point in the beam at t_k (m, exact, not snapped to the beam axis).
   const Vec2& point(std::size_t k, std::size_t beam) const {
     return points_[k * beam_count_ + beam];
   }
-  /// @brief Beam of L_0 the point in the beam at t_k came from (-1: free). For a point on a
-  ///        surface segment (see propagate_scan), the nearer of the segment's two ends.
+  /// @brief Beam of L_0 the point in the beam at t_k came from (-1: free; kBackground: the
+  ///        background of a vacated beam). For a point on a surface segment (see
+  ///        propagate_scan), the nearer of the segment's two ends.
   long source(std::size_t k, std::size_t beam) const { return source_[k * beam_count_ + beam]; }
   /// @brief World velocity of the obstacle point in the beam at t_k (m/s; zero if static).
-  ///        Every point carries the model of the beam it came from (zero for a static beam).
+  ///        Every point carries the model of the beam it came from (zero for a static beam
+  ///        and for background).
   Vec2 velocity(std::size_t k, std::size_t beam) const {
     const long src = source(k, beam);
     return src < 0 ? Vec2::Zero() : dynamics_[static_cast<std::size_t>(src)].velocity;
+  }
+  /// @brief How far beyond its position the point in the beam at t_k could be, given its
+  ///        source beam's track uncertainty (m; see ScanPropagationConfig::uncertainty_gain).
+  ///        Scoring measures distances to the point less this reach. 0 at t = 0, for static
+  ///        structure without an unconverged track, for background and hidden points.
+  double reach(std::size_t k, std::size_t beam) const {
+    const long src = source(k, beam);
+    if (src < 0) return 0.0;
+    return std::min(reach_cap_, reach_rate_[static_cast<std::size_t>(src)] * times_[k]);
+  }
+  /// @brief The largest reach of any point of L_k (m).
+  double max_reach(std::size_t k) const {
+    return std::min(reach_cap_, max_reach_rate_ * times_[k]);
+  }
+  /// @brief Static points (returns and seen background) that a moving point covers at t_k;
+  ///        not in any beam of L_k (see propagate_scan).
+  const Vec2* hidden(std::size_t k) const { return hidden_.data() + hidden_begin_[k]; }
+  std::size_t hidden_count(std::size_t k) const {
+    return hidden_begin_[k + 1] - hidden_begin_[k];
   }
   /// @brief The scan dynamics (L-dot) the scans were built from.
   const std::vector<BeamDynamics>& dynamics() const { return dynamics_; }
@@ -122,8 +194,40 @@ class PropagatedScans {
   std::vector<Vec2> points_;
   std::vector<std::int32_t> source_;
   std::vector<BeamDynamics> dynamics_;
+  std::vector<double> reach_rate_;         // per beam of L_0 (m/s)
+  double max_reach_rate_ = 0.0, reach_cap_ = 0.0;
+  std::vector<Vec2> hidden_;               // all steps' hidden points, step by step
+  std::vector<std::size_t> hidden_begin_;  // K + 2 offsets into hidden_
   std::shared_ptr<const BeamTable> table_;
 };
+
+/// @brief What lies behind a moving beam once its surface has moved away.
+struct Background {
+  double range = 0.0;  ///< m; 0 for beams that are not dynamic
+  bool seen = false;   ///< derived from static structure the scan shows; false: unknown
+};
+
+/// @brief The background of every beam of a moving run, for the beams it vacates.
+///
+/// A run is a maximal set of consecutive dynamic beams of one surface. Per cycle the scan
+/// shows what lies beside the run, not behind it; a beam beside the run is background when it
+/// is a static return no nearer than the run's end next to it (less surface_jump: a wall the
+/// person touches continues behind it). Behind the run, never nearer than the moving surface
+/// was (nothing static stood in front of it):
+///  - both sides background: the segment between the two beside-points (exact for a straight
+///    wall behind a person), read on the beam's axis, at most the farther of the two ranges;
+///  - one side: that side's surface continued straight (the line through its two beams next
+///    to the run) up to range_max, or its range where the line misses the axis or that side
+///    shows a single beam. Behind a person crossing in front of a doorway the hidden part is
+///    wall, the conservative reading; the doorway's visible beams stay free;
+///  - neither (free space or other moving things beside it, or a field-of-view edge): unknown,
+///    taken as an obstacle unknown_depth behind the beam's own old range, i.e. behind where
+///    the moving surface was.
+/// A per-beam memory of what was seen before a person covered it would know more; it needs
+/// the ego motion between scans and the planner keeps no scan history, so it is not done.
+std::vector<Background> vacated_background(const PolarScan& scan,
+                                           const std::vector<BeamDynamics>& dynamics,
+                                           const ScanPropagationConfig& config);
 
 /// @brief Algorithm 3: assign the scan dynamics, then make L_k for t_k = 0, step, ..., horizon.
 ///
@@ -139,10 +243,18 @@ class PropagatedScans {
 ///  - Index remapping: a propagated point lands in the beam of its new bearing (the nearest
 ///    range wins), not in its old index as the brute-force original did. Points that leave
 ///    a partial field of view are dropped.
-///  - A beam nothing lands in is free (range_max). What was there at t = 0 has moved away,
-///    and the static structure around it is carried by its own (static) beams; the space a
-///    moving obstacle occluded is unknown, and free is what a ray-cast of the moved obstacle
-///    shows. Keeping the old range instead would leave a ghost of the obstacle at its start.
+///  - A beam a moving surface vacates (nothing lands in it) is not free: it holds the
+///    background, the static structure the scan shows beside the moving surface's run of
+///    beams (see vacated_background). Deviation from the paper, whose vacated beams keep
+///    their old range (a ghost of the obstacle at its start) in the brute force, and from the
+///    first version of this code, which made them free up to range_max: a wall behind two
+///    people walking side by side became free and a pose 0.2 m from it scored as safe.
+///    Background seen beside the run lies behind the moving surface at every t_k; where the
+///    surface still covers it, it is kept as a hidden point (below).
+///  - Hidden static points: a beam holds one point (the nearest), so a static return (or seen
+///    background) that a moving point covers at t_k would vanish from L_k while a person walks
+///    in front of it, though it is still there for a robot pose behind the person. Such points
+///    are kept per step in hidden(k), which scoring reads with the beams.
 ///  - Surfaces: consecutive moving beams of L_0 with a range difference below surface_jump
 ///    and (nearly) one velocity are one surface. At t_k every beam whose axis crosses the
 ///    segment between two such propagated neighbours takes the crossing point (nearest

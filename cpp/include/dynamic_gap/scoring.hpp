@@ -40,12 +40,14 @@ double obstacle_cost(double distance, const ScoringConfig& config);
 double relative_velocity_cost(const Vec2& robot_position, const Vec2& robot_velocity,
                               const Vec2& human_position, const Vec2& human_velocity);
 
-/// @brief d(p; L_k): distance from p to the nearest obstacle point of L_k, if below cutoff;
+/// @brief d(p; L_k): distance from p to the nearest obstacle point of L_k (its beams' points
+///        and the static points moving ones hide at t_k, PropagatedScans::hidden), if below cutoff;
+///        a point with a reach (an unconverged track, PropagatedScans::reach) is that much nearer;
 ///        +inf otherwise (nothing within cutoff, so C(d) = 0 needs no exact value).
 ///
-/// Only beams that can hold a point within cutoff are visited: all beams when |p| <= cutoff,
-/// else the beams within asin(cutoff/|p|) (+1 beam for the off-axis landing of propagated
-/// points) of p's bearing. With r_max = 0.5 m that is a few percent of the scan per pose.
+/// Only beams that can hold a point within R = cutoff + max_reach(k) are visited: all beams
+/// when |p| <= R, else the beams within asin(R/|p|) (+1 beam for the off-axis landing of
+/// propagated points) of p's bearing. With r_max = 0.5 m that is a few percent of the scan per pose.
 double scan_distance(const PropagatedScans& scans, std::size_t k, const Vec2& p, double cutoff);
 
 /// @brief The occupied beams of each propagated scan whose point lies within a radius R of
@@ -120,7 +122,7 @@ class PoseWiseScorer : public Scorer {
 
  private:
   ScoringConfig config_;
-  NearBeams near_;  ///< within 2 max_distance
+  NearBeams near_;  ///< within 2 (max_distance + the largest reach of the scans)
 };
 
 /// @brief DGap+Social: mean over poses k = 1..N of the largest rel_vel_cost between the

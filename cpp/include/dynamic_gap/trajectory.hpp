@@ -2,6 +2,7 @@
 /// @brief A local trajectory: timed robot states in the robot frame at planning time.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "dynamic_gap/geometry.hpp"
@@ -30,6 +31,11 @@ struct Trajectory {
   std::vector<TrajectoryPoint> points;  ///< increasing time, first at time 0 (the robot now)
   TrajectorySource source = TrajectorySource::GapTube;
   long index = -1;  ///< index of the tube or ungap it was built for, -1 for Idle
+  /// When the rollout met its goal (gap goal, ungap goal, escape point), s after planning
+  /// time; empty when it did not within the horizon (or has no goal: Idle).
+  std::optional<double> arrival_time;
+  /// The tube segment whose goal was met (0 for a single goal), -1 when none.
+  long arrival_segment = -1;
   bool empty() const { return points.empty(); }
   double duration() const { return points.empty() ? 0.0 : points.back().time; }
 };
