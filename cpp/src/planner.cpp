@@ -174,6 +174,9 @@ void PlannerConfig::validate() const {
   horizon.validate();
   goal.validate();
   const PlannerConfig c = resolved();
+  // control.* first: rollout.* holds copies of its limits, and an error must name the
+  // parameter the user set, not the copy.
+  c.control.validate();
   c.perception.validate();
   c.manipulation.validate();
   c.propagation.validate();
@@ -182,7 +185,6 @@ void PlannerConfig::validate() const {
   c.scan_propagation.validate();
   c.scoring.validate();
   c.switching.validate();
-  c.control.validate();
   c.projection.validate();
 }
 
