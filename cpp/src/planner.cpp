@@ -214,6 +214,7 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   const ManipulationResult manip =
       manipulate_gaps(gaps, ungaps, config_.manipulation, &*perceived.scan, waypoint);
   out.manipulated = manip.gaps;
+  out.dropped = manip.dropped;
   std::vector<Gap> manipulated;
   for (const ManipulatedGap& m : manip.gaps) manipulated.push_back(m.gap);
   out.timings.manipulation = watch.lap();
@@ -282,13 +283,22 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   // collides at its first pose, i.e. the robot stands so close to something (a table
   // corner, inside r_infl of its inflated edge) that no trajectory can start, and would
   // wait there forever in a static scene (bench envs, 0 agents, diffdrive: 1-9 of 25
-  // Factory/Hospital trials timed out so). Otherwise stopping is the safe choice in a
-  // static scene: escaping to nowhere in particular while a gap is closed further ahead
-  // made a robot wander at a doorway.
-  const bool boxed_in =
+  // Factory/Hospital trials timed out so); or there is no candidate at all because the robot
+  // stands too near a gap point for its gap to be inflated (manipulation drops it below
+  // r_infl / sin(max_inflation_angle), while scoring lets a trajectory pass down to r_infl):
+  // it waited at a doorway edge forever (test_robot_too_close_to_an_edge_to_inflate_its_gap).
+  // Otherwise stopping is the safe choice in a static scene: escaping to nowhere in
+  // particular while a gap is closed further ahead made a robot wander at a doorway.
+  const bool every_candidate_starts_in_collision =
       !out.costs.empty() && std::all_of(out.costs.begin(), out.costs.end(), [](const TrajectoryCost& c) {
         return c.first_collision == 1;
       });
+  const bool too_near_to_inflate =
+      out.candidates.empty() &&
+      std::any_of(out.dropped.begin(), out.dropped.end(), [](const DroppedGap& d) {
+        return d.reason == DropReason::InflationDegenerate || d.reason == DropReason::PointTooClose;
+      });
+  const bool boxed_in = every_candidate_starts_in_collision || too_near_to_inflate;
   if (!boxed_in && scorer_.score(idle_trajectory(config_.rollout)).safe()) return -1;
   // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
   // ended in a wall in a corridor, so none was safe and the robot stood in front of a

@@ -97,6 +97,7 @@ void bind_planner(py::module_& m) {
       .def_readonly("gaps", &PlannerOutput::gaps)
       .def_readonly("ungaps", &PlannerOutput::ungaps)
       .def_readonly("manipulated", &PlannerOutput::manipulated)
+      .def_readonly("dropped", &PlannerOutput::dropped)
       .def_readonly("tubes", &PlannerOutput::tubes)
       .def_readonly("feasibility", &PlannerOutput::feasibility)
       .def_readonly("waypoint", &PlannerOutput::waypoint)

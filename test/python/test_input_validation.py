@@ -243,9 +243,13 @@ def test_command_safety_filter_may_brake_harder_than_the_acceleration_limit():
     p = dg.Planner()
     limits = p.config.control
     r = room_ranges()
-    r[170:191] = 0.3  # something 0.3 m ahead of a robot driving at full speed
+    # Something 0.6 m ahead of a robot driving at full speed: close enough for the projection
+    # operator, far enough that a trajectory remains (at 0.3 m the planner refuses and stops).
+    r[170:191] = 0.6
     step(p, 0.0)
-    out = step(p, 0.1, scan(r), v=(limits.max_linear_velocity, 0.0), path=[(2.5, 0.0)])
+    dt = 0.1  # the acceleration step uses the measured time between the two cycles
+    out = step(p, dt, scan(r), v=(limits.max_linear_velocity, 0.0), path=[(2.5, 0.0)])
+    assert out.status == dg.Status.OK, out.reason
     assert out.projection_active
     cmd = np.asarray(out.command.linear_velocity)
-    assert cmd[0] < limits.max_linear_velocity - limits.max_linear_acceleration * limits.control_period
+    assert cmd[0] < limits.max_linear_velocity - limits.max_linear_acceleration * dt

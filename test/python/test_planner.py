@@ -143,6 +143,20 @@ def test_diffdrive_passes_an_edge_beside_its_path():
     assert result.reached and result.collisions == 0
 
 
+@pytest.mark.parametrize("model", MODELS, ids=["holonomic", "diffdrive"])
+def test_robot_too_close_to_an_edge_to_inflate_its_gap_backs_off(model):
+    """Standing 0.316 m from the doorway edge (2, 0.5), nearer than r_infl / sin(70 deg) =
+    0.319 m, the robot's only gap cannot be inflated (manipulation drops it) and no ungap
+    exists: with no candidate at all and standing still safe, the planner refused forever
+    (a deadlock the diffdrive run of the test above ran into). It must step away and go on.
+    Without the track-uncertainty reach, which at start-up makes standing still unsafe and so
+    sends the robot on an escape by chance, the scene is the one the robot met after driving."""
+    scene = Scene(walls=DOORWAY, start=Pose(1.7883, 0.2653, -0.4871))
+    config = cfg.apply(planner_config(model), {"scan_propagation": {"uncertainty_gain": 0.0}})
+    result = closed_loop.run(scene, (4.5, 0.0), config, rate=10.0, timeout=30.0)
+    assert result.reached and result.collisions == 0
+
+
 def test_diffdrive_passes_a_table_corner_in_the_factory():
     """The deadlock of the static Factory benchmark (diffdrive; 1-9 of 25 trials of every
     mode timed out so): start 1 to goal 0 brings the robot 0.32 m from a table corner,

@@ -136,6 +136,7 @@ struct PlannerOutput {
   std::vector<Gap> gaps;              ///< simplified, tracked gaps
   std::vector<Ungap> ungaps;
   std::vector<ManipulatedGap> manipulated;
+  std::vector<DroppedGap> dropped;    ///< gaps manipulation could not inflate, with why
   std::vector<GapTube> tubes;
   std::vector<FeasibilityResult> feasibility;  ///< one per tube
   Vec2 waypoint = Vec2::Zero();       ///< p* used this cycle (robot frame)
