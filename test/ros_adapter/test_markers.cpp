@@ -26,7 +26,9 @@ dynamic_gap::Gap gap(const Vec2& right, const Vec2& left) {
   return g;
 }
 
-/// A real cycle: the planner in a room with an opening ahead.
+/// A real cycle: the planner in a room with an opening ahead, after 1 s of scans at 10 Hz
+/// (the first cycles see only unconverged tracks, whose reach makes the doorway unsafe, as
+/// at a robot's start-up).
 dynamic_gap::PlannerOutput planned() {
   dynamic_gap::testing::Scene s;
   s.segments = {{{-1.5, -2.5}, {6.5, -2.5}}, {{6.5, -2.5}, {6.5, 2.5}}, {{6.5, 2.5}, {-1.5, 2.5}},
@@ -35,7 +37,12 @@ dynamic_gap::PlannerOutput planned() {
   dynamic_gap::PlannerInput in;
   in.scan = s.full_scan(512);
   in.path = {Vec2(4.0, 0.0)};
-  return p.update(in);
+  dynamic_gap::PlannerOutput out;
+  for (int k = 0; k <= 10; ++k) {
+    in.time = 0.1 * k;
+    out = p.update(in);
+  }
+  return out;
 }
 
 }  // namespace
