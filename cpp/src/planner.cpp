@@ -202,7 +202,7 @@ void Planner::reset() {
 
 std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceived,
                                                  PlannerOutput& out, const Vec2& waypoint,
-                                                 const StartMotion& start,
+                                                 bool waypoint_is_goal, const StartMotion& start,
                                                  std::vector<std::array<long, 2>>& ids) {
   Stopwatch watch;
   const bool dynamic = config_.mode != PlannerMode::StaticGap;
@@ -265,8 +265,13 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   // no gap toward a goal inside the room; the authors' code hid this by counting the
   // farthest return of each scan as "free". Scoring still checks this candidate against the
   // propagated scans, so moving obstacles are accounted for.
+  // When p* is the goal the trajectory stops there: driving pass_distance past it, as a gap
+  // trajectory passes its gap, ran a goal 0.7 m before a dead end's wall into the wall, so
+  // the candidate was never safe (test_trajectory_to_a_goal_near_a_wall_stops_at_the_goal).
   if (corridor_clear(*perceived.scan, waypoint, config_.manipulation.inflated_radius())) {
-    Trajectory t = rollout_goal(GapGoal{waypoint, Vec2::Zero(), 0.5}, config_.rollout);
+    Trajectory t = waypoint_is_goal
+                       ? rollout_to_rest(waypoint, config_.rollout)
+                       : rollout_goal(GapGoal{waypoint, Vec2::Zero(), 0.5}, config_.rollout);
     t.source = TrajectorySource::Waypoint;
     t.index = -1;
     candidates.push_back(std::move(t));
@@ -502,7 +507,8 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
 
   std::vector<std::array<long, 2>> ids;
   const StartMotion start{ego.linear_velocity, ego.angular_velocity};
-  out.candidates = make_candidates(perceived, out, out.waypoint, start, ids);
+  const bool waypoint_is_goal = out.waypoint == path.back();
+  out.candidates = make_candidates(perceived, out, out.waypoint, waypoint_is_goal, start, ids);
   watch.lap();
 
   std::vector<GapPoint> points;
@@ -539,10 +545,14 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
                                               config_.horizon.step))
                        .total
                  : std::numeric_limits<double>::infinity();
-    // An escape is kept while nothing else is safe (and its re-score stays safe): re-planned
-    // every cycle, the best escape flipped between directions and the robot dithered in place
-    // while a person walked into it.
-    c.feasible = current_->track_ids[0] == kEvasiveTrack ? !best_safe : still_feasible(*current_, out);
+    // An escape is kept while its re-score stays safe and nothing safe scores better:
+    // re-planned every cycle, the best escape flipped between directions and the robot
+    // dithered in place while a person walked into it; dropped for any safe candidate, it
+    // was left for a retreat along the person's path (corridor_approaching: a gap tube back
+    // down the corridor, costlier than the sideways escape, then a contact).
+    c.feasible = current_->track_ids[0] == kEvasiveTrack
+                     ? !best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total
+                     : still_feasible(*current_, out);
     current = c;
   }
   out.switch_decision = decide_switch(current, config_.switching);

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from dynamic_gap import closed_loop
 from dynamic_gap import config as cfg
-from dynamic_gap.scene import Disc, Pose, Scene, Wall, box
+from dynamic_gap.scene import Disc, Pose, ScanGeometry, Scene, Wall, box
 
 MODELS = [dg.RobotModel.HOLONOMIC, dg.RobotModel.DIFFERENTIAL_DRIVE]
 
@@ -155,6 +155,29 @@ def test_robot_too_close_to_an_edge_to_inflate_its_gap_backs_off(model):
     config = cfg.apply(planner_config(model), {"scan_propagation": {"uncertainty_gain": 0.0}})
     result = closed_loop.run(scene, (4.5, 0.0), config, rate=10.0, timeout=30.0)
     assert result.reached and result.collisions == 0
+
+
+@pytest.mark.parametrize("model", MODELS, ids=["holonomic", "diffdrive"])
+def test_trajectory_to_a_goal_near_a_wall_stops_at_the_goal(model):
+    """The straight trajectory to the waypoint drove rollout.pass_distance (0.5 m) past it, as
+    a gap trajectory passes a gap; when the waypoint is the goal, 0.7 m before a dead end's
+    wall, that ran into the wall (0.2 m from it, inside r_infl = 0.3 m), the candidate was
+    never safe, and the robot turned back (intersection, holonomic: 8 timeouts of 20 seeds).
+    It must stop at the goal: its last point is the goal, 2.1 m ahead (reached within the
+    5 s horizon at 1 m/s), and it is safe."""
+    walls = box(-3.0, -1.2, 7.0, 1.2)
+    scene = Scene(walls=walls, start=Pose(4.2, 0.0, 0.0))
+    planner = dg.Planner(cfg.apply(planner_config(model), {"robot": {"max_linear_velocity": 1.0}}))
+    goal_body = np.array([2.1, 0.0])
+    for k in range(12):  # 1.1 s standing: the tracks converge
+        out = planner.update(dg.PlannerInput(scene.scan(scene.start, 0.1 * k, ScanGeometry.full_circle(512)),
+                                             dg.EgoMotion(np.zeros(2), 0.0), dg.Pose2(np.array([4.2, 0.0]), 0.0),
+                                             [goal_body], 0.1 * k))
+    waypoint = [(c, cost) for c, cost in zip(out.candidates, out.costs) if c.source == dg.TrajectorySource.WAYPOINT]
+    assert len(waypoint) == 1
+    trajectory, cost = waypoint[0]
+    np.testing.assert_allclose(trajectory.points[-1].position, goal_body, atol=1e-6)
+    assert cost.safe, cost
 
 
 def test_diffdrive_passes_a_table_corner_in_the_factory():

@@ -183,10 +183,11 @@ class Planner {
   PlannerOutput plan_on(const PerceptionOutput& perceived, const EgoMotion& ego,
                         const Pose2& odom_pose, const std::vector<Vec2>& path, double time,
                         double period);
-  /// `start`: the robot's present motion, for the kinematic feasibility checks.
+  /// `start`: the robot's present motion, for the kinematic feasibility checks;
+  /// `waypoint_is_goal`: p* is the path's last point, where the robot is to stop.
   std::vector<Trajectory> make_candidates(const PerceptionOutput& perceived,
                                           PlannerOutput& out, const Vec2& waypoint,
-                                          const StartMotion& start,
+                                          bool waypoint_is_goal, const StartMotion& start,
                                           std::vector<std::array<long, 2>>& ids);
   /// When standing still would collide, scores straight escapes that stop short of the
   /// returns of `scan` in every direction, appends

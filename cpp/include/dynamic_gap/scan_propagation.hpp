@@ -58,6 +58,10 @@ struct ScanPropagationConfig {
   void validate() const;
 };
 
+/// @brief sigma_v taken for a tracked point whose own sigma is not a number (a broken input):
+///        unknown, so its reach is the cap (ScanPropagationConfig::max_uncertainty_reach).
+constexpr double kUnknownVelocityStd = 1e9;
+
 /// @brief The scan dynamics of one beam (one entry of L-dot).
 struct BeamDynamics {
   bool dynamic = false;           ///< the beam's surface moves (see assign_scan_dynamics)

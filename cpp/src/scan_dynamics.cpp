@@ -1,0 +1,200 @@
+// Assignment part of Algorithm 3: which returns move, and with which tracked point.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "dynamic_gap/scan_propagation.hpp"
+#include "dynamic_gap/scan_surfaces.hpp"
+
+namespace dynamic_gap {
+
+namespace {
+
+/// eq. isSimilar.
+bool are_similar(const Vec2& vl, const Vec2& vr, double v_min) {
+  return vl.norm() >= v_min && vr.norm() >= v_min && vl.dot(vr) > 0.0;
+}
+
+/// A gap point in beam b is evidence of its surface's motion unless b is an occlusion edge
+/// (see assign_scan_dynamics): on each side where the surface ends, the beam beside it must
+/// be farther, or free while b is clearly within range.
+bool is_motion_evidence(const PolarScan& scan, const ScanSurfaces& surfaces, std::size_t b,
+                        double jump) {
+  for (int side = 0; side < 2; ++side) {
+    if (side == 0 ? surfaces.joined_prev(b) : surfaces.joined_next(b)) continue;
+    const long nb = side == 0 ? surfaces.prev(b) : surfaces.next(b);
+    if (nb < 0) return false;  // the edge of a partial field of view
+    const auto u = static_cast<std::size_t>(nb);
+    if (scan.kind(u) == BeamKind::NoReturn) {
+      if (scan.range(b) >= scan.range_max() - jump) return false;
+    } else if (scan.range(u) < scan.range(b)) {
+      return false;  // occluded on that side by a nearer obstacle
+    }
+  }
+  return true;
+}
+
+/// The nearest evidence point on the beam's surface in one direction, and the arc length to it.
+struct Candidate {
+  long point = -1;
+  double arc = 0.0;
+};
+
+/// For every beam, the nearest marked point of its surface at or before it in the sweep's
+/// direction (forward: increasing index, i.e. clockwise of the beam). A full circle is swept
+/// twice so that surfaces across the scan's start (or all round) are seen whole.
+std::vector<Candidate> nearest_along(const PolarScan& scan, const ScanSurfaces& surfaces,
+                                     const std::vector<long>& mark, bool forward) {
+  const std::size_t n = scan.size();
+  std::vector<Candidate> out(n);
+  const std::size_t passes = scan.full_circle() ? 2 : 1;
+  Candidate cur;
+  long prev = -1;
+  for (std::size_t s = 0; s < passes * n; ++s) {
+    const std::size_t i = forward ? s % n : n - 1 - s % n;
+    if (prev >= 0) {
+      const bool joined = forward ? surfaces.joined_prev(i) : surfaces.joined_next(i);
+      if (!joined) {
+        cur = Candidate{};
+      } else if (cur.point >= 0) {
+        cur.arc += (scan.point(i) - scan.point(static_cast<std::size_t>(prev))).norm();
+      }
+    }
+    if (mark[i] >= 0) cur = Candidate{mark[i], 0.0};
+    if (s + n >= passes * n) out[i] = cur;
+    prev = static_cast<long>(i);
+  }
+  return out;
+}
+
+
+}  // namespace
+
+std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
+                                               const std::vector<GapPoint>& points,
+                                               const ScanPropagationConfig& config) {
+  config.validate();
+  const std::size_t n = scan.size();
+  std::vector<BeamDynamics> out(n);
+  if (points.empty()) return out;
+  const double a0 = scan.angle_min();
+  // Gap points in counter-clockwise order from the scan's first beam. The bearing is taken
+  // from the position (the paper's arctan(p_j)), which is what the velocity model moves.
+  std::vector<double> off(points.size());
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    off[j] = bearing_offset(bearing_of(points[j].position), a0);
+  }
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return off[a] < off[b]; });
+  // The gap point observed in each beam (the nearest, if several share one), see below.
+  std::vector<long> own(n, -1);
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    const long b = scan.beam_at(bearing_of(points[j].position));
+    if (b < 0) continue;
+    long& o = own[static_cast<std::size_t>(b)];
+    if (o < 0) {
+      o = static_cast<long>(j);
+      continue;
+    }
+    // The nearest; among points at one range (the two gap ends of a single-beam return,
+    // tracked by two filters), the slower, then the less certain: a rule that does not
+    // depend on the order of the list, which a mirrored scene reverses.
+    const GapPoint& a = points[j];
+    const GapPoint& c = points[static_cast<std::size_t>(o)];
+    const double ra = a.position.norm(), rc = c.position.norm();
+    const double sa = a.velocity.norm(), sc = c.velocity.norm();
+    if (ra < rc - 1e-9 ||
+        (ra <= rc + 1e-9 &&
+         (sa < sc || (sa == sc && a.velocity_std.maxCoeff() > c.velocity_std.maxCoeff())))) {
+      o = static_cast<long>(j);
+    }
+  }
+  const std::size_t m = order.size();
+  std::size_t next = 0;  // first sorted point with offset > the beam's
+  for (std::size_t i = 0; i < n; ++i) {
+    const double oi = static_cast<double>(i) * scan.angle_increment();
+    while (next < m && off[order[next]] <= oi) ++next;
+    long rhs = -1, lhs = -1;
+    if (next > 0) rhs = static_cast<long>(order[next - 1]);
+    else if (scan.full_circle()) rhs = static_cast<long>(order[m - 1]);
+    if (next < m) lhs = static_cast<long>(order[next]);
+    else if (scan.full_circle()) lhs = static_cast<long>(order[0]);
+    out[i].right_neighbour = rhs;
+    out[i].left_neighbour = lhs;
+  }
+  // Which gap points say that their surface moves, and the nearest of them each way along
+  // every surface (see the header).
+  const ScanSurfaces surfaces(scan, config.surface_jump);
+  std::vector<long> mark(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (own[i] >= 0 && returns_point(scan.kind(i)) &&
+        is_motion_evidence(scan, surfaces, i, config.surface_jump)) {
+      mark[i] = own[i];
+    }
+  }
+  const std::vector<Candidate> right = nearest_along(scan, surfaces, mark, true);
+  const std::vector<Candidate> left = nearest_along(scan, surfaces, mark, false);
+  auto velocity_of = [&](long j) -> const Vec2& {
+    return points[static_cast<std::size_t>(j)].velocity;
+  };
+  auto std_of = [&](long j) {
+    const Vec2& sd = points[static_cast<std::size_t>(j)].velocity_std;
+    // A NaN or negative sigma (a broken input) counts as unknown: the initial 1 m/s is not
+    // known here, so the largest finite reach is taken through the cap.
+    return sd.allFinite() && sd.minCoeff() >= 0.0 ? sd.maxCoeff() : kUnknownVelocityStd;
+  };
+  auto is_moving = [&](long j) {
+    const double s = velocity_of(j).norm();
+    return s >= config.min_speed && s > 0.0;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!returns_point(scan.kind(i))) continue;
+    BeamDynamics& d = out[i];
+    const Candidate& r = right[i];
+    const Candidate& l = left[i];
+    if (r.point >= 0 && l.point >= 0 && r.point != l.point &&
+        are_similar(velocity_of(l.point), velocity_of(r.point), config.min_speed)) {
+      d.model_point = r.arc <= l.arc ? r.point : l.point;  // diagnostics only
+      d.velocity_std = std::max(std_of(r.point), std_of(l.point));
+      d.dynamic = true;
+      d.velocity = 0.5 * (velocity_of(l.point) + velocity_of(r.point));
+    } else {
+      // The nearer along the surface (the beam's own point has arc 0). Arcs within 1e-6 m
+      // are a tie (sums of chords in opposite directions round apart, and a mirrored scan
+      // rounds the other way): it goes to the slower, with the larger sigma_v of the two, and
+      // with equal speeds to neither (static), so the mirrored scene gives the mirrored
+      // assignment.
+      Candidate c = r.point >= 0 ? r : l;
+      double sigma = c.point >= 0 ? std_of(c.point) : 0.0;
+      bool still = false;
+      if (r.point >= 0 && l.point >= 0 && r.point != l.point) {
+        const double sr = velocity_of(r.point).norm(), sl = velocity_of(l.point).norm();
+        if (l.arc < r.arc - 1e-6) {
+          c = l;
+          sigma = std_of(l.point);
+        } else if (l.arc <= r.arc + 1e-6) {
+          c = sl < sr ? l : r;
+          sigma = std::max(std_of(l.point), std_of(r.point));
+          still = sl == sr;
+        }
+      }
+      if (c.point < 0 || c.arc > config.moving_extent) continue;
+      d.model_point = c.point;
+      d.velocity_std = sigma;
+      if (still || !is_moving(c.point)) continue;
+      d.dynamic = true;
+      d.velocity = velocity_of(c.point);
+    }
+    const Vec2 p = scan.point(i);
+    const double r2 = p.squaredNorm();
+    if (r2 > 0.0) {
+      d.range_rate = p.dot(d.velocity) / std::sqrt(r2);
+      d.bearing_rate = cross(p, d.velocity) / r2;
+    }
+  }
+  return out;
+}
+
+}  // namespace dynamic_gap
