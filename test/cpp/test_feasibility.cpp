@@ -7,12 +7,14 @@
 #include <vector>
 
 #include "gap_factories.hpp"
+#include "robot_limits.hpp"
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/feasibility.hpp"
 #include "dynamic_gap/propagation.hpp"
 #include "dynamic_gap/rollout.hpp"
 
 using namespace dynamic_gap;
+using dynamic_gap::testing::accelerating_robot;
 
 namespace {
 const Vec2 kStill = Vec2::Zero();
@@ -203,17 +205,6 @@ TEST(Feasibility, DefaultMarginCoversTheControlLatency) {
   EXPECT_TRUE(evaluate_tube(tubes[0], speed, std::nullopt, none).feasible);
 }
 
-namespace {
-RolloutConfig robot_of(RobotModel model, double max_speed) {
-  RolloutConfig c;  // horizon 5 s, step 0.5 s, integration step 0.05 s
-  c.model = model;
-  c.max_speed = max_speed;
-  c.max_angular_velocity = 1.0;
-  c.max_linear_acceleration = 1.0;
-  c.max_angular_acceleration = 2.0;
-  return c;
-}
-}  // namespace
 
 TEST(FeasibilityKinematic, AccelerationFromRestMissesAGapThatFullSpeedMakes) {
   // The crossing pair (closes at 1.182 s, static goal 1.911 m ahead) for a 2 m/s robot: PN at
@@ -222,7 +213,7 @@ TEST(FeasibilityKinematic, AccelerationFromRestMissesAGapThatFullSpeedMakes) {
   const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), {0.0, 0.5}), pt(polar_point(2, 0.3), {0.0, -0.5}))};
   const std::vector<GapTube> tubes = propagate_gaps(g, false, fine());
   EXPECT_TRUE(evaluate_tube(tubes[0], 2.0).feasible);  // PN alone: full speed from rest
-  const RolloutConfig robot = robot_of(RobotModel::Holonomic, 2.0);
+  const RolloutConfig robot = accelerating_robot(RobotModel::Holonomic, 2.0);
   const FeasibilityResult rest = evaluate_tube(tubes[0], robot, StartMotion{}, std::nullopt);
   EXPECT_FALSE(rest.feasible);
   EXPECT_EQ(rest.failure, Infeasibility::Unreachable);
@@ -249,11 +240,11 @@ TEST(FeasibilityKinematic, DifferentialDriveFacingAwayCannotTurnInTime) {
   EXPECT_NEAR(tubes[0].segments[0].lifespan, 2.5, 1e-3);
   EXPECT_TRUE(evaluate_tube(tubes[0], 1.0).feasible);  // PN alone judges both robots alike
   const FeasibilityResult holo =
-      evaluate_tube(tubes[0], robot_of(RobotModel::Holonomic, 1.0), StartMotion{}, std::nullopt);
+      evaluate_tube(tubes[0], accelerating_robot(RobotModel::Holonomic, 1.0), StartMotion{}, std::nullopt);
   ASSERT_TRUE(holo.feasible) << holo.reason;
   EXPECT_NEAR(*holo.reach_time, 1.0 + (centre.norm() - 0.5), 1e-6);
   const FeasibilityResult diff =
-      evaluate_tube(tubes[0], robot_of(RobotModel::DifferentialDrive, 1.0), StartMotion{}, std::nullopt);
+      evaluate_tube(tubes[0], accelerating_robot(RobotModel::DifferentialDrive, 1.0), StartMotion{}, std::nullopt);
   EXPECT_FALSE(diff.feasible);
   EXPECT_EQ(diff.failure, Infeasibility::Unreachable);
   EXPECT_TRUE(has(diff.reason, "turning at most 1 rad/s")) << diff.reason;
@@ -264,14 +255,14 @@ TEST(FeasibilityKinematic, StaticGapWithinReachStaysFeasible) {
   const std::vector<Gap> g = {gap(pt(polar_point(2, -0.3), kStill), pt(polar_point(2, 0.3), kStill))};
   const std::vector<GapTube> tubes = propagate_gaps(g, true);
   for (RobotModel m : {RobotModel::Holonomic, RobotModel::DifferentialDrive}) {
-    const FeasibilityResult r = evaluate_tube(tubes[0], robot_of(m, 1.0), StartMotion{}, std::nullopt);
+    const FeasibilityResult r = evaluate_tube(tubes[0], accelerating_robot(m, 1.0), StartMotion{}, std::nullopt);
     ASSERT_TRUE(r.feasible) << r.reason;
     EXPECT_NEAR(*r.reach_time, 1.0 + (2 * std::cos(0.3) - 0.5), 1e-6);
   }
 }
 
 TEST(FeasibilityKinematic, ArrivesByNeedsTheGoalMetInTime) {
-  RolloutConfig c = robot_of(RobotModel::Holonomic, 1.0);
+  RolloutConfig c = accelerating_robot(RobotModel::Holonomic, 1.0);
   // To rest 2 m ahead from rest: 1 s up to 1 m/s (0.5 m), 1 m at 1 m/s, 1 s braking (0.5 m).
   const Trajectory near = rollout_to_rest({2.0, 0.0}, c, StartMotion{});
   ASSERT_TRUE(near.arrival_time.has_value());

@@ -9,8 +9,10 @@
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/pursuit_guidance.hpp"
 #include "dynamic_gap/rollout.hpp"
+#include "robot_limits.hpp"
 
 using namespace dynamic_gap;
+using dynamic_gap::testing::accelerating_robot;
 
 namespace {
 
@@ -41,7 +43,7 @@ void expect_times_increase(const Trajectory& t) {
     EXPECT_GT(t.points[k].time, t.points[k - 1].time + 1e-9) << "point " << k;
 }
 
-std::string model_name(const testing::TestParamInfo<RobotModel>& info) {
+std::string model_name(const ::testing::TestParamInfo<RobotModel>& info) {
   return info.param == RobotModel::Holonomic ? "Holonomic" : "DifferentialDrive";
 }
 
@@ -259,7 +261,7 @@ TEST(RolloutUnicycle, ClosedSegmentTurnsTowardTheReopeningGap) {
   EXPECT_NEAR(p->heading, kPi / 2 - 0.0560, 1e-3);
 }
 
-class RolloutModels : public testing::TestWithParam<RobotModel> {};
+class RolloutModels : public ::testing::TestWithParam<RobotModel> {};
 
 TEST_P(RolloutModels, GoalStraightAheadIsTheSameLineForBothModels) {
   const Trajectory t = rollout_goal(goal_at({1.2, 0.0}), config_for(GetParam()));
@@ -304,26 +306,16 @@ TEST_P(RolloutModels, TubeIdlesWhileClosed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, RolloutModels,
-                         testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
+                         ::testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
                          model_name);
 
 // Issue 11: rollouts from the robot's present motion under its acceleration limits, used by
 // feasibility's kinematic check. Constant acceleration within a tick is integrated exactly.
-namespace {
-RolloutConfig limited_config(RobotModel m) {
-  RolloutConfig c = config_for(m);
-  c.max_speed = 1.0;
-  c.max_angular_velocity = 1.0;
-  c.max_linear_acceleration = 1.0;
-  c.max_angular_acceleration = 2.0;
-  return c;
-}
-}  // namespace
 
 TEST_P(RolloutModels, FromRestAcceleratesAtTheLimit) {
   // Goal 2 m ahead, 1 m/s, 1 m/s^2: x(t) = t^2 / 2 until t = 1 s, then x = t - 0.5; met at
   // 2.5 s (the first-order robot: at 2 s).
-  const RolloutConfig c = limited_config(GetParam());
+  const RolloutConfig c = accelerating_robot(GetParam(), 1.0);
   const Trajectory t = rollout_goal(goal_at({2.0, 0.0}), c, StartMotion{});
   expect_times_increase(t);
   EXPECT_NEAR(point_at(t, 0.5)->position.x(), 0.125, 1e-9);
@@ -339,7 +331,7 @@ TEST_P(RolloutModels, FromRestAcceleratesAtTheLimit) {
 TEST(Rollout, PresentVelocityAwayFromTheGoalMustBeReversedFirst) {
   // Moving at 1 m/s along +x, goal 1 m behind: v = 1 - t, x = t - t^2 / 2, so the robot
   // turns round at x = 0.5 (t = 1 s), is back at x = 0 at t = 2 s at 1 m/s, and at -1 at 3 s.
-  const RolloutConfig c = limited_config(RobotModel::Holonomic);
+  const RolloutConfig c = accelerating_robot(RobotModel::Holonomic, 1.0);
   const Trajectory t = rollout_goal(goal_at({-1.0, 0.0}), c, StartMotion{{1.0, 0.0}, 0.0});
   EXPECT_NEAR(point_at(t, 1.0)->position.x(), 0.5, 1e-9);
   EXPECT_NEAR(point_at(t, 2.0)->position.x(), 0.0, 1e-9);
@@ -350,7 +342,7 @@ TEST(Rollout, PresentVelocityAwayFromTheGoalMustBeReversedFirst) {
 TEST(RolloutUnicycle, FromRestTurnsWithinTheYawAccelerationLimit) {
   // A goal behind: the turn cannot start faster than 2 rad/s^2 allows, and the robot never
   // exceeds its limits between samples.
-  const RolloutConfig c = limited_config(RobotModel::DifferentialDrive);
+  const RolloutConfig c = accelerating_robot(RobotModel::DifferentialDrive, 1.0);
   const Trajectory t = rollout_goal(goal_at({-2.0, 0.1}), c, StartMotion{});
   // After 0.5 s: yaw at most alpha t^2 / 2 = 0.25 rad.
   EXPECT_LE(std::abs(point_at(t, 0.5)->heading), 0.25 + 1e-9);
@@ -367,7 +359,7 @@ TEST(RolloutUnicycle, FromRestTurnsWithinTheYawAccelerationLimit) {
 
 TEST(Rollout, ToRestFromPresentMotionBrakesToStandAtThePoint) {
   // 2 m ahead from rest: 0.5 m accelerating, 1 m cruising, 0.5 m braking: 3 s.
-  const RolloutConfig c = limited_config(RobotModel::Holonomic);
+  const RolloutConfig c = accelerating_robot(RobotModel::Holonomic, 1.0);
   const Trajectory t = rollout_to_rest({2.0, 0.0}, c, StartMotion{});
   ASSERT_TRUE(t.arrival_time.has_value());
   EXPECT_NEAR(*t.arrival_time, 3.0, 0.1);
