@@ -29,6 +29,13 @@ const char* to_string(Infeasibility reason) {
 
 namespace {
 
+/// A time as `os << t` writes it.
+std::string format_seconds(double t) {
+  std::ostringstream os;
+  os << t;
+  return os.str();
+}
+
 /// Whether the goal of the tube's segment k may be reached after the horizon: the last
 /// segment of an untruncated tube whose gap outlives the horizon (static, or every gap when
 /// the horizon is not to be treated as the gap's end).
@@ -46,25 +53,27 @@ FeasibilityResult attempt(const GapTube& tube, std::size_t k, const Vec2& robot,
   r.segment = static_cast<long>(k);
   r.start_time = seg.start;
   r.start_position = robot;
+  // The reason is written only for a failure: formatting it for every feasible attempt cost
+  // a visible share of the feasibility stage.
   std::ostringstream why;
-  why << "segment " << k << " (from t=" << seg.start << " s): ";
+  auto fail = [&](Infeasibility failure) {
+    r.failure = failure;
+    r.reason = "segment " + std::to_string(k) + " (from t=" + format_seconds(seg.start) + " s): " + why.str();
+    return r;
+  };
   const double span = seg.gap.angular_span();
   // goals.hpp needs a convex gap; manipulated gaps are, propagated ones may have widened.
   if (!(span > 0.0 && span < kPi)) {
-    r.failure = Infeasibility::NotConvex;
     why << "gap span " << span << " rad is not in (0, pi)";
-    r.reason = why.str();
-    return r;
+    return fail(Infeasibility::NotConvex);
   }
   r.goal = place_gap_goal(seg.gap, waypoint);
   // PN from the robot's position: the geometry relative to the robot, translated back after.
   r.interception = parallel_navigation(r.goal.position - robot, r.goal.velocity, robot_speed);
   r.interception.point += robot;
   if (!r.interception.feasible) {
-    r.failure = Infeasibility::Kinematic;
     why << r.interception.reason;
-    r.reason = why.str();
-    return r;
+    return fail(Infeasibility::Kinematic);
   }
   const bool last = k + 1 == tube.segments.size();
   // The last segment of an untruncated tube ends at the horizon, where the gap does not die:
@@ -72,23 +81,19 @@ FeasibilityResult attempt(const GapTube& tube, std::size_t k, const Vec2& robot,
   const bool open_ended = last && !tube.truncated;
   const double allowed = seg.lifespan - (open_ended ? 0.0 : config.lifespan_margin);
   if (!beyond_horizon_allowed(tube, static_cast<long>(k), config) && r.interception.time > allowed) {
-    r.failure = Infeasibility::ClosesFirst;
     const char* what = last ? (tube.truncated ? "changes" : "reaches the horizon")
                             : (tube.segments[k + 1].available ? "is interrupted" : "closes");
     why << "the gap " << what << " at t=" << seg.start + seg.lifespan
         << " s, before the robot intercepts its goal at t=" << r.arrival_time() << " s";
-    r.reason = why.str();
-    return r;
+    return fail(Infeasibility::ClosesFirst);
   }
   const GapPoint& pr = seg.gap.right();
   const GapPoint& pl = seg.gap.left();
   if (config.require_passing &&
       !passes_between(r.goal.position - robot, pr.position - robot, pr.velocity,
                       pl.position - robot, pl.velocity, r.interception.time)) {
-    r.failure = Infeasibility::PassesOutside;
     why << "the PN course crosses the gap's line outside the gap before the goal";
-    r.reason = why.str();
-    return r;
+    return fail(Infeasibility::PassesOutside);
   }
   r.feasible = true;
   r.failure = Infeasibility::None;
@@ -149,7 +154,7 @@ FeasibilityResult evaluate_tube(const GapTube& tube, const RolloutConfig& robot,
   if (!r.feasible) return r;
   Trajectory limited;
   try {
-    limited = rollout_tube(tube, robot, waypoint, start);
+    limited = rollout_tube_to_goal(tube, robot, waypoint, start);
   } catch (const InvalidInput&) {
     // A segment the robot would still have to traverse has no goal (span >= pi).
     r.feasible = false;
@@ -158,11 +163,8 @@ FeasibilityResult evaluate_tube(const GapTube& tube, const RolloutConfig& robot,
     return r;
   }
   r.reach_time = limited.arrival_time;
-  std::ostringstream why;
-  why << "from its present speed " << start.velocity.norm() << " m/s, at most "
-      << robot.max_linear_acceleration << " m/s^2";
-  if (robot.model == RobotModel::DifferentialDrive) why << " and turning at most " << robot.max_angular_velocity << " rad/s";
   if (!limited.arrival_time && beyond_horizon_allowed(tube, r.segment, config)) return r;
+  std::ostringstream why;
   if (!limited.arrival_time) {
     why << ", the robot does not reach the goal within the horizon (" << robot.horizon
         << " s; PN at full speed from rest: t=" << r.arrival_time() << " s)";
@@ -177,9 +179,14 @@ FeasibilityResult evaluate_tube(const GapTube& tube, const RolloutConfig& robot,
         << " s, after t=" << deadline << " s (the gap's end at t=" << seg.start + seg.lifespan
         << " s minus feasibility.lifespan_margin)";
   }
+  std::ostringstream limits;
+  limits << "from its present speed " << start.velocity.norm() << " m/s, at most "
+         << robot.max_linear_acceleration << " m/s^2";
+  if (robot.model == RobotModel::DifferentialDrive)
+    limits << " and turning at most " << robot.max_angular_velocity << " rad/s";
   r.feasible = false;
   r.failure = Infeasibility::Unreachable;
-  r.reason = why.str();
+  r.reason = limits.str() + why.str();
   return r;
 }
 

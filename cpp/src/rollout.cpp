@@ -37,6 +37,35 @@ constexpr double kSpeedEps = 1e-9;
 
 Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
 
+/// Parallel navigation (pursuit_guidance.hpp) in vector form, for the rollout's inner loop:
+/// the same course, with the heading as a unit vector (no atan2, asin or sincos per tick:
+/// they were a tenth of the planning cycle once feasibility rolled every tube out as well).
+/// theta_e is measured from the line of sight u toward its normal n (u turned +90 deg), so
+/// sin(theta_e) = (v_g . n) / v and cos(theta_e) = sqrt(1 - sin^2) >= 0.
+struct Course {
+  bool feasible = false;
+  Vec2 direction = Vec2::Zero();  ///< unit heading of the intercept course
+  double time = 0.0;              ///< time to the intercept (s)
+};
+
+Course pn_course(const Vec2& goal, const Vec2& goal_velocity, double speed) {
+  require_input(goal.allFinite(), "goal", "finite", goal.transpose());
+  require_input(goal_velocity.allFinite(), "goal_velocity", "finite", goal_velocity.transpose());
+  Course out;
+  const double r = goal.norm();
+  const Vec2 u = goal / r;
+  const Vec2 n(-u.y(), u.x());
+  const double s = goal_velocity.dot(n) / speed;
+  if (std::abs(s) > 1.0) return out;
+  const double c = std::sqrt(1.0 - s * s);
+  const double closing = speed * c - goal_velocity.dot(u);
+  if (!(closing > 0.0)) return out;
+  out.feasible = true;
+  out.direction = c * u + s * n;
+  out.time = r / closing;
+  return out;
+}
+
 /// The goal's position at time t when it was at `position` at time t0.
 Vec2 goal_at(const GapGoal& g, double t0, double t) { return g.position + g.velocity * (t - t0); }
 
@@ -74,18 +103,19 @@ class Roller {
   bool approach(const GapGoal& goal, double t0, double t_end, long segment = 0, bool stop = false) {
     new_phase();
     t_end = std::min(t_end, c_.horizon);
-    pass_heading_ = yaw_;
+    pass_direction_ = unit(yaw_);
     while (t_ < t_end - kTimeEps) {
       const Vec2 rel = goal_at(goal, t0, t_) - p_;
-      if (rel.norm() < 1e-9) return arrived(segment);
-      const Interception pn = parallel_navigation(rel, goal.velocity, c_.max_speed);
+      const double distance = rel.norm();
+      if (distance < 1e-9) return arrived(segment);
+      const Course pn = pn_course(rel, goal.velocity, c_.max_speed);
       // Where PN has no solution: re-aim at the goal's current position (pure pursuit).
-      const double aim = pn.feasible ? pn.heading : bearing_of(rel);
-      pass_heading_ = aim;
+      const Vec2 aim = pn.feasible ? pn.direction : Vec2(rel / distance);
+      pass_direction_ = aim;
       double dt = tick_length(t_end);
       if (limited_) {
-        const double speed = stop ? std::min(c_.max_speed, stopping_speed(rel.norm(), dt)) : c_.max_speed;
-        const Tick cmd = command(speed * unit(aim), std::nullopt, dt);
+        const double speed = stop ? std::min(c_.max_speed, stopping_speed(distance, dt)) : c_.max_speed;
+        const Tick cmd = command(speed * aim, std::nullopt, dt);
         // Met where the goal comes closest within this tick, if that is within half a tick's
         // travel at full speed (the relative motion is linear over a tick). A closest approach
         // after the tick is left to the next tick, so the arrival time is that of the closest
@@ -99,7 +129,7 @@ class Roller {
         if (met) return arrived(segment);
         continue;
       }
-      const Tick cmd = command(c_.max_speed * unit(aim), std::nullopt, dt);
+      const Tick cmd = command(c_.max_speed * aim, std::nullopt, dt);
       bool met = false;
       if (pn.feasible && pn.time <= dt + kTimeEps) {
         // The intercept falls within this tick. Exact for the holonomic model; for the
@@ -110,7 +140,7 @@ class Roller {
         }
       }
       if (!met && c_.model == RobotModel::DifferentialDrive &&
-          rel.norm() <= 0.5 * c_.max_speed * c_.integration_step) {
+          distance <= 0.5 * c_.max_speed * c_.integration_step) {
         return arrived(segment);  // within half a tick's travel: met
       }
       advance(cmd, dt);
@@ -146,12 +176,12 @@ class Roller {
     double travelled = 0.0;
     while (!at_horizon() && travelled < c_.pass_distance - 1e-12) {
       double dt = tick_length(c_.horizon);
-      Tick cmd = command(c_.max_speed * unit(pass_heading_), std::nullopt, dt);
+      Tick cmd = command(c_.max_speed * pass_direction_, std::nullopt, dt);
       if (cmd.speed > kSpeedEps && cmd.speed * dt > c_.pass_distance - travelled) {
         dt = (c_.pass_distance - travelled) / cmd.speed;
         // A limited robot changes its speed by a * dt: recomputed for the shorter tick (it
         // can only be slower, so the remaining distance is not overshot).
-        if (limited_) cmd = command(c_.max_speed * unit(pass_heading_), std::nullopt, dt);
+        if (limited_) cmd = command(c_.max_speed * pass_direction_, std::nullopt, dt);
       }
       if (cmd.speed > kSpeedEps && cmd.speed * dt < 1e-9) break;  // less than a nanometre left
       advance(cmd, dt);
@@ -290,7 +320,7 @@ class Roller {
   double t_ = 0.0;
   Vec2 p_ = Vec2::Zero();
   double yaw_ = 0.0;  ///< body yaw (unicycle) or last direction of travel (holonomic)
-  double pass_heading_ = 0.0;
+  Vec2 pass_direction_ = Vec2(1.0, 0.0);  ///< unit heading of the last approach
   Vec2 last_velocity_ = Vec2::Zero();
   bool phase_start_ = true;
   /// Started from a StartMotion: velocities change within the acceleration limits.
@@ -310,8 +340,12 @@ Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config,
   return r.finish(TrajectorySource::GapTube);
 }
 
-Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
-                        const RolloutConfig& config, const std::optional<StartMotion>& start) {
+namespace {
+
+/// rollout_tube; without `pass_through` it ends where a goal is met.
+Trajectory roll_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
+                     const RolloutConfig& config, const std::optional<StartMotion>& start,
+                     bool pass_through) {
   require_input(goals.size() == tube.segments.size(), "goals.size()",
                 "the number of tube segments (" + std::to_string(tube.segments.size()) + ")",
                 goals.size());
@@ -331,19 +365,35 @@ Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
       continue;
     }
     if (r.approach(goals[i], seg.start, end, static_cast<long>(i))) {
-      r.pass();
+      if (pass_through) r.pass();
       break;
     }
   }
   return r.finish(TrajectorySource::GapTube);
 }
 
-Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
-                        std::optional<Vec2> waypoint, const std::optional<StartMotion>& start) {
+std::vector<GapGoal> tube_goals(const GapTube& tube, std::optional<Vec2> waypoint) {
   std::vector<GapGoal> goals(tube.segments.size());
   for (std::size_t i = 0; i < goals.size(); ++i)
     if (tube.segments[i].available) goals[i] = place_gap_goal(tube.segments[i].gap, waypoint);
-  return rollout_tube(tube, goals, config, start);
+  return goals;
+}
+
+}  // namespace
+
+Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
+                        const RolloutConfig& config, const std::optional<StartMotion>& start) {
+  return roll_tube(tube, goals, config, start, true);
+}
+
+Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
+                        std::optional<Vec2> waypoint, const std::optional<StartMotion>& start) {
+  return roll_tube(tube, tube_goals(tube, waypoint), config, start, true);
+}
+
+Trajectory rollout_tube_to_goal(const GapTube& tube, const RolloutConfig& config,
+                                std::optional<Vec2> waypoint, const StartMotion& start) {
+  return roll_tube(tube, tube_goals(tube, waypoint), config, start, false);
 }
 
 Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config,

@@ -106,6 +106,12 @@ Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
                         std::optional<Vec2> waypoint = std::nullopt,
                         const std::optional<StartMotion>& start = std::nullopt);
 
+/// @brief rollout_tube from the robot's present motion that ends where the robot meets a
+///        segment's goal (no pass_distance beyond it): all the kinematic feasibility check
+///        needs is when, and whether, that happens.
+Trajectory rollout_tube_to_goal(const GapTube& tube, const RolloutConfig& config,
+                                std::optional<Vec2> waypoint, const StartMotion& start);
+
 /// @brief Trajectory trailing a receding obstacle inside an ungap: PN toward the (inward
 ///        inflated) ungap goal, then shadowing it with its velocity (clipped to max_speed)
 ///        until the horizon.
