@@ -1,24 +1,26 @@
 #include "dynamic_gap_planner.hpp"
 
-#include <algorithm>
-#include <cmath>
-
+#include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <tf2/utils.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "dynamic_gap/geometry.hpp"
 #include "dynamic_gap_ros/markers.hpp"
+#include "dynamic_gap_ros/path_messages.hpp"
 
 PLUGINLIB_EXPORT_CLASS(dynamic_gap_ros::DynamicGapPlanner, nav_core::BaseLocalPlanner)
 
 namespace dynamic_gap_ros {
 
-double align_rate(double yaw_error, double max_angular_velocity) {
-  const double rate = std::clamp(yaw_error, -max_angular_velocity, max_angular_velocity);
-  const double floor = std::min(kMinAlignRate, max_angular_velocity);
-  return std::abs(rate) < floor ? std::copysign(floor, yaw_error) : rate;
+GoalCheck::Settings DynamicGapPlanner::goal_settings() const {
+  GoalCheck::Settings g;
+  g.yaw_tolerance = params_->ros.yaw_goal_tolerance;
+  g.min_turn_rate = params_->ros.min_in_place_angular_velocity;
+  g.latch_xy = params_->ros.latch_xy_goal_tolerance;
+  return g;
 }
 
 void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d::Costmap2DROS* /*costmap*/) {
@@ -44,9 +46,13 @@ void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costma
   cycle_ = std::make_unique<PlanningCycle>(params_->planner, *buffer_);
   inputs_ = std::make_unique<InputSubscriber>(nh, *tf, *buffer_, params_->ros, /*with_goal=*/false);
   reconfigure_ = std::make_unique<Reconfigurator>(private_nh, params_->planner);
+  goal_.emplace(goal_settings());
+  patience_.emplace(params_->ros.refusal_patience);
   markers_pub_ = private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1);
   status_pub_ = private_nh.advertise<std_msgs::String>("status", 10);
   goal_reached_pub_ = private_nh.advertise<std_msgs::Bool>("goal_reached", 1, /*latch=*/true);
+  local_plan_pub_ = private_nh.advertise<nav_msgs::Path>("local_plan", 1);
+  global_plan_pub_ = private_nh.advertise<nav_msgs::Path>("global_plan", 1);
   ROS_INFO("dynamic_gap: %s initialized (mode %s, frames %s / %s)", name.c_str(),
            dynamic_gap::mode_name(params_->planner.mode).c_str(), params_->ros.base_frame.c_str(),
            params_->ros.odom_frame.c_str());
@@ -57,65 +63,100 @@ bool DynamicGapPlanner::setPlan(const std::vector<geometry_msgs::PoseStamped>& p
     ROS_ERROR_THROTTLE(1.0, "dynamic_gap: setPlan before a successful initialize: %s", init_error_.c_str());
     return false;
   }
-  set_goal_reached(false);
-  std::string error;
-  const std::string frame = plan.empty() ? "" : plan.front().header.frame_id;
-  // The plan is placed in the odometry frame at the newest transform: the global frame's
-  // drift relative to odometry is taken up each time move_base re-plans.
-  if (!inputs_->set_path(plan, frame, ros::Time(0), error)) {
-    ROS_WARN_THROTTLE(1.0, "dynamic_gap: plan not accepted: %s", error.c_str());
+  if (plan.empty()) {
+    ROS_WARN_THROTTLE(1.0, "dynamic_gap: empty plan refused");
     return false;
+  }
+  // Only stored: it is placed in the odometry frame each cycle (computeVelocityCommands),
+  // where a tf miss leads to move_base's recoveries instead of aborting the goal.
+  plan_ = plan;
+  const geometry_msgs::PoseStamped& end = plan.back();
+  const std::string& frame = end.header.frame_id.empty() ? plan.front().header.frame_id : end.header.frame_id;
+  goal_->new_plan(PlanGoal{frame, end.pose.position.x, end.pose.position.y, tf2::getYaw(end.pose.orientation)});
+  if (global_plan_pub_.getNumSubscribers() > 0) {
+    nav_msgs::Path path;
+    path.header = plan.front().header;
+    path.poses = plan;
+    global_plan_pub_.publish(path);
   }
   return true;
 }
 
+void DynamicGapPlanner::publish_status(const std::string& text) {
+  std_msgs::String status;
+  status.data = text;
+  status_pub_.publish(status);
+}
+
 bool DynamicGapPlanner::refuse(geometry_msgs::Twist& cmd_vel, const std::string& why) {
   cmd_vel = geometry_msgs::Twist();
+  if (goal_) goal_->clear_reached();
+  publish_goal_reached(false);
   ROS_WARN_THROTTLE(1.0, "dynamic_gap: no safe command: %s", why.c_str());
-  std_msgs::String status;
-  status.data = why;
-  status_pub_.publish(status);
+  publish_status(why);
   return false;
 }
 
 bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
   if (!cycle_) return refuse(cmd_vel, "not initialized: " + init_error_);
   if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) cycle_->reconfigure(*changed);
+  const ros::Time now = ros::Time::now();
+  if (plan_.empty()) return refuse(cmd_vel, "refused: no plan from move_base yet");
+  std::string error;
+  // The newest global -> odometry transform, no older than transform_tolerance: the plan
+  // follows the localisation's corrections cycle by cycle.
+  if (!inputs_->set_path(plan_, plan_.front().header.frame_id, now, error)) {
+    return refuse(cmd_vel, "refused: plan not placed in " + params_->ros.odom_frame + ": " + error);
+  }
   cycle_->perceive_pending();
-  const CycleResult result = cycle_->plan(ros::Time::now().toSec());
-  if (result.planned && params_->ros.markers.enabled && markers_pub_.getNumSubscribers() > 0) {
-    markers_pub_.publish(
-        build_markers(result.output, params_->ros.markers, params_->ros.base_frame, ros::Time(result.scan_stamp)));
+  const CycleResult result = cycle_->plan(now.toSec());
+  if (result.planned) {
+    const ros::Time stamp(result.scan_stamp);
+    if (params_->ros.markers.enabled && markers_pub_.getNumSubscribers() > 0) {
+      markers_pub_.publish(build_markers(result.output, params_->ros.markers, params_->ros.base_frame, stamp));
+    }
+    if (local_plan_pub_.getNumSubscribers() > 0) {
+      local_plan_pub_.publish(trajectory_path(result.output.chosen, params_->ros.base_frame, stamp));
+    }
   }
-  if (!result.ok()) {
-    set_goal_reached(false);
-    return refuse(cmd_vel, result.summary());
-  }
-  std_msgs::String status;
-  status.data = result.summary();
-  status_pub_.publish(status);
-  cmd_vel = geometry_msgs::Twist();
-  if (result.goal_reached()) {
-    // Position reached: turn in place onto the goal's heading, which the planner (a
-    // position planner) does not control. Turning in place is safe for the round robot the
-    // planner assumes.
-    const std::optional<double> goal_yaw = inputs_->goal_yaw();
-    const double error = goal_yaw ? dynamic_gap::wrap_angle(*goal_yaw - result.pose.yaw) : 0.0;
-    set_goal_reached(std::abs(error) <= params_->ros.yaw_goal_tolerance);
-    if (!goal_reached_) cmd_vel.angular.z = align_rate(error, cycle_->config().robot.max_angular_velocity);
+  // Missing or stale data: nothing to wait for inside the planner; move_base decides.
+  if (!result.planned) return refuse(cmd_vel, result.summary());
+  // Once latched at the goal's position the robot only turns (safe for the round robot the
+  // planner assumes), whatever the planner makes of the scan.
+  if (!result.ok() && !goal_->xy_latched()) {
+    goal_->clear_reached();
+    publish_goal_reached(false);
+    const PatienceVerdict verdict = patience_->refuse(now.toSec(), result.summary());
+    if (!verdict.hold) return refuse(cmd_vel, verdict.status);
+    cmd_vel = geometry_msgs::Twist();  // the planner's own command on a refusal: stop
+    ROS_WARN_THROTTLE(1.0, "dynamic_gap: %s", verdict.status.c_str());
+    publish_status(verdict.status);
     return true;
   }
-  set_goal_reached(false);
+  patience_->succeed();
+  const std::optional<double> goal_yaw = inputs_->goal_yaw();
+  const std::optional<double> yaw_error =
+      goal_yaw ? std::optional<double>(dynamic_gap::wrap_angle(*goal_yaw - result.pose.yaw)) : std::nullopt;
+  const GoalDecision at_goal =
+      goal_->update(result.goal_reached(), yaw_error, cycle_->config().robot.max_angular_velocity);
+  publish_goal_reached(at_goal.reached);
+  publish_status(at_goal.at_position && !result.goal_reached() ? "goal_reached: xy tolerance latched, turning"
+                                                                : result.summary());
+  cmd_vel = geometry_msgs::Twist();
+  if (at_goal.at_position) {
+    // The planner controls position only: the goal's heading is reached by turning in place.
+    cmd_vel.angular.z = at_goal.turn_rate;
+    return true;
+  }
   cmd_vel.linear.x = result.command.linear_velocity.x();
   cmd_vel.linear.y = result.command.linear_velocity.y();
   cmd_vel.angular.z = result.command.angular_velocity;
   return true;
 }
 
-bool DynamicGapPlanner::isGoalReached() { return goal_reached_; }
+bool DynamicGapPlanner::isGoalReached() { return goal_ && goal_->reached(); }
 
-void DynamicGapPlanner::set_goal_reached(bool reached) {
-  goal_reached_ = reached;
+void DynamicGapPlanner::publish_goal_reached(bool reached) {
   if (published_goal_reached_ == reached) return;
   published_goal_reached_ = reached;
   std_msgs::Bool msg;

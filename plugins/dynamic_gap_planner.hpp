@@ -6,8 +6,16 @@
 /// the SnapshotBuffer. computeVelocityCommands, on move_base's controller thread, perceives
 /// every scan that arrived since the previous call (in stamp order) and plans once on the
 /// newest: every stage of a cycle sees one consistent snapshot. Frames come from tf and the
-/// parameters (base_frame, odom_frame); the costmap is not used: the planner works on the
-/// raw scan, as the paper's planner does.
+/// parameters (base_frame, odom_frame).
+///
+/// What move_base relies on (the ROS-free parts are GoalCheck and RefusalPatience):
+/// - setPlan only stores the plan (false only for an empty one); the plan is placed in the
+///   odometry frame in computeVelocityCommands, every cycle, so a tf miss is a failed cycle
+///   (move_base's recoveries) and not a failed plan (an abort), as in DWA;
+/// - a new plan to the same goal keeps the goal-reached state (move_base calls setPlan before
+///   isGoalReached);
+/// - a refusal is answered with the planner's own stop command for refusal_patience seconds
+///   (~status says so) before computeVelocityCommands returns false.
 #pragma once
 
 #include <memory>
@@ -18,18 +26,15 @@
 #include <nav_core/base_local_planner.h>
 #include <ros/ros.h>
 
+#include "dynamic_gap_ros/goal_check.hpp"
 #include "dynamic_gap_ros/input_subscriber.hpp"
 #include "dynamic_gap_ros/parameters.hpp"
 #include "dynamic_gap_ros/planning_cycle.hpp"
 #include "dynamic_gap_ros/reconfigure.hpp"
+#include "dynamic_gap_ros/refusal_patience.hpp"
 #include "dynamic_gap_ros/snapshot_buffer.hpp"
 
 namespace dynamic_gap_ros {
-
-/// @brief Yaw rate that turns the robot onto the goal's heading once its position is
-///        reached: proportional (gain 1/s) and at least kMinAlignRate, within the limit.
-double align_rate(double yaw_error, double max_angular_velocity);
-constexpr double kMinAlignRate = 0.2;  ///< rad/s: slower turns stall on real bases
 
 class DynamicGapPlanner : public nav_core::BaseLocalPlanner {
  public:
@@ -37,16 +42,21 @@ class DynamicGapPlanner : public nav_core::BaseLocalPlanner {
   ~DynamicGapPlanner() override = default;
 
   void initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d::Costmap2DROS* costmap_ros) override;
+  /// @brief Stores the plan for the next cycles; false only for an empty plan or before a
+  ///        successful initialize.
   bool setPlan(const std::vector<geometry_msgs::PoseStamped>& plan) override;
   /// @brief False, with a zero command and a throttled reason, when no safe command exists
-  ///        (stale or missing data, no safe trajectory), so move_base's recovery can act.
+  ///        (stale or missing data, the plan cannot be placed with tf, and no safe trajectory
+  ///        for longer than refusal_patience), so move_base's recovery can act.
   bool computeVelocityCommands(geometry_msgs::Twist& cmd_vel) override;
-  /// @brief True when the last cycle found the goal within goal.xy_tolerance and the
-  ///        robot's yaw within yaw_goal_tolerance of the goal's.
+  /// @brief True when the last cycle found the goal within goal.xy_tolerance (or latched)
+  ///        and the robot's yaw within yaw_goal_tolerance of the goal's.
   bool isGoalReached() override;
 
  private:
   bool refuse(geometry_msgs::Twist& cmd_vel, const std::string& why);
+  void publish_status(const std::string& text);
+  GoalCheck::Settings goal_settings() const;
 
   std::optional<LoadedParameters> params_;
   std::string init_error_;  ///< why initialize failed ("" when it did not)
@@ -55,10 +65,12 @@ class DynamicGapPlanner : public nav_core::BaseLocalPlanner {
   std::unique_ptr<InputSubscriber> inputs_;
   std::unique_ptr<Reconfigurator> reconfigure_;
   /// Publishes ~goal_reached when it changes (latched), as the node does.
-  void set_goal_reached(bool reached);
+  void publish_goal_reached(bool reached);
 
-  ros::Publisher markers_pub_, status_pub_, goal_reached_pub_;
-  bool goal_reached_ = false;
+  ros::Publisher markers_pub_, status_pub_, goal_reached_pub_, local_plan_pub_, global_plan_pub_;
+  std::vector<geometry_msgs::PoseStamped> plan_;  ///< as move_base gave it (its own frame)
+  std::optional<GoalCheck> goal_;
+  std::optional<RefusalPatience> patience_;
   std::optional<bool> published_goal_reached_;
 };
 

@@ -53,5 +53,5 @@
 
   <node name="move_base_goal" pkg="dynamic_gap" type="move_base_goal" output="screen"/>
 
-  <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(dirname)/sim.rviz"/>
+  <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(dirname)/move_base_sim.rviz"/>
 </launch>

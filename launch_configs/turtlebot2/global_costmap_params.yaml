@@ -1,6 +1,5 @@
+# Frames (global_frame, robot_base_frame) are set by move_base.launch from its arguments.
 global_costmap:
-  global_frame: map
-  robot_base_frame: base_footprint
   update_frequency: 1.0
   publish_frequency: 0.5
   plugins:

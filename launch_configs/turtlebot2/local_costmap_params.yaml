@@ -1,8 +1,6 @@
 # Dynamic Gap plans on the raw scan, not on this costmap; move_base still needs one for its
-# controller (and the recovery behaviours clear it).
+# controller (and the recovery behaviours clear it). Frames are set by move_base.launch.
 local_costmap:
-  global_frame: odom
-  robot_base_frame: base_footprint
   update_frequency: 5.0
   publish_frequency: 2.0
   rolling_window: true

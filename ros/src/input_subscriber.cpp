@@ -45,10 +45,12 @@ std::optional<Eigen::Isometry3d> InputSubscriber::lookup(const std::string& targ
 
 void InputSubscriber::on_scan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std::string error;
-  // The laser is mounted rigidly: the newest laser -> base transform is the mounting.
-  const auto laser_in_base = lookup(config_.base_frame, msg->header.frame_id, ros::Time(0), error);
+  // At the scan's stamp: a static mounting (stamp 0) always applies; a moving one (a pan
+  // unit, a laser published from a driver's own tf) must be known within transform_tolerance.
+  const auto laser_in_base = lookup(config_.base_frame, msg->header.frame_id, msg->header.stamp, error);
   if (!laser_in_base) {
     ROS_WARN_THROTTLE(1.0, "dynamic_gap: scan dropped: %s", error.c_str());
+    buffer_.note_dropped_scan(error);
     return;
   }
   if (!buffer_.offer_scan({scan_in_base_frame(*msg, *laser_in_base), msg->header.stamp.toSec()})) {
@@ -59,7 +61,7 @@ void InputSubscriber::on_scan(const sensor_msgs::LaserScan::ConstPtr& msg) {
 
 void InputSubscriber::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
   std::string error;
-  const auto child_in_base = lookup(config_.base_frame, msg->child_frame_id, ros::Time(0), error);
+  const auto child_in_base = lookup(config_.base_frame, msg->child_frame_id, msg->header.stamp, error);
   if (!child_in_base) {
     ROS_WARN_THROTTLE(1.0, "dynamic_gap: odometry dropped: %s", error.c_str());
     return;

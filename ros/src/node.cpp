@@ -1,11 +1,13 @@
 #include "dynamic_gap_ros/node.hpp"
 
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/Path.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "dynamic_gap_ros/markers.hpp"
+#include "dynamic_gap_ros/path_messages.hpp"
 
 namespace dynamic_gap_ros {
 
@@ -24,6 +26,7 @@ DynamicGapNode::DynamicGapNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   status_pub_ = private_nh_.advertise<std_msgs::String>("status", 10);
   goal_reached_pub_ = private_nh_.advertise<std_msgs::Bool>("goal_reached", 1, /*latch=*/true);
   markers_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  local_plan_pub_ = private_nh_.advertise<nav_msgs::Path>("local_plan", 1);
   inputs_ = std::make_unique<InputSubscriber>(nh_, tf_, buffer_, params_.ros, /*with_goal=*/true);
   reconfigure_ = std::make_unique<Reconfigurator>(private_nh_, params_.planner);
   ROS_INFO("dynamic_gap: mode %s, planning at %.1f Hz in frame %s (odometry frame %s)",
@@ -95,6 +98,9 @@ void DynamicGapNode::publish(const CycleResult& result) {
     std_msgs::Bool reached;
     reached.data = *goal_reached_;
     goal_reached_pub_.publish(reached);
+  }
+  if (result.planned && local_plan_pub_.getNumSubscribers() > 0) {
+    local_plan_pub_.publish(trajectory_path(result.output.chosen, params_.ros.base_frame, ros::Time(result.scan_stamp)));
   }
   // Markers only for a listener: building them is not free and nobody may be looking.
   if (result.planned && params_.ros.markers.enabled && markers_pub_.getNumSubscribers() > 0) {

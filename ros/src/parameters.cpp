@@ -95,6 +95,15 @@ const std::map<std::string, RosSetter>& ros_setters() {
     s["transform_tolerance"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
       c.transform_tolerance = as_double(p, n, v);
     };
+    s["min_in_place_angular_velocity"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
+      c.min_in_place_angular_velocity = as_double(p, n, v);
+    };
+    s["latch_xy_goal_tolerance"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
+      c.latch_xy_goal_tolerance = as_bool(p, n, v);
+    };
+    s["refusal_patience"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
+      c.refusal_patience = as_double(p, n, v);
+    };
     const std::pair<const char*, bool MarkerSwitches::*> switches[] = {
         {"markers.enabled", &MarkerSwitches::enabled},
         {"markers.raw_gaps", &MarkerSwitches::raw_gaps},
@@ -139,6 +148,14 @@ void require_positive(double v, const std::string& prefix, const std::string& na
   }
 }
 
+void require_non_negative(double v, const std::string& name) {
+  if (!(std::isfinite(v) && v >= 0.0)) {
+    std::ostringstream os;
+    os << name << " must be finite and >= 0 (got " << v << ")";
+    throw ParameterError(os.str());
+  }
+}
+
 }  // namespace
 
 void RosLayerConfig::validate() const {
@@ -149,6 +166,8 @@ void RosLayerConfig::validate() const {
   require_positive(plan_rate, "", "plan_rate");
   require_positive(yaw_goal_tolerance, "", "yaw_goal_tolerance");
   require_positive(transform_tolerance, "", "transform_tolerance");
+  require_non_negative(min_in_place_angular_velocity, "min_in_place_angular_velocity");
+  require_non_negative(refusal_patience, "refusal_patience");
 }
 
 const std::vector<RosParameterInfo>& ros_parameter_table() {
@@ -160,6 +179,9 @@ const std::vector<RosParameterInfo>& ros_parameter_table() {
       {"plan_rate", "double", "10", "Hz", "node only: at most this many planning cycles per second, each right after a scan (every scan is perceived)"},
       {"yaw_goal_tolerance", "double", "0.2", "rad", "plugin only: isGoalReached also needs the yaw within this"},
       {"transform_tolerance", "double", "0.2", "s", "a tf lookup (laser, goal/path frame) may be this much older than the data"},
+      {"min_in_place_angular_velocity", "double", "0.2", "rad/s", "plugin only: slowest in-place turn onto the goal's heading (TurtleBot planners use about 0.6)"},
+      {"latch_xy_goal_tolerance", "bool", "false", "", "plugin only: once within goal.xy_tolerance, only turn onto the heading, even if the turn drifts the base out"},
+      {"refusal_patience", "double", "1", "s", "plugin only: on a refusal, send its own stop command this long (status says why) before returning false to move_base"},
       {"markers.enabled", "bool", "true", "", "MarkerArray on ~markers (built only while subscribed)"},
       {"markers.raw_gaps", "bool", "true", "", "detected gaps before simplification (grey)"},
       {"markers.simplified_gaps", "bool", "true", "", "simplified, tracked gaps with their velocities (blue)"},

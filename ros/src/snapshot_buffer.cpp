@@ -43,6 +43,7 @@ bool SnapshotBuffer::offer_scan(StampedScan scan) {
       return false;
     }
     last_scan_stamp_ = scan.stamp;
+    dropped_since_accepted_ = 0;
     pending_.push_back(std::move(scan));
     while (pending_.size() > kMaxPendingScans) {
       pending_.pop_front();
@@ -79,6 +80,12 @@ void SnapshotBuffer::set_path(StampedPath path) {
 void SnapshotBuffer::clear_path() {
   std::lock_guard<std::mutex> lock(mutex_);
   path_.reset();
+}
+
+void SnapshotBuffer::note_dropped_scan(const std::string& why) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++dropped_since_accepted_;
+  last_drop_reason_ = why;
 }
 
 std::vector<StampedScan> SnapshotBuffer::take_scans() {
@@ -123,10 +130,15 @@ OrRefusal<StampedPath> SnapshotBuffer::path() const {
 
 std::string SnapshotBuffer::staleness(double now) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!last_scan_stamp_) return "no scan received yet";
+  std::string dropped;
+  if (dropped_since_accepted_ > 0) {
+    dropped = "; " + std::to_string(dropped_since_accepted_) + " scan(s) dropped since" +
+              (last_scan_stamp_ ? " the last accepted one" : "") + ", the last because " + last_drop_reason_;
+  }
+  if (!last_scan_stamp_) return dropped.empty() ? "no scan received yet" : "no scan accepted yet" + dropped;
   if (odometry_.empty()) return "no odometry received yet";
   if (now - *last_scan_stamp_ > scan_timeout_) {
-    return too_old("newest scan", now - *last_scan_stamp_, "scan_timeout", scan_timeout_);
+    return too_old("newest scan", now - *last_scan_stamp_, "scan_timeout", scan_timeout_) + dropped;
   }
   if (now - odometry_.back().stamp > odom_timeout_) {
     return too_old("newest odometry", now - odometry_.back().stamp, "odom_timeout", odom_timeout_);

@@ -172,14 +172,16 @@ def test_turtlebot2_plugin_yaml_is_the_kobuki_deployment():
     assert c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
 
 
-def test_turtlebot2_move_base_uses_the_plugin_and_drives_the_kobuki():
+def test_turtlebot2_move_base_uses_the_plugin_and_feeds_the_velocity_smoother():
     import xml.etree.ElementTree as ET
 
     launch = LAUNCH_DIR / "turtlebot2" / "move_base.launch"
     node = next(n for n in ET.parse(launch).getroot().iter("node") if n.get("type") == "move_base")
     remaps = {r.get("from"): r.get("to") for r in node.iter("remap")}
     args = {a.get("name"): a.get("default") for a in ET.parse(launch).getroot().iter("arg")}
-    assert remaps["cmd_vel"] == "$(arg cmd_vel_topic)" and args["cmd_vel_topic"] == "/mobile_base/commands/velocity"
+    # turtlebot_navigation's chain: the smoother's input, never the multiplexer's output
+    assert remaps["cmd_vel"] == "$(arg cmd_vel_topic)"
+    assert args["cmd_vel_topic"] == "navigation_velocity_smoother/raw_cmd_vel"
     params = yaml.safe_load((LAUNCH_DIR / "turtlebot2" / "move_base_params.yaml").read_text())
     assert params["base_local_planner"] == "dynamic_gap/DynamicGapPlanner"
     assert params["base_global_planner"] in ("navfn/NavfnROS", "global_planner/GlobalPlanner")
@@ -217,3 +219,28 @@ def test_the_planner_and_the_costmaps_agree_on_the_robot_radius():
     radii = {sim[k] for k in ("DynamicGapPlanner/robot/radius", "global_costmap/robot_radius",
                               "local_costmap/robot_radius")}
     assert radii == {"0.2"}
+
+
+@pytest.mark.parametrize("name, global_frame", [("navigation.launch", "map"), ("navigation_odom_only.launch", "odom")])
+def test_turtlebot2_bring_up_passes_its_frames_to_every_consumer(name, global_frame):
+    import xml.etree.ElementTree as ET
+
+    launch = LAUNCH_DIR / "turtlebot2" / name
+    root = ET.parse(launch).getroot()
+    include = next(i for i in root.iter("include") if i.get("file").endswith("move_base.launch"))
+    passed = {a.get("name"): a.get("value") for a in include.iter("arg")}
+    defaults = {a.get("name"): a.get("default") for a in root.findall("arg")}
+    frame_arg = passed["global_frame"][len("$(arg "):-1]
+    assert defaults[frame_arg] == global_frame
+    assert defaults["base_frame"] == "base_footprint" and defaults["odom_frame"] == "odom"
+    # move_base.launch sets every frame from those arguments; no YAML names a frame
+    move_base = LAUNCH_DIR / "turtlebot2" / "move_base.launch"
+    params = {p.get("name"): p.get("value") for p in ET.parse(move_base).getroot().iter("param")}
+    for key, arg in [("global_costmap/global_frame", "global_frame"), ("global_costmap/robot_base_frame", "base_frame"),
+                     ("local_costmap/global_frame", "odom_frame"), ("local_costmap/robot_base_frame", "base_frame"),
+                     ("DynamicGapPlanner/base_frame", "base_frame"), ("DynamicGapPlanner/odom_frame", "odom_frame")]:
+        assert params[key] == f"$(arg {arg})", key
+    for path in (LAUNCH_DIR / "turtlebot2").glob("*.yaml"):
+        keys = set(_keys(yaml.safe_load(path.read_text()) or {}))
+        leaf = {k.split(".")[-1] for k in keys}
+        assert not leaf & {"global_frame", "robot_base_frame", "base_frame", "odom_frame"}, path.name

@@ -13,6 +13,7 @@ node's scan transform is exercised too.
 
 import math
 import os
+import subprocess
 import sys
 import threading
 import time
@@ -152,6 +153,27 @@ class BadInputTest(unittest.TestCase):
         rospy.loginfo("goal behind a wall: %d commands, last status: %s", len(cmds), statuses[-1].data)
 
 
+class BadParameterTest(unittest.TestCase):
+    """A bad parameter stops dynamic_gap_node with exit code 2 and the reason on stderr: the
+    message used to be logged while ROS shut down and never printed."""
+
+    def run_node(self, name, *args):
+        return subprocess.run(["rosrun", "dynamic_gap", "dynamic_gap_node", f"__name:={name}", *args],
+                              capture_output=True, text=True, timeout=30)
+
+    def test_unknown_mode_is_printed(self):
+        done = self.run_node("bad_mode_node", "_mode:=dgap+social")
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn("mode must be one of dgap+, dgap, static-gap (got 'dgap+social')", done.stderr)
+
+    def test_negative_radius_is_printed(self):
+        done = self.run_node("bad_radius_node", "_robot/radius:=-0.1")
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn("robot.radius", done.stderr)
+        self.assertIn("-0.1", done.stderr)
+
+
 if __name__ == "__main__":
     rospy.init_node("node_bad_input_test")
-    rostest.rosrun("dynamic_gap", "node_bad_input", BadInputTest)
+    # "__main__": every TestCase of this script (BadInputTest and BadParameterTest).
+    rostest.rosrun("dynamic_gap", "node_bad_input", "__main__")

@@ -116,3 +116,20 @@ TEST(SnapshotBuffer, PathIsKeptUntilCleared) {
   b.clear_path();
   EXPECT_FALSE(b.path().value);
 }
+
+// Scans dropped before the buffer (a missing transform) are named in the staleness, not
+// hidden behind "no scan received yet".
+TEST(SnapshotBuffer, DroppedScansAreNamedWithTheirReason) {
+  SnapshotBuffer b(0.5, 0.5);
+  b.note_dropped_scan("no transform base_link <- laser");
+  b.note_dropped_scan("no transform base_link <- laser_2");
+  EXPECT_EQ(b.staleness(0.0), "no scan accepted yet; 2 scan(s) dropped since, the last because no transform "
+                              "base_link <- laser_2");
+  b.offer_scan(scan_at(1.0));
+  b.offer_odometry(odom_at(1.0, 0.0));
+  EXPECT_EQ(b.staleness(1.1), "");  // accepted: the drops are history
+  b.note_dropped_scan("newest transform base_link <- laser is 0.5 s older than the data");
+  const std::string s = b.staleness(2.0);
+  EXPECT_TRUE(contains(s, "newest scan 1 s old (scan_timeout = 0.5 s)")) << s;
+  EXPECT_TRUE(contains(s, "1 scan(s) dropped since the last accepted one, the last because newest transform")) << s;
+}

@@ -86,10 +86,17 @@ def planner_params(launch: Path, package_root: Path) -> list[PlannerParams]:
 
 
 def loaded_yaml(launch: Path, package_root: Path) -> list[Path]:
-    """Every YAML file a launch file loads with <rosparam file=...>, anywhere."""
+    """Every YAML file a launch file loads with <rosparam file=...>, anywhere, or hands to an
+    included launch file as an argument (navigation_odom_only.launch's global costmap)."""
     root = ET.parse(launch).getroot()
     args = _args(root, launch, package_root)
-    return [Path(_resolve(t.get("file"), launch, package_root, args)) for t in root.iter("rosparam") if t.get("file")]
+    files = [Path(_resolve(t.get("file"), launch, package_root, args)) for t in root.iter("rosparam") if t.get("file")]
+    for include in root.iter("include"):
+        for a in include.iter("arg"):
+            value = a.get("value") or ""
+            if value.endswith(".yaml"):
+                files.append(Path(_resolve(value, launch, package_root, args)))
+    return files
 
 
 __all__ = ["PlannerParams", "LaunchFileError", "planner_params", "loaded_yaml", "PLUGIN_NAMESPACE", "NODE_TYPE"]

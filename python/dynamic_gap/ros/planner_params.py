@@ -38,6 +38,11 @@ def _positive(name: str, v: Any) -> None:
         raise InvalidConfig(f"{name} must be a finite number > 0 (got {v!r})")
 
 
+def _non_negative(name: str, v: Any) -> None:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v >= 0):
+        raise InvalidConfig(f"{name} must be a finite number >= 0 (got {v!r})")
+
+
 def _flag(name: str, v: Any) -> None:
     if not isinstance(v, bool):
         raise InvalidConfig(f"{name} must be true or false (got {v!r})")
@@ -58,8 +63,10 @@ ROS_LAYER = {
 }
 #: Only dynamic_gap_node plans on its own timer; move_base sets the plugin's rate.
 NODE_ONLY = {"plan_rate": _positive}
-#: Only the plugin answers move_base's isGoalReached, which checks the yaw too.
-PLUGIN_ONLY = {"yaw_goal_tolerance": _positive}
+#: Only the plugin answers move_base's isGoalReached (which checks the yaw too) and chooses
+#: between its own stop command and handing a refusal to move_base.
+PLUGIN_ONLY = {"yaw_goal_tolerance": _positive, "min_in_place_angular_velocity": _non_negative,
+               "latch_xy_goal_tolerance": _flag, "refusal_patience": _non_negative}
 
 
 def flatten_mapping(data: Mapping, prefix: str = "") -> Iterator[tuple[str, Any]]:

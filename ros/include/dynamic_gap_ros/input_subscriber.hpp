@@ -3,11 +3,11 @@
 ///        entries (base-frame scan, base odometry, path in the odometry frame), shared by the
 ///        node and the plugin.
 ///
-/// Runs on roscpp's callback threads and never waits: tf lookups use the newest transform
-/// available (the laser and odometry child frames are rigid mountings; a goal or path is
-/// looked up at its stamp when tf has it, else at the newest transform within
-/// transform_tolerance), and a message that cannot be converted is dropped with a
-/// throttled warning naming the frames.
+/// Runs on roscpp's callback threads and never waits: every tf lookup is at the data's stamp
+/// when tf has it, else at the newest transform if that is within transform_tolerance of the
+/// stamp (static transforms always apply); a message that cannot be converted is dropped
+/// with a throttled warning naming the frames, and a dropped scan is noted in the buffer so
+/// that ~status says why no scan arrives.
 #pragma once
 
 #include <functional>
@@ -36,8 +36,9 @@ class InputSubscriber {
   InputSubscriber(ros::NodeHandle& nh, tf2_ros::Buffer& tf, SnapshotBuffer& buffer, const RosLayerConfig& config,
                   bool with_goal);
 
-  /// @brief Stores a path (any frame) in the odometry frame; false with `error` when tf
-  ///        cannot place it. An empty path clears the path (the robot stops).
+  /// @brief Stores a path (any frame) in the odometry frame, placed by the transform at
+  ///        `stamp` (see lookup); false with `error` when tf cannot place it. An empty path
+  ///        clears the path (the robot stops).
   bool set_path(const std::vector<geometry_msgs::PoseStamped>& poses, const std::string& frame,
                 const ros::Time& stamp, std::string& error);
   /// @brief Goal yaw in the odometry frame (rad), from the last pose of the last path.

@@ -49,7 +49,7 @@ class DynamicGapNode {
   PlanningCycle cycle_;
   std::unique_ptr<InputSubscriber> inputs_;
   std::unique_ptr<Reconfigurator> reconfigure_;
-  ros::Publisher cmd_pub_, status_pub_, goal_reached_pub_, markers_pub_;
+  ros::Publisher cmd_pub_, status_pub_, goal_reached_pub_, markers_pub_, local_plan_pub_;
   std::optional<bool> goal_reached_;
   std::atomic<bool> running_{false};
   std::thread thread_;

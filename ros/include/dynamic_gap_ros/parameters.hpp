@@ -47,6 +47,9 @@ struct RosLayerConfig {
   double plan_rate = 10.0;          ///< Hz, node only (the plugin runs at move_base's rate)
   double yaw_goal_tolerance = 0.2;  ///< rad, plugin's isGoalReached (with goal.xy_tolerance)
   double transform_tolerance = 0.2; ///< s: how old a tf lookup may be (laser, goal frames)
+  double min_in_place_angular_velocity = 0.2;  ///< rad/s, plugin: slowest turn onto the goal's heading
+  bool latch_xy_goal_tolerance = false;        ///< plugin: once at the goal's position, only turn
+  double refusal_patience = 1.0;               ///< s, plugin: stop on its own this long before failing
   MarkerSwitches markers;
   /// @brief Throws ParameterError naming the field and value.
   void validate() const;

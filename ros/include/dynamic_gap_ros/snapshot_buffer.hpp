@@ -65,6 +65,9 @@ class SnapshotBuffer {
   bool offer_odometry(StampedOdometry odom);
   void set_path(StampedPath path);
   void clear_path();
+  /// @brief A scan that never reached the buffer (no transform, ...): staleness() names the
+  ///        count and the last reason until a scan is accepted again.
+  void note_dropped_scan(const std::string& why);
 
   /// @brief Moves out the scans waiting for perception, oldest first.
   std::vector<StampedScan> take_scans();
@@ -79,7 +82,8 @@ class SnapshotBuffer {
   /// @brief The path, refused when no goal or path was received.
   OrRefusal<StampedPath> path() const;
   /// @brief "" when the newest scan and odometry are fresh at `now`, else why not
-  ///        ("no scan received yet", "scan 0.8 s old (scan_timeout = 0.5 s)", ...).
+  ///        ("no scan received yet", "scan 0.8 s old (scan_timeout = 0.5 s)", ...), with the
+  ///        scans dropped since the last accepted one and why.
   std::string staleness(double now) const;
 
   std::optional<double> latest_scan_stamp() const;
@@ -95,6 +99,8 @@ class SnapshotBuffer {
   std::deque<StampedOdometry> odometry_;
   std::optional<StampedPath> path_;
   std::uint64_t out_of_order_ = 0, overflow_ = 0;
+  std::uint64_t dropped_since_accepted_ = 0;
+  std::string last_drop_reason_;
 };
 
 }  // namespace dynamic_gap_ros
