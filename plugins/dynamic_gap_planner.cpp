@@ -1,5 +1,8 @@
 #include "dynamic_gap_planner.hpp"
 
+#include <limits>
+
+#include <costmap_2d/costmap_2d_ros.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2/utils.h>
@@ -8,6 +11,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "dynamic_gap/geometry.hpp"
+#include "dynamic_gap_ros/costmap_obstacles.hpp"
 #include "dynamic_gap_ros/markers.hpp"
 #include "dynamic_gap_ros/path_messages.hpp"
 
@@ -23,7 +27,7 @@ GoalCheck::Settings DynamicGapPlanner::goal_settings() const {
   return g;
 }
 
-void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d::Costmap2DROS* /*costmap*/) {
+void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d::Costmap2DROS* costmap) {
   if (cycle_) {
     ROS_WARN("dynamic_gap: %s already initialized", name.c_str());
     return;
@@ -46,6 +50,7 @@ void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costma
   cycle_ = std::make_unique<PlanningCycle>(params_->planner, *buffer_);
   inputs_ = std::make_unique<InputSubscriber>(nh, *tf, *buffer_, params_->ros, /*with_goal=*/false);
   reconfigure_ = std::make_unique<Reconfigurator>(private_nh, params_->planner);
+  costmap_ = costmap;
   goal_.emplace(goal_settings());
   patience_.emplace(params_->ros.refusal_patience);
   markers_pub_ = private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1);
@@ -56,6 +61,43 @@ void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costma
   ROS_INFO("dynamic_gap: %s initialized (mode %s, frames %s / %s)", name.c_str(),
            dynamic_gap::mode_name(params_->planner.mode).c_str(), params_->ros.base_frame.c_str(),
            params_->ros.odom_frame.c_str());
+}
+
+std::string DynamicGapPlanner::update_costmap_points() {
+  if (!costmap_ || !params_->ros.use_costmap) return "";
+  costmap_2d::Costmap2D* map = costmap_->getCostmap();
+  CostmapCells cells;
+  {
+    // The costmap's update thread writes the cells under this lock: copy, then release.
+    std::unique_lock<costmap_2d::Costmap2D::mutex_t> lock(*map->getMutex());
+    cells.size_x = map->getSizeInCellsX();
+    cells.size_y = map->getSizeInCellsY();
+    cells.resolution = map->getResolution();
+    cells.origin_x = map->getOriginX();
+    cells.origin_y = map->getOriginY();
+    const unsigned char* data = map->getCharMap();
+    cells.cost.assign(data, data + static_cast<std::size_t>(cells.size_x) * cells.size_y);
+  }
+  // Every lethal cell of the window: merge_points drops those beyond the scan's range.
+  std::vector<dynamic_gap::Vec2> points =
+      lethal_points(cells, dynamic_gap::Vec2::Zero(), std::numeric_limits<double>::infinity());
+  const std::string& frame = costmap_->getGlobalFrameID();
+  if (frame != params_->ros.odom_frame) {  // a local costmap in another frame than odometry
+    std::string error;
+    const auto to_odom = inputs_->lookup(params_->ros.odom_frame, frame, ros::Time::now(), error);
+    if (!to_odom) {
+      cycle_->set_obstacle_points({}, 0.0);
+      return "costmap not used: " + error;
+    }
+    for (dynamic_gap::Vec2& p : points) {
+      const Eigen::Vector3d q = *to_odom * Eigen::Vector3d(p.x(), p.y(), 0.0);
+      p = dynamic_gap::Vec2(q.x(), q.y());
+    }
+  }
+  // A cell centre is within half a diagonal of the laser's return that marked it: a laser
+  // reading is replaced only by a point nearer by more than one cell.
+  cycle_->set_obstacle_points(std::move(points), cells.resolution);
+  return "";
 }
 
 bool DynamicGapPlanner::setPlan(const std::vector<geometry_msgs::PoseStamped>& plan) {
@@ -108,6 +150,8 @@ bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
   if (!inputs_->set_path(plan_, plan_.front().header.frame_id, now, error)) {
     return refuse(cmd_vel, "refused: plan not placed in " + params_->ros.odom_frame + ": " + error);
   }
+  const std::string costmap_problem = update_costmap_points();
+  if (!costmap_problem.empty()) ROS_WARN_THROTTLE(5.0, "dynamic_gap: %s", costmap_problem.c_str());
   cycle_->perceive_pending();
   const CycleResult result = cycle_->plan(now.toSec());
   if (result.planned) {

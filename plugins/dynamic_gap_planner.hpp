@@ -6,7 +6,11 @@
 /// the SnapshotBuffer. computeVelocityCommands, on move_base's controller thread, perceives
 /// every scan that arrived since the previous call (in stamp order) and plans once on the
 /// newest: every stage of a cycle sees one consistent snapshot. Frames come from tf and the
-/// parameters (base_frame, odom_frame).
+/// parameters (base_frame, odom_frame). With use_costmap, the local costmap's lethal cells
+/// are merged into every scan (costmap_obstacles.hpp): obstacles the laser does not see now
+/// (bumper and cliff marks, the static map, what is behind the robot) reach gap detection,
+/// scoring and the safety filter, and move_base's clearing recoveries clear what the planner
+/// reads.
 ///
 /// What move_base relies on (the ROS-free parts are GoalCheck and RefusalPatience):
 /// - setPlan only stores the plan (false only for an empty one); the plan is placed in the
@@ -57,6 +61,8 @@ class DynamicGapPlanner : public nav_core::BaseLocalPlanner {
   bool refuse(geometry_msgs::Twist& cmd_vel, const std::string& why);
   void publish_status(const std::string& text);
   GoalCheck::Settings goal_settings() const;
+  /// Hands the costmap's lethal cells (odometry frame) to the cycle; "" or why not.
+  std::string update_costmap_points();
 
   std::optional<LoadedParameters> params_;
   std::string init_error_;  ///< why initialize failed ("" when it did not)
@@ -72,6 +78,7 @@ class DynamicGapPlanner : public nav_core::BaseLocalPlanner {
   std::optional<GoalCheck> goal_;
   std::optional<RefusalPatience> patience_;
   std::optional<bool> published_goal_reached_;
+  costmap_2d::Costmap2DROS* costmap_ = nullptr;  ///< move_base's local costmap (may be null in tests)
 };
 
 }  // namespace dynamic_gap_ros

@@ -104,6 +104,7 @@ const std::map<std::string, RosSetter>& ros_setters() {
     s["refusal_patience"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
       c.refusal_patience = as_double(p, n, v);
     };
+    s["use_costmap"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.use_costmap = as_bool(p, n, v); };
     const std::pair<const char*, bool MarkerSwitches::*> switches[] = {
         {"markers.enabled", &MarkerSwitches::enabled},
         {"markers.raw_gaps", &MarkerSwitches::raw_gaps},
@@ -182,6 +183,7 @@ const std::vector<RosParameterInfo>& ros_parameter_table() {
       {"min_in_place_angular_velocity", "double", "0.2", "rad/s", "plugin only: slowest in-place turn onto the goal's heading (TurtleBot planners use about 0.6)"},
       {"latch_xy_goal_tolerance", "bool", "false", "", "plugin only: once within goal.xy_tolerance, only turn onto the heading, even if the turn drifts the base out"},
       {"refusal_patience", "double", "1", "s", "plugin only: on a refusal, send its own stop command this long (status says why) before returning false to move_base"},
+      {"use_costmap", "bool", "true", "", "plugin only: the local costmap's lethal cells are merged into every scan (nearest range per beam), so scoring and the safety filter see them"},
       {"markers.enabled", "bool", "true", "", "MarkerArray on ~markers (built only while subscribed)"},
       {"markers.raw_gaps", "bool", "true", "", "detected gaps before simplification (grey)"},
       {"markers.simplified_gaps", "bool", "true", "", "simplified, tracked gaps with their velocities (blue)"},

@@ -1,6 +1,8 @@
 #include "dynamic_gap_ros/planning_cycle.hpp"
 
+#include "dynamic_gap_ros/costmap_obstacles.hpp"
 #include "dynamic_gap_ros/path_transform.hpp"
+#include "dynamic_gap_ros/rigid_transform.hpp"
 
 namespace dynamic_gap_ros {
 
@@ -19,6 +21,12 @@ std::size_t PlanningCycle::perceive_pending() {
     if (!odom.value) {
       skipped_ = "scan at " + std::to_string(scan.stamp) + " s not perceived: " + odom.refusal;
       continue;
+    }
+    if (!obstacle_points_.empty()) {
+      std::vector<dynamic_gap::Vec2> in_robot;
+      in_robot.reserve(obstacle_points_.size());
+      for (const dynamic_gap::Vec2& p : obstacle_points_) in_robot.push_back(to_robot_frame(odom.value->pose, p));
+      scan.scan = merge_points(scan.scan, in_robot, obstacle_margin_);
     }
     planner_.perceive(scan.scan, odom.value->ego, scan.stamp);
     perceived_odom_ = *odom.value;
@@ -50,6 +58,11 @@ CycleResult PlanningCycle::plan(double now) {
   result.reason = result.output.reason;
   result.command = result.output.command;
   return result;
+}
+
+void PlanningCycle::set_obstacle_points(std::vector<dynamic_gap::Vec2> odom_points, double margin) {
+  obstacle_points_ = std::move(odom_points);
+  obstacle_margin_ = margin;
 }
 
 void PlanningCycle::reconfigure(const dynamic_gap::PlannerConfig& config) {

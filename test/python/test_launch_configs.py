@@ -103,6 +103,7 @@ def write(tmp_path, text):
         ("markers:\n  gaps: true\n", r"planner.yaml: unknown parameter 'markers.gaps' \(marker kinds: raw_gaps, "),
         ("yaw_goal_tolerance: 0.1\n", r"planner.yaml: yaw_goal_tolerance is a move_base plugin parameter"),
         ("transform_tolerance: -1\n", r"planner.yaml: transform_tolerance must be a finite number > 0"),
+        ("refusal_patience: 1.0\n", r"planner.yaml: refusal_patience is a move_base plugin parameter"),
         ("horizon: 5\n", r"planner.yaml: 'horizon' is a group of parameters"),
         ("- 1\n", r"planner.yaml: the top level must be a mapping"),
     ],
@@ -110,6 +111,13 @@ def write(tmp_path, text):
 def test_bad_planner_yaml_names_the_file_and_the_key(tmp_path, text, message):
     with pytest.raises(dg.InvalidConfig, match=message):
         validate_planner_yaml(write(tmp_path, text), "node")
+
+
+@pytest.mark.parametrize("name", ["refusal_patience", "min_in_place_angular_velocity"])
+def test_plugin_zero_means_off_but_negative_is_refused(name):
+    assert validate_planner_params({name: 0.0}, "plugin") is not None
+    with pytest.raises(dg.InvalidConfig, match=rf"{name} must be a finite number >= 0 \(got -0.5\)"):
+        validate_planner_params({name: -0.5}, "plugin")
 
 
 def test_plan_rate_belongs_to_the_node_only(tmp_path):
@@ -155,9 +163,11 @@ def test_ros_layer_names_and_types_are_the_cpp_nodes():
     cpp_ros = {n: row[1] for n, row in table.items() if n not in core}
     ours = {**pp.ROS_LAYER, **pp.NODE_ONLY, **pp.PLUGIN_ONLY}
     assert set(ours) == set(cpp_ros)
-    checker_of_type = {"string": "_frame", "double": "_positive", "bool": "_flag"}
+    # doubles: > 0, or >= 0 where 0 means "off" (refusal_patience, the turn floor; the C++
+    # rule for those is tested in test/ros_adapter/test_parameters.cpp)
+    checker_of_type = {"string": ("_frame",), "double": ("_positive", "_non_negative"), "bool": ("_flag",)}
     for name, kind in cpp_ros.items():
-        assert ours[name].__name__ == checker_of_type[kind], name
+        assert ours[name].__name__ in checker_of_type[kind], name
 
 
 # ---------------------------------------------------------------- what the TurtleBot2 deployment must be

@@ -131,3 +131,29 @@ TEST(ParameterTable, EveryRowReachesItsOwnFieldOnce) {
   }
   EXPECT_GE(names.size(), 70u);
 }
+
+// The plugin's goal and refusal settings: 0 switches the floor / the patience off, a
+// negative value is an error naming the parameter; the values reach the ROS-layer config.
+TEST(Parameters, PluginGoalAndPatienceSettings) {
+  XmlRpcValue t;
+  t["refusal_patience"] = 0.0;
+  t["min_in_place_angular_velocity"] = 0.6;
+  t["latch_xy_goal_tolerance"] = true;
+  t["use_costmap"] = false;
+  const LoadedParameters p = load_parameters(t);
+  EXPECT_EQ(p.ros.refusal_patience, 0.0);
+  EXPECT_EQ(p.ros.min_in_place_angular_velocity, 0.6);
+  EXPECT_TRUE(p.ros.latch_xy_goal_tolerance);
+  EXPECT_FALSE(p.ros.use_costmap);
+  EXPECT_TRUE(p.ignored.empty());
+
+  t = XmlRpcValue();
+  t["refusal_patience"] = -0.5;
+  EXPECT_EQ(load_error(t), "~refusal_patience must be finite and >= 0 (got -0.5)");
+  t = XmlRpcValue();
+  t["min_in_place_angular_velocity"] = -0.5;
+  EXPECT_EQ(load_error(t), "~min_in_place_angular_velocity must be finite and >= 0 (got -0.5)");
+  t = XmlRpcValue();
+  t["latch_xy_goal_tolerance"] = 1;
+  EXPECT_EQ(load_error(t), "~latch_xy_goal_tolerance must be true or false (got 1)");
+}

@@ -29,9 +29,9 @@ TEST(RefusalPatience, ASuccessStartsANewRun) {
   p.refuse(0.0, "x");
   EXPECT_FALSE(p.refuse(1.2, "x").hold);
   p.succeed();
-  EXPECT_TRUE(p.refuse(1.3, "x").hold);
-  EXPECT_TRUE(p.refuse(2.2, "x").hold);
-  EXPECT_FALSE(p.refuse(2.3, "x").hold);
+  EXPECT_TRUE(p.refuse(1.25, "x").hold);  // (binary-exact times: 2.25 - 1.25 is exactly 1)
+  EXPECT_TRUE(p.refuse(2.0, "x").hold);
+  EXPECT_FALSE(p.refuse(2.25, "x").hold);
 }
 
 TEST(RefusalPatience, ZeroPatienceHandsOverAtOnce) {

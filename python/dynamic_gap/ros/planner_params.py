@@ -66,7 +66,7 @@ NODE_ONLY = {"plan_rate": _positive}
 #: Only the plugin answers move_base's isGoalReached (which checks the yaw too) and chooses
 #: between its own stop command and handing a refusal to move_base.
 PLUGIN_ONLY = {"yaw_goal_tolerance": _positive, "min_in_place_angular_velocity": _non_negative,
-               "latch_xy_goal_tolerance": _flag, "refusal_patience": _non_negative}
+               "latch_xy_goal_tolerance": _flag, "refusal_patience": _non_negative, "use_costmap": _flag}
 
 
 def flatten_mapping(data: Mapping, prefix: str = "") -> Iterator[tuple[str, Any]]:

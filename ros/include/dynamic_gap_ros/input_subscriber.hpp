@@ -43,15 +43,16 @@ class InputSubscriber {
                 const ros::Time& stamp, std::string& error);
   /// @brief Goal yaw in the odometry frame (rad), from the last pose of the last path.
   std::optional<double> goal_yaw() const;
+  /// @brief Transform target <- source at `stamp` (the newest one if tf has none at the stamp
+  ///        and it is within transform_tolerance; static ones always), or none with `error`.
+  std::optional<Eigen::Isometry3d> lookup(const std::string& target, const std::string& source,
+                                          const ros::Time& stamp, std::string& error) const;
 
  private:
   void on_scan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
   void on_goal(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void on_path(const nav_msgs::Path::ConstPtr& msg);
-  /// Newest transform target <- source, or none with `error` set.
-  std::optional<Eigen::Isometry3d> lookup(const std::string& target, const std::string& source,
-                                          const ros::Time& stamp, std::string& error) const;
 
   tf2_ros::Buffer& tf_;
   SnapshotBuffer& buffer_;

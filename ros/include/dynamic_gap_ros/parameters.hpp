@@ -50,6 +50,7 @@ struct RosLayerConfig {
   double min_in_place_angular_velocity = 0.2;  ///< rad/s, plugin: slowest turn onto the goal's heading
   bool latch_xy_goal_tolerance = false;        ///< plugin: once at the goal's position, only turn
   double refusal_patience = 1.0;               ///< s, plugin: stop on its own this long before failing
+  bool use_costmap = true;                     ///< plugin: merge the local costmap's lethal cells into scans
   MarkerSwitches markers;
   /// @brief Throws ParameterError naming the field and value.
   void validate() const;

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dynamic_gap/planner.hpp"
 #include "dynamic_gap_ros/snapshot_buffer.hpp"
@@ -45,6 +46,10 @@ class PlanningCycle {
   /// @brief Replaces the planner by one with a new (already validated) configuration; tracks
   ///        restart, as after a relocalisation. Throws InvalidConfig if it is invalid.
   void reconfigure(const dynamic_gap::PlannerConfig& config);
+  /// @brief Obstacle points in the odometry frame (m; the local costmap's lethal cells) that
+  ///        every scan perceived from now on is merged with (merge_points, `margin` m), each
+  ///        expressed in the robot frame at that scan's odometry pose. Empty: scans as received.
+  void set_obstacle_points(std::vector<dynamic_gap::Vec2> odom_points, double margin);
   const dynamic_gap::PlannerConfig& config() const { return planner_.config(); }
   /// @brief The latest perceived scan (base frame), for markers.
   const std::optional<StampedScan>& perceived_scan() const { return perceived_scan_; }
@@ -55,6 +60,8 @@ class PlanningCycle {
   std::optional<StampedScan> perceived_scan_;
   OdometrySample perceived_odom_;
   std::string skipped_;  ///< why the last skipped scan was not perceived
+  std::vector<dynamic_gap::Vec2> obstacle_points_;  ///< odometry frame
+  double obstacle_margin_ = 0.0;
 };
 
 }  // namespace dynamic_gap_ros
