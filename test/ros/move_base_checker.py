@@ -4,7 +4,11 @@ is installed): waits for move_base's goal (sent by move_base_goal from sim/goal)
 asserts its final state (~expect: succeeded | aborted) within ~time_limit simulated seconds,
 with no contact (sim/contacts); a success must also be the simulator's (sim/goal_reached), an
 abort must come from the recovery behaviours having been tried (~recoveries: the least number
-of "Clearing" / "Rotate recovery" warnings move_base must have logged on /rosout).
+of "Clearing" / "Rotate recovery" warnings move_base must have logged on /rosout). With
+~patience true it also checks the plugin's refusal patience inside move_base: the plugin said
+it was holding its own stop ("... of refusal_patience") before it handed a refusal over
+("handed to move_base"), and move_base's first recovery came after that hand-over, at least
+refusal_patience (read from the plugin's parameters) after the hold began.
 """
 
 import threading
@@ -15,7 +19,7 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 from rosgraph_msgs.msg import Log
-from std_msgs.msg import Bool, UInt32
+from std_msgs.msg import Bool, String, UInt32
 
 WALL_LIMIT = 280.0
 FINAL = {GoalStatus.SUCCEEDED: "succeeded", GoalStatus.ABORTED: "aborted", GoalStatus.REJECTED: "rejected",
@@ -32,6 +36,16 @@ class MoveBaseTest(unittest.TestCase):
         rospy.Subscriber("sim/contacts", UInt32, self.on_contacts)
         # /rosout, where every node publishes its log (rostest starts no rosout node, so no /rosout_agg)
         rospy.Subscriber("/rosout", Log, self.on_log)
+        self.first_hold, self.first_handover, self.first_recovery = None, None, None
+        rospy.Subscriber("move_base/DynamicGapPlanner/status", String, self.on_planner_status)
+
+    def on_planner_status(self, m):
+        with self.lock:
+            now = rospy.get_time()
+            if "of refusal_patience" in m.data and self.first_hold is None:
+                self.first_hold = now
+            if "handed to move_base" in m.data and self.first_handover is None:
+                self.first_handover = now
 
     def on_status(self, m):
         with self.lock:
@@ -54,6 +68,8 @@ class MoveBaseTest(unittest.TestCase):
         if m.name.endswith("move_base") and m.msg.startswith(("Clearing", "Rotate recovery")):
             with self.lock:
                 self.recoveries += 1
+                if self.first_recovery is None:
+                    self.first_recovery = rospy.get_time()
 
     def test_move_base_ends_as_expected_without_contact(self):
         expect = rospy.get_param("~expect")
@@ -77,6 +93,15 @@ class MoveBaseTest(unittest.TestCase):
             if expect == "succeeded":
                 self.assertIsNotNone(self.reached_at, "move_base succeeded, but the simulated robot is not at the goal")
             self.assertGreaterEqual(self.recoveries, least_recoveries, "fewer recovery behaviours than expected")
+            if rospy.get_param("~patience", False):
+                patience = float(rospy.get_param("move_base/DynamicGapPlanner/refusal_patience"))
+                self.assertIsNotNone(self.first_hold, "the plugin never held a refusal with its own stop")
+                self.assertIsNotNone(self.first_handover, "the plugin never handed a refusal to move_base")
+                self.assertGreaterEqual(self.first_handover - self.first_hold, patience - 0.15,
+                                        "handed over before refusal_patience")
+                self.assertIsNotNone(self.first_recovery)
+                self.assertGreaterEqual(self.first_recovery, self.first_handover,
+                                        "move_base recovered while the plugin still held its stop")
         rospy.loginfo("move_base_checker: %s at %.2f s sim time (simulator's goal at %s), %d recovery warnings, "
                       "%.1f s wall", self.final, self.final_at, self.reached_at, self.recoveries,
                       wallclock.monotonic() - wall0)

@@ -1,11 +1,17 @@
 // rostest (with nav_core only): dynamic_gap/DynamicGapPlanner loaded through pluginlib as
 // move_base would, fed a scan of a room (laser 0.1 m ahead of the base) and odometry, given a
 // plan, and asked for velocity commands: forward toward the goal 3 m ahead, true; then with
-// the goal reached and the yaw off, a turn in place until isGoalReached.
+// the goal reached and the yaw off, a turn in place until isGoalReached, kept through a
+// re-plan to the same goal. Then what move_base relies on: a plan whose frame tf cannot place
+// fails the cycle, not setPlan; a refusal is held for refusal_patience, then handed over.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <optional>
+#include <string>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_core/base_local_planner.h>
@@ -13,6 +19,7 @@
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
@@ -60,6 +67,53 @@ geometry_msgs::PoseStamped pose(double x, double yaw) {
   p.pose.orientation.w = std::cos(yaw / 2);
   return p;
 }
+
+/// A planner as move_base loads it, the laser mounting in tf, scan/odometry publishers and
+/// the plugin's ~status.
+struct Fixture {
+  ros::NodeHandle nh;
+  tf2_ros::Buffer tf;
+  tf2_ros::TransformListener listener{tf};
+  tf2_ros::StaticTransformBroadcaster broadcaster;
+  geometry_msgs::TransformStamped mount;
+  pluginlib::ClassLoader<nav_core::BaseLocalPlanner> loader{"nav_core", "nav_core::BaseLocalPlanner"};
+  boost::shared_ptr<nav_core::BaseLocalPlanner> planner;
+  ros::Publisher scan_pub, odom_pub;
+  ros::Subscriber status_sub;
+  std::mutex mutex;
+  std::string status;
+
+  Fixture() {
+    mount.header.frame_id = "base_link";
+    mount.child_frame_id = "laser";
+    mount.transform.translation.x = 0.1;
+    mount.transform.rotation.w = 1.0;
+    broadcaster.sendTransform(mount);
+    planner = loader.createInstance("dynamic_gap/DynamicGapPlanner");
+    planner->initialize("DynamicGapPlanner", &tf, nullptr);
+    scan_pub = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
+    odom_pub = nh.advertise<nav_msgs::Odometry>("odom", 5);
+    status_sub = nh.subscribe<std_msgs::String>("DynamicGapPlanner/status", 10, [this](const std_msgs::String::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      status = m->data;
+    });
+    ros::Duration(1.0).sleep();  // connections and the static transform
+  }
+  /// Publishes odometry (at x) and the scan, waits a cycle, asks for a command.
+  bool cycle(double x, const sensor_msgs::LaserScan& scan, geometry_msgs::Twist& cmd) {
+    odom_pub.publish(odometry(scan.header.stamp, x, 0.0));
+    scan_pub.publish(scan);
+    ros::Duration(0.1).sleep();
+    const bool ok = planner->computeVelocityCommands(cmd);
+    ros::Duration(0.02).sleep();  // the status message comes back
+    return ok;
+  }
+  std::string last_status() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return status;
+  }
+  bool status_contains(const std::string& part) { return last_status().find(part) != std::string::npos; }
+};
 
 }  // namespace
 
@@ -123,6 +177,70 @@ TEST(PluginLoad, LoadsPlansAndReachesTheGoal) {
     reached = planner->computeVelocityCommands(cmd) && planner->isGoalReached();
   }
   EXPECT_TRUE(reached);
+  // move_base re-plans before it asks isGoalReached: the same goal keeps it, another clears it.
+  ASSERT_TRUE(planner->setPlan({pose(2.0, 0.0), pose(3.0, M_PI / 2)}));
+  EXPECT_TRUE(planner->isGoalReached()) << "a new plan to the same goal cleared the goal-reached flag";
+  ASSERT_TRUE(planner->setPlan({pose(2.0, 0.0), pose(4.0, M_PI / 2)}));
+  EXPECT_FALSE(planner->isGoalReached());
+  EXPECT_FALSE(planner->setPlan({}));  // an empty plan is the only one refused
+}
+
+// The global plan's frame has no transform yet: setPlan still accepts the plan (move_base
+// would abort the goal otherwise) and the cycle fails instead, naming the transform; once tf
+// has map -> odom the plugin drives.
+TEST(PluginLoad, AMissingPlanTransformFailsTheCycleNotThePlan) {
+  Fixture f;
+  geometry_msgs::PoseStamped a = pose(0.0, 0.0), b = pose(3.0, 0.0);
+  a.header.frame_id = b.header.frame_id = "plugin_test_map";
+  ASSERT_TRUE(f.planner->setPlan({a, b}));
+  geometry_msgs::Twist cmd;
+  bool failed = false;
+  for (int k = 0; k < 10 && !failed; ++k) failed = !f.cycle(0.0, room_scan(ros::Time::now()), cmd);
+  EXPECT_TRUE(failed);
+  EXPECT_TRUE(f.status_contains("plan not placed in odom")) << f.last_status();
+  geometry_msgs::TransformStamped map_to_odom;
+  map_to_odom.header.frame_id = "plugin_test_map";
+  map_to_odom.child_frame_id = "odom";
+  map_to_odom.transform.rotation.w = 1.0;
+  f.broadcaster.sendTransform({f.mount, map_to_odom});
+  bool drove = false;
+  for (int k = 0; k < 20 && !drove; ++k) drove = f.cycle(0.0, room_scan(ros::Time::now()), cmd) && cmd.linear.x > 0.0;
+  EXPECT_TRUE(drove) << f.last_status();
+}
+
+// A refusal (NaN-only scans: no safe trajectory) is answered with the plugin's own stop
+// command and true for refusal_patience (1 s in plugin_load.test), then with false.
+TEST(PluginLoad, RefusalPatienceHoldsThenHandsOver) {
+  Fixture f;
+  ASSERT_TRUE(f.planner->setPlan({pose(0.0, 0.0), pose(3.0, 0.0)}));
+  geometry_msgs::Twist cmd;
+  bool drove = false;
+  for (int k = 0; k < 20 && !drove; ++k) drove = f.cycle(0.0, room_scan(ros::Time::now()), cmd) && cmd.linear.x > 0.0;
+  ASSERT_TRUE(drove) << f.last_status();
+  std::optional<ros::Time> first_refusal;
+  bool held = false, handed_over = false;
+  for (int k = 0; k < 40 && !handed_over; ++k) {
+    const ros::Time now = ros::Time::now();
+    sensor_msgs::LaserScan blind = room_scan(now);
+    std::fill(blind.ranges.begin(), blind.ranges.end(), std::numeric_limits<float>::quiet_NaN());
+    const bool ok = f.cycle(0.0, blind, cmd);
+    if (!f.status_contains("no_safe_trajectory")) continue;  // the scan before the blind one
+    if (!first_refusal) first_refusal = now;
+    const double waited = (now - *first_refusal).toSec();
+    if (ok) {
+      EXPECT_LT(waited, 1.0 + 0.15) << "held past refusal_patience";
+      EXPECT_EQ(cmd.linear.x, 0.0);
+      EXPECT_EQ(cmd.angular.z, 0.0);
+      EXPECT_TRUE(f.status_contains("of refusal_patience")) << f.last_status();
+      held = true;
+    } else {
+      EXPECT_GT(waited, 1.0 - 0.15) << "handed over before refusal_patience";
+      EXPECT_TRUE(f.status_contains("handed to move_base")) << f.last_status();
+      handed_over = true;
+    }
+  }
+  EXPECT_TRUE(held);
+  EXPECT_TRUE(handed_over);
 }
 
 int main(int argc, char** argv) {
