@@ -47,6 +47,7 @@ void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costma
              ignored.c_str());
   }
   buffer_ = std::make_unique<SnapshotBuffer>(params_->ros.scan_timeout, params_->ros.odom_timeout);
+  buffer_->set_pairing_tolerance(params_->ros.transform_tolerance);
   cycle_ = std::make_unique<PlanningCycle>(params_->planner, *buffer_);
   inputs_ = std::make_unique<InputSubscriber>(nh, *tf, *buffer_, params_->ros, /*with_goal=*/false);
   reconfigure_ = std::make_unique<Reconfigurator>(private_nh, params_->planner);

@@ -18,6 +18,8 @@ DynamicGapNode::DynamicGapNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       tf_listener_(tf_),
       buffer_(params_.ros.scan_timeout, params_.ros.odom_timeout),
       cycle_(params_.planner, buffer_) {
+  // Odometry is paired with a scan only within transform_tolerance of its stamp, like tf.
+  buffer_.set_pairing_tolerance(params_.ros.transform_tolerance);
   for (const std::string& name : params_.ignored) {
     ROS_WARN("dynamic_gap: parameter %s/%s is not one of ours; ignored", private_nh_.getNamespace().c_str(),
              name.c_str());

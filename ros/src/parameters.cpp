@@ -179,7 +179,7 @@ const std::vector<RosParameterInfo>& ros_parameter_table() {
       {"odom_timeout", "double", "0.5", "s", "odometry older than this stops the robot"},
       {"plan_rate", "double", "10", "Hz", "node only: at most this many planning cycles per second, each right after a scan (every scan is perceived)"},
       {"yaw_goal_tolerance", "double", "0.2", "rad", "plugin only: isGoalReached also needs the yaw within this"},
-      {"transform_tolerance", "double", "0.2", "s", "a tf lookup (laser, goal/path frame) may be this much older than the data"},
+      {"transform_tolerance", "double", "0.2", "s", "a tf lookup (laser, goal/path frame) may be this much older than the data; odometry is paired with a scan only this close to its stamp"},
       {"min_in_place_angular_velocity", "double", "0.2", "rad/s", "plugin only: slowest in-place turn onto the goal's heading (TurtleBot planners use about 0.6)"},
       {"latch_xy_goal_tolerance", "bool", "false", "", "plugin only: once within goal.xy_tolerance, only turn onto the heading, even if the turn drifts the base out"},
       {"refusal_patience", "double", "1", "s", "plugin only: on a refusal, send its own stop command this long (status says why) before returning false to move_base"},

@@ -88,6 +88,11 @@ void SnapshotBuffer::note_dropped_scan(const std::string& why) {
   last_drop_reason_ = why;
 }
 
+void SnapshotBuffer::set_pairing_tolerance(double seconds) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pairing_tolerance_ = seconds;
+}
+
 std::vector<StampedScan> SnapshotBuffer::take_scans() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<StampedScan> out(std::make_move_iterator(pending_.begin()), std::make_move_iterator(pending_.end()));
@@ -98,19 +103,23 @@ std::vector<StampedScan> SnapshotBuffer::take_scans() {
 OrRefusal<OdometrySample> SnapshotBuffer::odometry_at(double stamp) const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (odometry_.empty()) return {std::nullopt, "no odometry received yet"};
+  // The tighter of the two bounds names itself in the refusal.
+  const bool pairing = pairing_tolerance_ && *pairing_tolerance_ < odom_timeout_;
+  const double limit = pairing ? *pairing_tolerance_ : odom_timeout_;
+  const char* parameter = pairing ? "transform_tolerance" : "odom_timeout";
   const StampedOdometry& newest = odometry_.back();
   if (stamp >= newest.stamp) {
-    if (stamp - newest.stamp > odom_timeout_) {
-      return {std::nullopt, too_old("odometry", stamp - newest.stamp, "odom_timeout", odom_timeout_) +
-                                " at the scan's stamp"};
+    if (stamp - newest.stamp > limit) {
+      return {std::nullopt, too_old("odometry", stamp - newest.stamp, parameter, limit) +
+                                " at the scan's stamp (not extrapolated)"};
     }
     return {newest.odom, ""};
   }
   if (stamp <= odometry_.front().stamp) {
     const double gap = odometry_.front().stamp - stamp;
-    if (gap > odom_timeout_) {
+    if (gap > limit) {
       std::ostringstream os;
-      os << "no odometry within odom_timeout = " << odom_timeout_ << " s of the scan's stamp (oldest kept is "
+      os << "no odometry within " << parameter << " = " << limit << " s of the scan's stamp (oldest kept is "
          << gap << " s later)";
       return {std::nullopt, os.str()};
     }

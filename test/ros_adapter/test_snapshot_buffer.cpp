@@ -133,3 +133,22 @@ TEST(SnapshotBuffer, DroppedScansAreNamedWithTheirReason) {
   EXPECT_TRUE(contains(s, "newest scan 1 s old (scan_timeout = 0.5 s)")) << s;
   EXPECT_TRUE(contains(s, "1 scan(s) dropped since the last accepted one, the last because newest transform")) << s;
 }
+
+// A scan 0.3 s past the newest odometry was paired with it under odom_timeout (0.5 s); with
+// the pairing tolerance (the node's and plugin's transform_tolerance, 0.2 s) it is refused
+// and the refusal says which bound and that nothing is extrapolated.
+TEST(SnapshotBuffer, PairingToleranceRefusesOdometryTooFarFromTheScan) {
+  SnapshotBuffer b(0.5, 0.5);
+  b.offer_odometry(odom_at(1.0, 0.0));
+  b.offer_odometry(odom_at(1.1, 0.1));
+  EXPECT_TRUE(b.odometry_at(1.4).value);  // 0.3 s <= odom_timeout
+  b.set_pairing_tolerance(0.2);
+  const OrRefusal<OdometrySample> late = b.odometry_at(1.4);
+  EXPECT_FALSE(late.value);
+  EXPECT_TRUE(contains(late.refusal, "transform_tolerance = 0.2 s")) << late.refusal;
+  EXPECT_TRUE(contains(late.refusal, "not extrapolated")) << late.refusal;
+  EXPECT_TRUE(b.odometry_at(1.25).value);  // 0.15 s: held
+  EXPECT_FALSE(b.odometry_at(0.75).value);  // 0.25 s before the oldest
+  b.set_pairing_tolerance(0.8);  // looser than odom_timeout: odom_timeout still bounds
+  EXPECT_TRUE(contains(b.odometry_at(1.7).refusal, "odom_timeout = 0.5 s"));
+}

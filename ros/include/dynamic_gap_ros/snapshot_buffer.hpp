@@ -57,6 +57,10 @@ class SnapshotBuffer {
   /// @param scan_timeout, odom_timeout  data older than this (s) is stale
   SnapshotBuffer(double scan_timeout, double odom_timeout);
   void set_timeouts(double scan_timeout, double odom_timeout);
+  /// @brief Odometry is held (not interpolated, never extrapolated) for a scan stamped past
+  ///        the newest sample or before the oldest by at most this much (s); the node and the
+  ///        plugin set their transform_tolerance. Unset: odom_timeout.
+  void set_pairing_tolerance(double seconds);
 
   /// @brief Queues a scan for perception; false (and counted) when its stamp does not
   ///        advance past the previous scan's.
@@ -76,8 +80,8 @@ class SnapshotBuffer {
   ///        scan instead of on a fixed timer, which would add up to one period of latency.
   bool wait_for_scan(std::chrono::milliseconds timeout);
   /// @brief Odometry at `stamp`: interpolated between the samples around it, or the newest
-  ///        sample when the stamp is newer, refused when that sample is older than
-  ///        odom_timeout before the stamp or none was received.
+  ///        (oldest) sample when the stamp is newer (older), refused when that sample is
+  ///        farther from the stamp than the pairing tolerance or none was received.
   OrRefusal<OdometrySample> odometry_at(double stamp) const;
   /// @brief The path, refused when no goal or path was received.
   OrRefusal<StampedPath> path() const;
@@ -94,6 +98,7 @@ class SnapshotBuffer {
   mutable std::mutex mutex_;
   std::condition_variable scan_arrived_;
   double scan_timeout_, odom_timeout_;
+  std::optional<double> pairing_tolerance_;
   std::deque<StampedScan> pending_;
   std::optional<double> last_scan_stamp_;
   std::deque<StampedOdometry> odometry_;
