@@ -14,7 +14,10 @@
 #include <string>
 
 #include <geometry_msgs/TransformStamped.h>
+#include <costmap_2d/cost_values.h>
+#include <costmap_2d/costmap_2d_ros.h>
 #include <nav_core/base_local_planner.h>
+#include <nav_msgs/Path.h>
 #include <nav_msgs/Odometry.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
@@ -72,6 +75,7 @@ geometry_msgs::PoseStamped pose(double x, double yaw) {
 /// the plugin's ~status.
 struct Fixture {
   ros::NodeHandle nh;
+  ros::NodeHandle pnh{"~"};  // the plugins' namespaces are ~/<name>, as in move_base
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener{tf};
   tf2_ros::StaticTransformBroadcaster broadcaster;
@@ -93,7 +97,7 @@ struct Fixture {
     planner->initialize("DynamicGapPlanner", &tf, nullptr);
     scan_pub = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
     odom_pub = nh.advertise<nav_msgs::Odometry>("odom", 5);
-    status_sub = nh.subscribe<std_msgs::String>("DynamicGapPlanner/status", 10, [this](const std_msgs::String::ConstPtr& m) {
+    status_sub = pnh.subscribe<std_msgs::String>("DynamicGapPlanner/status", 10, [this](const std_msgs::String::ConstPtr& m) {
       std::lock_guard<std::mutex> lock(mutex);
       status = m->data;
     });
@@ -241,6 +245,62 @@ TEST(PluginLoad, RefusalPatienceHoldsThenHandsOver) {
   }
   EXPECT_TRUE(held);
   EXPECT_TRUE(handed_over);
+}
+
+// A real costmap_2d (no layers, no update thread: its cells are set here) with a lethal
+// wall the laser does not see, 1 m ahead across the room: the plugin that reads the costmap
+// keeps its local plan short of the wall; the same plugin without the costmap drives through
+// towards the goal 3 m ahead.
+TEST(PluginLoad, CostmapLethalCellsStopThePlanAtTheWall) {
+  Fixture f;
+  geometry_msgs::TransformStamped odom_to_base;  // the costmap waits for odom -> base_link
+  odom_to_base.header.frame_id = "odom";
+  odom_to_base.child_frame_id = "base_link";
+  odom_to_base.transform.rotation.w = 1.0;
+  f.broadcaster.sendTransform({f.mount, odom_to_base});
+  costmap_2d::Costmap2DROS costmap("plugin_test_costmap", f.tf);
+  costmap.stop();  // no layer updates: only the cells set below
+  costmap_2d::Costmap2D* grid = costmap.getCostmap();
+  unsigned wall_cells = 0;
+  for (double y = -2.4; y <= 2.4; y += 0.5 * grid->getResolution()) {
+    unsigned mx = 0, my = 0;
+    if (grid->worldToMap(1.0, y, mx, my)) {
+      grid->setCost(mx, my, costmap_2d::LETHAL_OBSTACLE);
+      ++wall_cells;
+    }
+  }
+  ASSERT_GT(wall_cells, 50u);
+
+  boost::shared_ptr<nav_core::BaseLocalPlanner> with = f.loader.createInstance("dynamic_gap/DynamicGapPlanner");
+  boost::shared_ptr<nav_core::BaseLocalPlanner> without = f.loader.createInstance("dynamic_gap/DynamicGapPlanner");
+  with->initialize("WithCostmap", &f.tf, &costmap);
+  without->initialize("WithoutCostmap", &f.tf, &costmap);  // use_costmap: false in plugin_load.test
+  std::mutex m;
+  double farthest_with = 0.0, farthest_without = 0.0;
+  const auto keep_farthest = [&m](double& farthest) {
+    return [&m, &farthest](const nav_msgs::Path::ConstPtr& path) {
+      std::lock_guard<std::mutex> lock(m);
+      for (const auto& p : path->poses) farthest = std::max(farthest, p.pose.position.x);
+    };
+  };
+  ros::Subscriber a = f.pnh.subscribe<nav_msgs::Path>("WithCostmap/local_plan", 10, keep_farthest(farthest_with));
+  ros::Subscriber b = f.pnh.subscribe<nav_msgs::Path>("WithoutCostmap/local_plan", 10, keep_farthest(farthest_without));
+  ros::Duration(0.5).sleep();
+  for (auto* p : {&with, &without}) ASSERT_TRUE((*p)->setPlan({pose(0.0, 0.0), pose(3.0, 0.0)}));
+  geometry_msgs::Twist cmd;
+  for (int k = 0; k < 20; ++k) {
+    const ros::Time now = ros::Time::now();
+    f.odom_pub.publish(odometry(now, 0.0, 0.0));
+    f.scan_pub.publish(room_scan(now));
+    ros::Duration(0.1).sleep();
+    with->computeVelocityCommands(cmd);
+    without->computeVelocityCommands(cmd);
+  }
+  ros::Duration(0.1).sleep();
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_GT(farthest_without, 1.0) << "without the costmap the plan should run on towards the goal";
+  // the wall at 1 m, the robot's radius 0.2 m: the trajectory stays short of 0.8 m
+  EXPECT_LT(farthest_with, 0.8) << "the local plan crosses the costmap's wall";
 }
 
 int main(int argc, char** argv) {
