@@ -28,11 +28,14 @@ add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_under_load.test DEPENDENCIES dyn
 if(DYNAMIC_GAP_HAVE_NAV_CORE)
   # plugins/ found these in its own directory scope; their variables do not reach this one.
   find_package(nav_core REQUIRED)
+  find_package(costmap_2d REQUIRED)
   find_package(pluginlib REQUIRED)
+  # (with a real costmap_2d::Costmap2DROS for the costmap test)
   add_rostest_gtest(ros_plugin_load ${PROJECT_SOURCE_DIR}/test/ros/plugin_load.test
                     ${PROJECT_SOURCE_DIR}/test/ros/plugin_load_test.cpp)
-  target_link_libraries(ros_plugin_load dynamic_gap_ros ${catkin_LIBRARIES} ${pluginlib_LIBRARIES})
-  target_include_directories(ros_plugin_load SYSTEM PRIVATE ${nav_core_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS})
+  target_link_libraries(ros_plugin_load dynamic_gap_ros ${catkin_LIBRARIES} ${costmap_2d_LIBRARIES} ${pluginlib_LIBRARIES})
+  target_include_directories(ros_plugin_load SYSTEM PRIVATE ${nav_core_INCLUDE_DIRS} ${costmap_2d_INCLUDE_DIRS}
+                             ${pluginlib_INCLUDE_DIRS})
   add_dependencies(ros_plugin_load dynamic_gap_planner)
   # The plugin inside a real move_base on the simulator (launch_configs/sim/move_base_sim.launch),
   # when move_base is installed too: a crossing to the goal, and an unreachable goal that ends
