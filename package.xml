@@ -39,6 +39,12 @@
   <!-- optional: the plugin is built only when nav_core is found (Debian has none) -->
   <build_depend>nav_core</build_depend>
   <exec_depend>nav_core</exec_depend>
+  <!-- the plugin reads the local costmap's cells (use_costmap) -->
+  <build_depend>costmap_2d</build_depend>
+  <exec_depend>costmap_2d</exec_depend>
+  <!-- optional: launch_configs/turtlebot2/navigation.launch (map_server, amcl) -->
+  <exec_depend>map_server</exec_depend>
+  <exec_depend>amcl</exec_depend>
   <!-- optional: launch_configs/sim/move_base_sim.launch and its rostests (move_base_goal) -->
   <exec_depend>move_base</exec_depend>
   <exec_depend>actionlib</exec_depend>
