@@ -5,7 +5,6 @@
 #include <costmap_2d/costmap_2d_ros.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
-#include <tf2/utils.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -14,6 +13,7 @@
 #include "dynamic_gap_ros/costmap_obstacles.hpp"
 #include "dynamic_gap_ros/markers.hpp"
 #include "dynamic_gap_ros/path_messages.hpp"
+#include "dynamic_gap_ros/rigid_transform.hpp"
 
 PLUGINLIB_EXPORT_CLASS(dynamic_gap_ros::DynamicGapPlanner, nav_core::BaseLocalPlanner)
 
@@ -115,7 +115,8 @@ bool DynamicGapPlanner::setPlan(const std::vector<geometry_msgs::PoseStamped>& p
   plan_ = plan;
   const geometry_msgs::PoseStamped& end = plan.back();
   const std::string& frame = end.header.frame_id.empty() ? plan.front().header.frame_id : end.header.frame_id;
-  goal_->new_plan(PlanGoal{frame, end.pose.position.x, end.pose.position.y, tf2::getYaw(end.pose.orientation)});
+  const dynamic_gap::Pose2 goal = planar(to_isometry(end.pose));
+  goal_->new_plan(PlanGoal{frame, goal.position.x(), goal.position.y(), goal.yaw});
   if (global_plan_pub_.getNumSubscribers() > 0) {
     nav_msgs::Path path;
     path.header = plan.front().header;
