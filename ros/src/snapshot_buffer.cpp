@@ -43,6 +43,7 @@ bool SnapshotBuffer::offer_scan(StampedScan scan) {
       return false;
     }
     last_scan_stamp_ = scan.stamp;
+    dropped_since_accepted_ = 0;
     pending_.push_back(std::move(scan));
     while (pending_.size() > kMaxPendingScans) {
       pending_.pop_front();
@@ -81,6 +82,17 @@ void SnapshotBuffer::clear_path() {
   path_.reset();
 }
 
+void SnapshotBuffer::note_dropped_scan(const std::string& why) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++dropped_since_accepted_;
+  last_drop_reason_ = why;
+}
+
+void SnapshotBuffer::set_pairing_tolerance(double seconds) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pairing_tolerance_ = seconds;
+}
+
 std::vector<StampedScan> SnapshotBuffer::take_scans() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<StampedScan> out(std::make_move_iterator(pending_.begin()), std::make_move_iterator(pending_.end()));
@@ -91,19 +103,23 @@ std::vector<StampedScan> SnapshotBuffer::take_scans() {
 OrRefusal<OdometrySample> SnapshotBuffer::odometry_at(double stamp) const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (odometry_.empty()) return {std::nullopt, "no odometry received yet"};
+  // The tighter of the two bounds names itself in the refusal.
+  const bool pairing = pairing_tolerance_ && *pairing_tolerance_ < odom_timeout_;
+  const double limit = pairing ? *pairing_tolerance_ : odom_timeout_;
+  const char* parameter = pairing ? "transform_tolerance" : "odom_timeout";
   const StampedOdometry& newest = odometry_.back();
   if (stamp >= newest.stamp) {
-    if (stamp - newest.stamp > odom_timeout_) {
-      return {std::nullopt, too_old("odometry", stamp - newest.stamp, "odom_timeout", odom_timeout_) +
-                                " at the scan's stamp"};
+    if (stamp - newest.stamp > limit) {
+      return {std::nullopt, too_old("odometry", stamp - newest.stamp, parameter, limit) +
+                                " at the scan's stamp (not extrapolated)"};
     }
     return {newest.odom, ""};
   }
   if (stamp <= odometry_.front().stamp) {
     const double gap = odometry_.front().stamp - stamp;
-    if (gap > odom_timeout_) {
+    if (gap > limit) {
       std::ostringstream os;
-      os << "no odometry within odom_timeout = " << odom_timeout_ << " s of the scan's stamp (oldest kept is "
+      os << "no odometry within " << parameter << " = " << limit << " s of the scan's stamp (oldest kept is "
          << gap << " s later)";
       return {std::nullopt, os.str()};
     }
@@ -123,10 +139,15 @@ OrRefusal<StampedPath> SnapshotBuffer::path() const {
 
 std::string SnapshotBuffer::staleness(double now) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!last_scan_stamp_) return "no scan received yet";
+  std::string dropped;
+  if (dropped_since_accepted_ > 0) {
+    dropped = "; " + std::to_string(dropped_since_accepted_) + " scan(s) dropped since" +
+              (last_scan_stamp_ ? " the last accepted one" : "") + ", the last because " + last_drop_reason_;
+  }
+  if (!last_scan_stamp_) return dropped.empty() ? "no scan received yet" : "no scan accepted yet" + dropped;
   if (odometry_.empty()) return "no odometry received yet";
   if (now - *last_scan_stamp_ > scan_timeout_) {
-    return too_old("newest scan", now - *last_scan_stamp_, "scan_timeout", scan_timeout_);
+    return too_old("newest scan", now - *last_scan_stamp_, "scan_timeout", scan_timeout_) + dropped;
   }
   if (now - odometry_.back().stamp > odom_timeout_) {
     return too_old("newest odometry", now - odometry_.back().stamp, "odom_timeout", odom_timeout_);

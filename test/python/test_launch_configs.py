@@ -103,6 +103,7 @@ def write(tmp_path, text):
         ("markers:\n  gaps: true\n", r"planner.yaml: unknown parameter 'markers.gaps' \(marker kinds: raw_gaps, "),
         ("yaw_goal_tolerance: 0.1\n", r"planner.yaml: yaw_goal_tolerance is a move_base plugin parameter"),
         ("transform_tolerance: -1\n", r"planner.yaml: transform_tolerance must be a finite number > 0"),
+        ("refusal_patience: 1.0\n", r"planner.yaml: refusal_patience is a move_base plugin parameter"),
         ("horizon: 5\n", r"planner.yaml: 'horizon' is a group of parameters"),
         ("- 1\n", r"planner.yaml: the top level must be a mapping"),
     ],
@@ -110,6 +111,13 @@ def write(tmp_path, text):
 def test_bad_planner_yaml_names_the_file_and_the_key(tmp_path, text, message):
     with pytest.raises(dg.InvalidConfig, match=message):
         validate_planner_yaml(write(tmp_path, text), "node")
+
+
+@pytest.mark.parametrize("name", ["refusal_patience", "min_in_place_angular_velocity"])
+def test_plugin_zero_means_off_but_negative_is_refused(name):
+    assert validate_planner_params({name: 0.0}, "plugin") is not None
+    with pytest.raises(dg.InvalidConfig, match=rf"{name} must be a finite number >= 0 \(got -0.5\)"):
+        validate_planner_params({name: -0.5}, "plugin")
 
 
 def test_plan_rate_belongs_to_the_node_only(tmp_path):
@@ -155,9 +163,11 @@ def test_ros_layer_names_and_types_are_the_cpp_nodes():
     cpp_ros = {n: row[1] for n, row in table.items() if n not in core}
     ours = {**pp.ROS_LAYER, **pp.NODE_ONLY, **pp.PLUGIN_ONLY}
     assert set(ours) == set(cpp_ros)
-    checker_of_type = {"string": "_frame", "double": "_positive", "bool": "_flag"}
+    # doubles: > 0, or >= 0 where 0 means "off" (refusal_patience, the turn floor; the C++
+    # rule for those is tested in test/ros_adapter/test_parameters.cpp)
+    checker_of_type = {"string": ("_frame",), "double": ("_positive", "_non_negative"), "bool": ("_flag",)}
     for name, kind in cpp_ros.items():
-        assert ours[name].__name__ == checker_of_type[kind], name
+        assert ours[name].__name__ in checker_of_type[kind], name
 
 
 # ---------------------------------------------------------------- what the TurtleBot2 deployment must be
@@ -172,14 +182,16 @@ def test_turtlebot2_plugin_yaml_is_the_kobuki_deployment():
     assert c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
 
 
-def test_turtlebot2_move_base_uses_the_plugin_and_drives_the_kobuki():
+def test_turtlebot2_move_base_uses_the_plugin_and_feeds_the_velocity_smoother():
     import xml.etree.ElementTree as ET
 
     launch = LAUNCH_DIR / "turtlebot2" / "move_base.launch"
     node = next(n for n in ET.parse(launch).getroot().iter("node") if n.get("type") == "move_base")
     remaps = {r.get("from"): r.get("to") for r in node.iter("remap")}
     args = {a.get("name"): a.get("default") for a in ET.parse(launch).getroot().iter("arg")}
-    assert remaps["cmd_vel"] == "$(arg cmd_vel_topic)" and args["cmd_vel_topic"] == "/mobile_base/commands/velocity"
+    # turtlebot_navigation's chain: the smoother's input, never the multiplexer's output
+    assert remaps["cmd_vel"] == "$(arg cmd_vel_topic)"
+    assert args["cmd_vel_topic"] == "navigation_velocity_smoother/raw_cmd_vel"
     params = yaml.safe_load((LAUNCH_DIR / "turtlebot2" / "move_base_params.yaml").read_text())
     assert params["base_local_planner"] == "dynamic_gap/DynamicGapPlanner"
     assert params["base_global_planner"] in ("navfn/NavfnROS", "global_planner/GlobalPlanner")
@@ -217,3 +229,28 @@ def test_the_planner_and_the_costmaps_agree_on_the_robot_radius():
     radii = {sim[k] for k in ("DynamicGapPlanner/robot/radius", "global_costmap/robot_radius",
                               "local_costmap/robot_radius")}
     assert radii == {"0.2"}
+
+
+@pytest.mark.parametrize("name, global_frame", [("navigation.launch", "map"), ("navigation_odom_only.launch", "odom")])
+def test_turtlebot2_bring_up_passes_its_frames_to_every_consumer(name, global_frame):
+    import xml.etree.ElementTree as ET
+
+    launch = LAUNCH_DIR / "turtlebot2" / name
+    root = ET.parse(launch).getroot()
+    include = next(i for i in root.iter("include") if i.get("file").endswith("move_base.launch"))
+    passed = {a.get("name"): a.get("value") for a in include.iter("arg")}
+    defaults = {a.get("name"): a.get("default") for a in root.findall("arg")}
+    frame_arg = passed["global_frame"][len("$(arg "):-1]
+    assert defaults[frame_arg] == global_frame
+    assert defaults["base_frame"] == "base_footprint" and defaults["odom_frame"] == "odom"
+    # move_base.launch sets every frame from those arguments; no YAML names a frame
+    move_base = LAUNCH_DIR / "turtlebot2" / "move_base.launch"
+    params = {p.get("name"): p.get("value") for p in ET.parse(move_base).getroot().iter("param")}
+    for key, arg in [("global_costmap/global_frame", "global_frame"), ("global_costmap/robot_base_frame", "base_frame"),
+                     ("local_costmap/global_frame", "odom_frame"), ("local_costmap/robot_base_frame", "base_frame"),
+                     ("DynamicGapPlanner/base_frame", "base_frame"), ("DynamicGapPlanner/odom_frame", "odom_frame")]:
+        assert params[key] == f"$(arg {arg})", key
+    for path in (LAUNCH_DIR / "turtlebot2").glob("*.yaml"):
+        keys = set(_keys(yaml.safe_load(path.read_text()) or {}))
+        leaf = {k.split(".")[-1] for k in keys}
+        assert not leaf & {"global_frame", "robot_base_frame", "base_frame", "odom_frame"}, path.name

@@ -116,3 +116,39 @@ TEST(SnapshotBuffer, PathIsKeptUntilCleared) {
   b.clear_path();
   EXPECT_FALSE(b.path().value);
 }
+
+// Scans dropped before the buffer (a missing transform) are named in the staleness, not
+// hidden behind "no scan received yet".
+TEST(SnapshotBuffer, DroppedScansAreNamedWithTheirReason) {
+  SnapshotBuffer b(0.5, 0.5);
+  b.note_dropped_scan("no transform base_link <- laser");
+  b.note_dropped_scan("no transform base_link <- laser_2");
+  EXPECT_EQ(b.staleness(0.0), "no scan accepted yet; 2 scan(s) dropped since, the last because no transform "
+                              "base_link <- laser_2");
+  b.offer_scan(scan_at(1.0));
+  b.offer_odometry(odom_at(1.0, 0.0));
+  EXPECT_EQ(b.staleness(1.1), "");  // accepted: the drops are history
+  b.note_dropped_scan("newest transform base_link <- laser is 0.5 s older than the data");
+  const std::string s = b.staleness(2.0);
+  EXPECT_TRUE(contains(s, "newest scan 1 s old (scan_timeout = 0.5 s)")) << s;
+  EXPECT_TRUE(contains(s, "1 scan(s) dropped since the last accepted one, the last because newest transform")) << s;
+}
+
+// A scan 0.3 s past the newest odometry was paired with it under odom_timeout (0.5 s); with
+// the pairing tolerance (the node's and plugin's transform_tolerance, 0.2 s) it is refused
+// and the refusal says which bound and that nothing is extrapolated.
+TEST(SnapshotBuffer, PairingToleranceRefusesOdometryTooFarFromTheScan) {
+  SnapshotBuffer b(0.5, 0.5);
+  b.offer_odometry(odom_at(1.0, 0.0));
+  b.offer_odometry(odom_at(1.1, 0.1));
+  EXPECT_TRUE(b.odometry_at(1.4).value);  // 0.3 s <= odom_timeout
+  b.set_pairing_tolerance(0.2);
+  const OrRefusal<OdometrySample> late = b.odometry_at(1.4);
+  EXPECT_FALSE(late.value);
+  EXPECT_TRUE(contains(late.refusal, "transform_tolerance = 0.2 s")) << late.refusal;
+  EXPECT_TRUE(contains(late.refusal, "not extrapolated")) << late.refusal;
+  EXPECT_TRUE(b.odometry_at(1.25).value);  // 0.15 s: held
+  EXPECT_FALSE(b.odometry_at(0.75).value);  // 0.25 s before the oldest
+  b.set_pairing_tolerance(0.8);  // looser than odom_timeout: odom_timeout still bounds
+  EXPECT_TRUE(contains(b.odometry_at(1.7).refusal, "odom_timeout = 0.5 s"));
+}
