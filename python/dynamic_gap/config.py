@@ -50,9 +50,13 @@ def _coerce(name: str, current: Any, value: Any) -> Any:
             raise InvalidConfig(f"{name} must be true or false (got {value!r})")
         return value
     if isinstance(current, int):
-        if isinstance(value, bool) or not float(value).is_integer():
+        try:
+            integral = not isinstance(value, bool) and float(value).is_integer()
+        except (TypeError, ValueError):  # text that is no number, None
+            integral = False
+        if not integral:
             raise InvalidConfig(f"{name} must be an integer (got {value!r})")
-        return int(value)
+        return int(float(value))
     if isinstance(current, float):
         if isinstance(value, bool):
             raise InvalidConfig(f"{name} must be a number (got {value!r})")

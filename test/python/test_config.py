@@ -30,6 +30,10 @@ def test_flatten_lists_every_leaf_with_its_dotted_name():
         ({"estimation": 3}, r"'estimation' is a group of parameters"),
         ({"estimation.range_noise": -1.0}, r"estimation.range_noise must be finite and > 0 \(got -1\)"),
         ({"scan.max_fill_beams": 2.5}, r"scan.max_fill_beams must be an integer \(got 2.5\)"),
+        # text and null (a sweep's `PARAM=abc`, YAML's `~`): the same error, not a ValueError or TypeError
+        ({"scan.max_fill_beams": "abc"}, r"scan.max_fill_beams must be an integer \(got 'abc'\)"),
+        ({"scan.max_fill_beams": None}, r"scan.max_fill_beams must be an integer \(got None\)"),
+        ({"ungap.min_speed": None}, r"ungap.min_speed must be a number \(got None\)"),
         ({"ungap.min_speed": "fast"}, r"ungap.min_speed must be a number \(got 'fast'\)"),
         ({"ungap.min_speed": True}, r"ungap.min_speed must be a number"),
     ],
