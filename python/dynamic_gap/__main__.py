@@ -60,6 +60,8 @@ BENCHMARKS = {
     "scenarios": ("Experiment Two: the canonical scenarios, every planner mode and robot", "dynamic_gap.bench_scenarios"),
     "envs": ("Experiment Three: Empty, Factory, Hospital with 0 and 15 agents, every planner mode and robot",
              "dynamic_gap.bench_envs"),
+    "sweep": ("bench envs' trials once per combination of planner parameter values (PARAM=v1,v2,...)",
+              "dynamic_gap.bench_sweep"),
     "timing": ("stage times of the core's timers: Factory, scenarios, sweeps of beams/gaps/horizon/agents",
                "dynamic_gap.bench_timing"),
     "faults": ("faults in simulation (dropped/delayed scans, odometry jumps, noise, ...)", "dynamic_gap.bench_faults"),
@@ -79,7 +81,13 @@ def add_bench_arguments(p: argparse.ArgumentParser) -> None:
 def run_bench_command(args: argparse.Namespace) -> int:
     import importlib
 
-    return importlib.import_module(BENCHMARKS[args.benchmark][1]).run(args)
+    from dynamic_gap.bench_backend import BackendError
+
+    try:
+        return importlib.import_module(BENCHMARKS[args.benchmark][1]).run(args)
+    except BackendError as e:  # Dask missing, scheduler unreachable, mismatched workers
+        print(f"bench {args.benchmark}: {e}", file=sys.stderr)
+        return 2
 
 
 def add_drive_arguments(p: argparse.ArgumentParser) -> None:

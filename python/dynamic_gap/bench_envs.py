@@ -25,12 +25,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
 import os
 import sys
 import time
 from pathlib import Path
 
+from dynamic_gap import bench_backend
 from dynamic_gap.metrics import OUTCOMES, summarize
 from dynamic_gap.modes import PLANNERS, ROBOTS
 from dynamic_gap.scenarios import ENVIRONMENTS, load_scenario
@@ -51,6 +51,7 @@ def add_common_arguments(p: argparse.ArgumentParser, default_json: str, default_
                    help="open_loop: agents walk their routes whatever the robot does (the paper's protocol); "
                         "reacting: they see the robot and give way (social force, dynamic_gap.sim.reactive)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel processes (default every core)")
+    bench_backend.add_arguments(p)
     p.add_argument("--time-limit", type=float, default=None, help="seconds per trial (default the scenario's)")
     p.add_argument("--rate", type=float, default=10.0, help="planning rate (Hz)")
     p.add_argument("--json", type=Path, default=Path(default_json), help="result file; plots are saved next to it")
@@ -58,10 +59,10 @@ def add_common_arguments(p: argparse.ArgumentParser, default_json: str, default_
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
-def add_arguments(p: argparse.ArgumentParser) -> None:
+def add_arguments(p: argparse.ArgumentParser, default_json: str = "out/bench_envs.json") -> None:
     p.add_argument("--envs", nargs="+", choices=ENVIRONMENTS, default=list(ENVIRONMENTS), help="environments")
     p.add_argument("--agents", nargs="+", type=int, default=[0, 15], help="agent counts (first N of the scenario's)")
-    add_common_arguments(p, "out/bench_envs.json", None)
+    add_common_arguments(p, default_json, None)
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -89,7 +90,8 @@ def trial_seed(base: int, start: int, goal: int) -> int:
     return base * 10007 + 100 * start + goal
 
 
-def make_specs(scenarios: list[str], agent_counts: list[int | None], args) -> list[TrialSpec]:
+def make_specs(scenarios: list[str], agent_counts: list[int | None], args, overrides: tuple = ()) -> list[TrialSpec]:
+    """The trials of a run; `overrides` (((dotted parameter, value), ...)) go into every spec."""
     specs = []
     for name in scenarios:
         for agents in agent_counts:
@@ -101,7 +103,7 @@ def make_specs(scenarios: list[str], agent_counts: list[int | None], args) -> li
                         for base in base_seeds(args):
                             for s, g in pairs:
                                 specs.append(TrialSpec(name, agents, s, g, planner, robot, trial_seed(base, s, g),
-                                                       args.time_limit, args.rate, model))
+                                                       args.time_limit, args.rate, model, overrides))
     return specs
 
 
@@ -154,43 +156,32 @@ def _preload(specs: list[TrialSpec]) -> None:
         load_scenario(spec[0], spec[1]).global_path(spec[2], spec[3])
 
 
-def run_specs(specs: list[TrialSpec], workers: int, title: str, progress: bool = True) -> list:
-    """Runs the trials (in `workers` processes when > 1); returns (spec, metrics) in spec order."""
-    _preload(specs)
+def run_specs(specs: list[TrialSpec], workers: int, title: str, progress: bool = True,
+              backend: bench_backend.Backend | None = None) -> list:
+    """Runs the trials on `backend` (default: `workers` local processes); returns
+    (spec, metrics) in spec order."""
+    backend = backend or bench_backend.Backend("local", workers)
+    if backend.name == "local":
+        _preload(specs)  # Dask workers plan their own paths (the same: A* is deterministic)
     bar = Progress(len(specs), title, progress)
-    results = {}
     try:
-        if workers <= 1 or len(specs) <= 1:
-            for i, spec in enumerate(specs):
-                results[i] = run_spec(spec)
-                bar.step()
-        else:
-            methods = multiprocessing.get_all_start_methods()
-            ctx = multiprocessing.get_context("fork" if "fork" in methods else None)
-            with ctx.Pool(min(workers, len(specs))) as pool:
-                for i, result in pool.imap_unordered(_indexed, list(enumerate(specs))):
-                    results[i] = result
-                    bar.step()
+        return bench_backend.map_ordered(run_spec, specs, backend, bar.step)
     finally:
         bar.close()
-    return [results[i] for i in range(len(specs))]
-
-
-def _indexed(item):
-    i, spec = item
-    return i, run_spec(spec)
 
 
 def aggregate(results: list, env_label=lambda s: s.scenario) -> list[dict]:
-    """One row per (env, agents, agent model, planner, robot), in first-seen order."""
+    """One row per (config overrides, env, agents, agent model, planner, robot), in
+    first-seen order; rows of overridden trials carry their ``overrides``."""
     groups: dict = {}
     for spec, metrics in results:
-        key = (env_label(spec), spec.agents, spec.agent_model, spec.planner, spec.robot)
+        key = (spec.overrides, env_label(spec), spec.agents, spec.agent_model, spec.planner, spec.robot)
         groups.setdefault(key, []).append(metrics)
     rows = []
-    for (env, agents, model, planner, robot), trials in groups.items():
+    for (overrides, env, agents, model, planner, robot), trials in groups.items():
         agents_count = agents if agents is not None else _agent_count(env)
-        rows.append({"env": env, "agents": agents_count, "agent_model": model, "planner": planner, "robot": robot,
+        rows.append({**({"overrides": dict(overrides)} if overrides else {}),
+                     "env": env, "agents": agents_count, "agent_model": model, "planner": planner, "robot": robot,
                      **summarize(trials)})
     return rows
 
@@ -200,18 +191,23 @@ def _agent_count(name: str) -> int:
 
 
 def format_table(rows: list[dict]) -> str:
-    head = (f"{'env':<22}{'agents':>6}  {'model':<10}{'planner':<12}{'robot':<10}{'trials':>6}"
+    """The result table; rows with config overrides get a column per overridden parameter first."""
+    params = list(dict.fromkeys(k for r in rows for k in r.get("overrides", {})))
+    shown = {p: [_value_text(r.get("overrides", {}).get(p, "-")) for r in rows] for p in params}
+    widths = {p: max(len(p), *(len(v) for v in shown[p])) + 2 for p in params}
+    head = ("".join(f"{p:<{widths[p]}}" for p in params) + f"{'env':<22}{'agents':>6}  {'model':<10}{'planner':<12}{'robot':<10}{'trials':>6}"
             f"{'succ':>6}{'95% CI':>12}{'tout':>6}{'fail':>6}{'f+to':>6}{'hits':>6}{'into':>6}{'strk':>6}"
             f"{'t_goal':>8}{'t_ps':>7}"
             f"{'plan ms':>8}")
     lines = [head, "-" * len(head)]
-    for r in rows:
+    for i, r in enumerate(rows):
         tg = f"{r['mean_time_to_goal']:.1f}" if r["mean_time_to_goal"] is not None else "-"
         ps = f"{r['time_in_personal_space']:.1f}" if r["time_in_personal_space"] is not None else "-"
         pm = f"{1e3 * r['mean_planner_time']:.1f}" if r["mean_planner_time"] is not None else "-"
         lo, hi = r["success_ci95"]
         ci = f"{100 * lo:.0f}-{100 * hi:.0f}%"
-        lines.append(f"{r['env']:<22}{r['agents']:>6}  {r['agent_model']:<10}{r['planner']:<12}{r['robot']:<10}"
+        lead = "".join(f"{shown[p][i]:<{widths[p]}}" for p in params)
+        lines.append(lead + f"{r['env']:<22}{r['agents']:>6}  {r['agent_model']:<10}{r['planner']:<12}{r['robot']:<10}"
                      + f"{r['trials']:>6}"
                      + f"{r['success']:>6}{ci:>12}" + "".join(f"{r[k]:>6}" for k in OUTCOMES[1:])
                      + f"{r['collision_events']:>6}{r['contacts_drove_into']:>6}{r['contacts_struck']:>6}"
@@ -224,13 +220,23 @@ def format_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def write_outputs(rows: list[dict], results: list, args, protocol: dict) -> None:
-    trials = [{"env": s.scenario, "agents": s.agents, "agent_model": s.agent_model, "planner": s.planner,
+def _value_text(value) -> str:
+    return str(value).lower() if isinstance(value, bool) else str(value)
+
+
+def save_json(rows: list[dict], results: list, path: Path, protocol: dict) -> None:
+    """``{"protocol", "results": rows, "trials": [one record per trial, in spec order]}``."""
+    trials = [{**({"overrides": dict(s.overrides)} if s.overrides else {}),
+               "env": s.scenario, "agents": s.agents, "agent_model": s.agent_model, "planner": s.planner,
                "robot": s.robot, "start": s.start, "goal": s.goal, "seed": s.seed, **m.to_dict()} for s, m in results]
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    with open(args.json, "w") as f:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w") as f:
         json.dump({"protocol": protocol, "results": rows, "trials": trials}, f, indent=1)
-    print(f"saved {args.json}")
+    print(f"saved {path}")
+
+
+def write_outputs(rows: list[dict], results: list, args, protocol: dict) -> None:
+    save_json(rows, results, args.json, protocol)
     if not args.no_plots and rows:
         from dynamic_gap.bench_plots import save_plots
 
@@ -247,7 +253,7 @@ def validate_common(args) -> str | None:
         return f"--time-limit must be > 0 (got {args.time_limit})"
     if args.rate <= 0:
         return f"--rate must be > 0 (got {args.rate})"
-    return None
+    return bench_backend.validate(args)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -259,12 +265,12 @@ def run(args: argparse.Namespace) -> int:
         return 2
     specs = make_specs(args.envs, args.agents, args)
     t0 = time.monotonic()
-    results = run_specs(specs, args.workers, "bench envs", not args.quiet)
+    results = run_specs(specs, args.workers, "bench envs", not args.quiet, bench_backend.from_args(args))
     rows = aggregate(results)
     print(format_table(rows))
     protocol = {"envs": args.envs, "agents": args.agents, "planners": args.planners, "robots": args.robots,
                 "agent_models": args.agent_models, "trials": args.trials, "seeds": base_seeds(args),
                 "time_limit": args.time_limit, "rate": args.rate,
-                "workers": args.workers, "wall_time": time.monotonic() - t0}
+                **bench_backend.from_args(args).describe(), "wall_time": time.monotonic() - t0}
     write_outputs(rows, results, args, protocol)
     return 0

@@ -21,13 +21,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import multiprocessing
 import os
 import sys
 import time
 import traceback
 from pathlib import Path
 
+from dynamic_gap import bench_backend
 from dynamic_gap.metrics import OUTCOMES, summarize
 from dynamic_gap.modes import PLANNERS, ROBOTS
 from dynamic_gap.scenarios import CANONICAL, load_scenario
@@ -69,6 +69,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--time-limit", type=float, default=None, help="seconds per trial (default the scenario's)")
     p.add_argument("--rate", type=float, default=10.0, help="planning rate (Hz)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel processes")
+    bench_backend.add_arguments(p)
     p.add_argument("--json", type=Path, default=Path("out/bench_faults.json"), help="result file")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
 
@@ -133,30 +134,27 @@ def run(args: argparse.Namespace) -> int:
     if args.trials < 1 or args.workers < 1 or args.rate <= 0 or bad_limit:
         print("--trials and --workers must be >= 1, --rate and --time-limit > 0", file=sys.stderr)
         return 2
+    if error := bench_backend.validate(args):
+        print(error, file=sys.stderr)
+        return 2
     jobs = [(v, s, p, r, args.seed + k, args.time_limit, args.rate) for v in args.variants
             for s in args.scenarios for p in args.planners for r in args.robots for k in range(args.trials)]
     for s in args.scenarios:  # plan the global paths once, before forking
         load_scenario(s).global_path(0, 0)
     t0 = time.monotonic()
-    records = []
-    if args.workers <= 1:
-        for i, job in enumerate(jobs):
-            records.append(run_one(job))
-            if not args.quiet:
-                print(f"bench faults: {i + 1}/{len(jobs)}", file=sys.stderr)
-    else:
-        methods = multiprocessing.get_all_start_methods()
-        ctx = multiprocessing.get_context("fork" if "fork" in methods else None)
-        with ctx.Pool(min(args.workers, len(jobs))) as pool:
-            for i, record in enumerate(pool.imap(run_one, jobs)):
-                records.append(record)
-                if not args.quiet and (i + 1) % max(1, len(jobs) // 10) == 0:
-                    print(f"bench faults: {i + 1}/{len(jobs)}", file=sys.stderr)
+    done = []
+
+    def progress():
+        done.append(1)
+        if not args.quiet and (len(done) % max(1, len(jobs) // 10) == 0 or len(done) == len(jobs)):
+            print(f"bench faults: {len(done)}/{len(jobs)}", file=sys.stderr)
+
+    records = bench_backend.map_ordered(run_one, jobs, bench_backend.from_args(args), progress)
     rows = aggregate(records)
     print(format_table(rows))
     protocol = {"variants": args.variants, "scenarios": args.scenarios, "planners": args.planners,
                 "robots": args.robots, "trials": args.trials, "seed": args.seed, "time_limit": args.time_limit,
-                "rate": args.rate, "workers": args.workers, "wall_time": time.monotonic() - t0}
+                "rate": args.rate, **bench_backend.from_args(args).describe(), "wall_time": time.monotonic() - t0}
     args.json.parent.mkdir(parents=True, exist_ok=True)
     with open(args.json, "w") as f:
         json.dump({"protocol": protocol, "results": rows, "trials": records}, f, indent=1)

@@ -14,6 +14,7 @@ import argparse
 import sys
 import time
 
+from dynamic_gap import bench_backend
 from dynamic_gap.bench_envs import (
     add_common_arguments,
     aggregate,
@@ -44,12 +45,12 @@ def run(args: argparse.Namespace) -> int:
              for name in args.scenarios for model in args.agent_models for planner in args.planners
              for robot in args.robots for seed in seeds]
     t0 = time.monotonic()
-    results = run_specs(specs, args.workers, "bench scenarios", not args.quiet)
+    results = run_specs(specs, args.workers, "bench scenarios", not args.quiet, bench_backend.from_args(args))
     rows = aggregate(results)
     print(format_table(rows))
     protocol = {"scenarios": args.scenarios, "planners": args.planners, "robots": args.robots,
                 "agent_models": args.agent_models, "trials": args.trials, "seeds": seeds,
                 "time_limit": args.time_limit, "rate": args.rate,
-                "workers": args.workers, "wall_time": time.monotonic() - t0}
+                **bench_backend.from_args(args).describe(), "wall_time": time.monotonic() - t0}
     write_outputs(rows, results, args, protocol)
     return 0

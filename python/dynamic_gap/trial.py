@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Callable
 import numpy as np
 
 from dynamic_gap._core import Planner, PlannerInput, PlannerOutput, Status
+from dynamic_gap.config import apply
 from dynamic_gap.metrics import TrialMetrics, TrialRecorder
 from dynamic_gap.modes import planner_config
 from dynamic_gap.scenarios import Scenario
@@ -40,6 +41,9 @@ class TrialSpec:
     time_limit: float | None = None  # s; None: the scenario's
     rate: float = 10.0               # Hz
     agent_model: str = "open_loop"   # or "reacting" (dynamic_gap.sim.reactive)
+    # planner parameters set on top of the mode's (((dotted name, value), ...), see trial_config):
+    # inside the spec, so they travel with the task to whichever process or machine runs it
+    overrides: tuple = ()
 
 
 def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int, agent_model: str = "open_loop"):
@@ -69,15 +73,18 @@ def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int
     return Simulator(world, agents, bot, Lidar(), seed=seed)
 
 
-def trial_config(scenario: Scenario, planner: str, robot: str):
+def trial_config(scenario: Scenario, planner: str, robot: str, overrides=()):
     """The planner's configuration for a scenario: the mode, the robot model, the scenario's
-    robot radius and velocity limits."""
+    robot radius and velocity limits, then `overrides` ((dotted name, value) pairs or a
+    mapping, as :func:`dynamic_gap.config.apply`; InvalidConfig names a bad one)."""
     config = planner_config(planner, robot)
     rc = config.robot
     rc.radius = scenario.robot.radius
     rc.max_linear_velocity = scenario.robot.max_linear_velocity
     rc.max_angular_velocity = scenario.robot.max_angular_velocity
     config.robot = rc
+    if overrides:
+        return apply(config, dict(overrides))  # validates
     config.validate()
     return config
 
@@ -85,11 +92,12 @@ def trial_config(scenario: Scenario, planner: str, robot: str):
 def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,
               time_limit: float | None = None, rate: float = 10.0,
               observer: Callable[[Observation, PlannerOutput], None] | None = None,
-              faults=None, agent_model: str = "open_loop") -> TrialMetrics:
+              faults=None, agent_model: str = "open_loop", overrides=()) -> TrialMetrics:
     """Runs one trial; calls ``observer(observation, planner_output)`` every cycle if given
     (the ``run`` demo records its frames so); `faults` (a dynamic_gap.sim.faults.FaultLayer)
-    sits between the simulator and the planner."""
-    config = trial_config(scenario, planner, robot)
+    sits between the simulator and the planner; `overrides` as :func:`trial_config` (the
+    simulated robot takes its acceleration limits from the resulting config)."""
+    config = trial_config(scenario, planner, robot, overrides)
     sim = make_simulator(scenario, start, robot, config, seed, agent_model)
     follower = PathFollower(scenario.global_path(start, goal))
     limit = scenario.time_limit if time_limit is None else time_limit
@@ -126,4 +134,4 @@ def run_spec(spec: TrialSpec) -> tuple[TrialSpec, TrialMetrics]:
 
     scenario = load_scenario(spec.scenario, spec.agents)
     return spec, run_trial(scenario, spec.start, spec.goal, spec.planner, spec.robot, spec.seed,
-                           spec.time_limit, spec.rate, agent_model=spec.agent_model)
+                           spec.time_limit, spec.rate, agent_model=spec.agent_model, overrides=spec.overrides)
