@@ -172,10 +172,13 @@ def check_workers(client) -> None:
     trials would not be the ones asked for); warns about another build of the core (compiler
     or flags can change the last bits of floating point, and so outcomes)."""
     mine = fingerprint()
-    theirs = client.run(fingerprint)
+    theirs = client.run(fingerprint, on_error="return")
     if not theirs:
-        raise BackendError("the Dask cluster has no workers (start some with `dask-worker ADDRESS`)")
+        raise BackendError("the Dask cluster has no workers (start some with `dask worker ADDRESS`)")
     for worker, fp in sorted(theirs.items()):
+        if isinstance(fp, BaseException):  # e.g. an older dynamic_gap without this module
+            raise BackendError(f"worker {worker} cannot run this dynamic_gap ({type(fp).__name__}: {fp}): "
+                               "install the same dynamic_gap on every machine")
         for key in ("version", "sources"):
             if fp[key] != mine[key]:
                 raise BackendError(f"worker {worker} runs dynamic_gap {key} {fp[key]}, this machine {mine[key]}: "
