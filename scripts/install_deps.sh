@@ -27,6 +27,8 @@ PACKAGES=(
   python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib python3-yaml
   # reliability: property-based fuzz tests (test/python/test_fuzz_*.py)
   python3-hypothesis
+  # benchmark campaigns on a Dask cluster (`bench ... --backend dask`, docs/benchmark_campaigns.md)
+  python3-distributed
 )
 
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi

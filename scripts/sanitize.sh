@@ -8,6 +8,7 @@
 # -O1 -g1: the sanitizers' recommended optimisation, line tables for the reports, and a
 # build about half as long as -O2 -g. Prints a one-line summary or fails.
 #   SANITIZE_DIR=... (default build_sanitize)   SANITIZE_PYTEST_ARGS="-x test/python/test_scan.py"
+#   SANITIZE_PYTEST_MARKS="" (run the dask tests too; default "not dask")
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 cd "$REPO_ROOT"
@@ -77,8 +78,12 @@ if LD_PRELOAD="$PRELOAD" python3 -c "import ctypes; ctypes.CDLL(None).malloc(100
 fi
 # The outcome floors (closed-loop trials, minutes in a plain build) test the planner's
 # behaviour, which the plain build's pytest run covers; here they would take ten times longer.
+# The `dask` tests (SANITIZE_PYTEST_MARKS, default "not dask") start LocalCluster worker
+# interpreters that inherit the preloaded runtimes: four trivial tasks took 76 s so and the
+# workers outlived the nanny's shutdown timeout; the trials they run are the local backend's,
+# which this run covers; the plain build's pytest run has the dask tests.
 # shellcheck disable=SC2086
-if ! LD_PRELOAD="$PRELOAD" python3 -m pytest -q -p no:cacheprovider \
+if ! LD_PRELOAD="$PRELOAD" python3 -m pytest -q -p no:cacheprovider -m "${SANITIZE_PYTEST_MARKS-not dask}" \
     ${SANITIZE_PYTEST_ARGS:-test/python --ignore=test/python/test_outcome_floors.py} \
     > "$log" 2>&1; then
   tail -n 80 "$log"

@@ -62,8 +62,10 @@ for a in ${WHEEL_PYTEST_ARGS:-test/python}; do
 done
 status=0
 # The outcome floors (minutes of closed-loop trials) check behaviour, not packaging: the
-# colcon pytest run has them.
-"${clean[@]}" DYNAMIC_GAP_REQUIRE_INSTALLED_IN="$OUT/venv" "$py" -m pytest -q -p no:cacheprovider -m "not ros" -rs \
+# colcon pytest run has them. The `dask` tests need Dask distributed, an optional extra
+# (dynamic-gap[dask]) that this venv - the wheel and its test extra only - does not have:
+# deselected here, not skipped, and run by the colcon pytest run (install_deps.sh installs it).
+"${clean[@]}" DYNAMIC_GAP_REQUIRE_INSTALLED_IN="$OUT/venv" "$py" -m pytest -q -p no:cacheprovider -m "not ros and not dask" -rs \
   --ignore="$REPO_ROOT/test/python/test_outcome_floors.py" \
   --junitxml="$OUT/pytest-wheel.xml" "${targets[@]}" > "$OUT/pytest.log" 2>&1 || status=$?
 if [ "$status" -ne 0 ]; then
