@@ -2,24 +2,14 @@
 backend's trials, in spec order; option errors are one line and exit code 2; workers that
 run another dynamic_gap are refused."""
 
-import importlib.util
 import json
 import time
 
 import pytest
+from dask_support import needs_dask
 
 from dynamic_gap import bench_backend
 from dynamic_gap.__main__ import main
-
-HAVE_DASK = importlib.util.find_spec("distributed") is not None
-_skip_without_dask = pytest.mark.skipif(
-    not HAVE_DASK, reason="Dask distributed cannot be imported (Debian: python3-distributed, installed by "
-                          "scripts/install_deps.sh)")
-
-
-def needs_dask(test):
-    """Marks a test `dask` (deselectable) and skips it, saying why, where Dask is missing."""
-    return pytest.mark.dask(_skip_without_dask(test))
 
 
 def _simulated(trials):

@@ -1,15 +1,14 @@
 """``bench sweep PARAM=v1,v2,...``: parsing, one-line errors naming the parameter and value,
 and the swept value really reaching the trials (run in worker processes)."""
 
-import importlib.util
 import json
 
 import pytest
+from dask_support import DASK_MARKS
 
 from dynamic_gap.__main__ import main
 from dynamic_gap.bench_sweep import SweepError, combinations, parse_sweep
 
-HAVE_DASK = importlib.util.find_spec("distributed") is not None
 SMALL = ["--envs", "empty", "--agents", "0", "--planners", "dgap+", "--robots", "holonomic", "--trials", "1",
          "--time-limit", "5", "--quiet"]
 
@@ -63,9 +62,7 @@ def test_a_bad_name_or_value_is_one_line_naming_it_and_exit_2(capsys, tmp_path, 
 
 @pytest.mark.parametrize("backend", [
     ["--workers", "2"],
-    pytest.param(["--backend", "dask", "--dask-workers", "2"], marks=[
-        pytest.mark.dask, pytest.mark.skipif(not HAVE_DASK, reason="Dask distributed cannot be imported (Debian: "
-                                             "python3-distributed, installed by scripts/install_deps.sh)")]),
+    pytest.param(["--backend", "dask", "--dask-workers", "2"], marks=DASK_MARKS),
 ])
 def test_the_swept_value_reaches_the_trials_in_worker_processes(tmp_path, backend):
     """robot.max_linear_velocity caps the planner's command, so a trial at 0.2 m/s cannot
