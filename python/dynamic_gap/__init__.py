@@ -4,8 +4,16 @@ Every stage of the C++ core is available here (compiled as ``dynamic_gap._core``
 pure-Python modules add synthetic scenes, plotting and the command line.
 """
 
-from dynamic_gap._core import *  # noqa: F401,F403 - the core's API is the package's API
-from dynamic_gap._core import InvalidConfig, InvalidInput  # noqa: F401 - named for linters
+from pkgutil import extend_path
+
+# A catkin devel space splits the package: its compiled core in devel/, the sources here. A
+# process started with this directory first on sys.path (a spawned Dask worker inherits the
+# parent's sys.path) must still find the core: every `dynamic_gap` directory on sys.path is
+# part of the package.
+__path__ = extend_path(__path__, __name__)
+
+from dynamic_gap._core import *  # noqa: E402,F401,F403 - the core's API is the package's API
+from dynamic_gap._core import InvalidConfig, InvalidInput  # noqa: E402,F401 - named for linters
 
 
 def _version() -> str:

@@ -158,11 +158,17 @@ def fingerprint() -> dict:
     import dynamic_gap
     from dynamic_gap import _core
 
-    root = Path(dynamic_gap.__file__).resolve().parent
+    # Every directory of the package, in any order (a catkin devel space splits it: core in
+    # devel/, sources in the checkout, and a spawned worker lists the two the other way round).
+    entries = []
+    for root in sorted({Path(p).resolve() for p in dynamic_gap.__path__}):
+        for f in root.rglob("*"):
+            if f.is_file() and f.suffix not in (".pyc", ".so"):
+                entries.append((str(f.relative_to(root)), hashlib.sha256(f.read_bytes()).hexdigest()))
     core = Path(_core.__file__).resolve()
     sources = hashlib.sha256()
-    for f in sorted(p for p in root.rglob("*") if p.is_file() and p.suffix not in (".pyc", ".so")):
-        sources.update(str(f.relative_to(root)).encode() + b"\0" + f.read_bytes())
+    for name, digest in sorted(entries):
+        sources.update(name.encode() + b"\0" + digest.encode())
     return {"version": dynamic_gap.__version__, "sources": sources.hexdigest()[:16],
             "core": hashlib.sha256(core.read_bytes()).hexdigest()[:16]}
 

@@ -112,10 +112,12 @@ def test_fingerprint_changes_with_a_source_file(tmp_path, monkeypatch):
 
     import dynamic_gap
 
+    import dynamic_gap.scenarios
+
     root = tmp_path / "dynamic_gap"
-    shutil.copytree(bench_backend.Path(dynamic_gap.__file__).parent, root,
-                    ignore=shutil.ignore_patterns("__pycache__", "*.so"))
-    monkeypatch.setattr(dynamic_gap, "__file__", str(root / "__init__.py"))
+    sources = bench_backend.Path(dynamic_gap.scenarios.__file__).resolve().parents[1]  # also in a devel space
+    shutil.copytree(sources, root, ignore=shutil.ignore_patterns("__pycache__", "*.so"))
+    monkeypatch.setattr(dynamic_gap, "__path__", [str(root)])
     before = bench_backend.fingerprint()["sources"]
     scenario = root / "scenarios" / "intersection.yaml"
     scenario.write_text(scenario.read_text() + "\n# changed\n")
