@@ -1,0 +1,126 @@
+# The one table of dynamic_gap's parameters. Everything else is made from it or checked
+# against it (docs/parameters.md says how): the ROS loader's rows and the ROS layer's struct
+# and validation (generated at build time), cfg/DynamicGap.cfg (reads this file), the Python
+# YAML loader, the `params` command and docs/parameters.md (generated, a test compares).
+# It lives in the Python package because the package reads it at run time (pip wheel, catkin
+# and colcon installs all ship package data); the C++ build reads it from the source tree.
+#
+# One line per parameter, `name: {fields}`:
+#   type         double | int | bool | string | enum (enum: `values`, the canonical spellings
+#                printed everywhere, and `aliases` accepted on input)
+#   default      must equal the C++ struct's default (core) -- test_parameter_table.py checks
+#   unit         SI unit, omitted for dimensionless
+#   range        interval of valid values, "(0, inf)", "[0, pi)"; pi and 2*pi allowed; the
+#                core's validate() enforces it (checked by a test at both ends)
+#   constraint   a rule involving another parameter (validate() enforces it)
+#   derived_from the planner overwrites this copy from the named parameter(s): not settable
+#                in effect, shown for completeness
+#   run_time     startup         read once at start-up
+#                keeps_tracks    dynamic_reconfigure applies it between cycles, tracks kept
+#                restarts_tracks dynamic_reconfigure applies it; the gap tracks restart
+#                                (perception parameters: the filters were built with them)
+#   scope        (ros section) both | node (dynamic_gap_node only) | plugin (move_base only)
+#   description  one line
+#
+# core: fields of the C++ PlannerConfig (cpp/include/dynamic_gap/planner.hpp), by dotted name.
+# ros:  the ROS layer's own parameters (dynamic_gap_node and the move_base plugin); a group
+#       of them (markers.*) becomes a C++ struct named in ros_groups.
+core:
+  mode: {type: enum, values: [dgap+, dgap, static-gap], aliases: {dynamic_gap_plus: dgap+, dynamic_gap: dgap, static_gap: static-gap}, default: dgap+, run_time: startup, description: "planner variant: dgap+ (the paper's), dgap (earlier version: tubes end at the first change, no ungaps), static-gap (all velocities zero)"}
+  robot.model: {type: enum, values: [holonomic, differential_drive], aliases: {diffdrive: differential_drive}, default: holonomic, run_time: startup, description: "holonomic or differential_drive (alias diffdrive); copied into rollout.model and control.model"}
+  robot.radius: {type: double, default: 0.2, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "inscribed robot radius r_inscr"}
+  robot.inflation_ratio: {type: double, default: 1.5, range: "[1, inf)", run_time: keeps_tracks, description: "tau_infl >= 1: r_infl = tau_infl * r_inscr"}
+  robot.max_linear_velocity: {type: double, default: 0.4, unit: m/s, range: "(0, inf)", run_time: keeps_tracks, description: "speed limit, also the planning speed v_e"}
+  robot.max_angular_velocity: {type: double, default: 0.8, unit: rad/s, range: "(0, inf)", run_time: keeps_tracks, description: "yaw-rate limit"}
+  horizon.horizon: {type: double, default: 5.0, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "planning horizon T"}
+  horizon.step: {type: double, default: 0.5, unit: s, range: "(0, inf)", constraint: <= horizon.horizon, run_time: keeps_tracks, description: "trajectory sample and propagated-scan spacing"}
+  goal.waypoint_distance: {type: double, default: 2.0, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "local waypoint p*: first path point at least this far, else the goal"}
+  goal.xy_tolerance: {type: double, default: 0.2, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "goal reached within this distance"}
+  perception.scan.max_fill_beams: {type: int, default: 3, unit: beams, range: "[0, inf)", run_time: restarts_tracks, description: "invalid runs up to this long take the nearer neighbour; longer ones are unknown (obstacle)"}
+  perception.detection.min_gap_width: {type: double, default: 0.0, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "entrance width a gap needs to be kept"}
+  perception.detection.keep_swept_span: {type: double, default: 3.141592653589793, unit: rad, range: "(0, 2*pi]", run_time: restarts_tracks, description: "swept gaps at least this wide are kept whatever their chord"}
+  perception.ungap.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "v_min: a gap point faster than this is dynamic"}
+  perception.association.max_distance: {type: double, default: 1.0, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "tau_assoc: farther matches start a new filter"}
+  perception.association.max_point_speed: {type: double, default: 3.0, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "fastest a gap point moves (speed gate; 0 = off)"}
+  perception.association.gate_margin: {type: double, default: 0.15, unit: m, range: "[0, inf)", run_time: restarts_tracks, description: "measurement slack of the speed gate"}
+  perception.estimation.process_noise: {type: double, default: 0.1, unit: m^2/s^3, range: "[0, inf)", run_time: restarts_tracks, description: "EKF white-acceleration spectral density (how fast a point may change velocity)"}
+  perception.estimation.range_noise: {type: double, default: 0.03, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "EKF range measurement std"}
+  perception.estimation.bearing_noise: {type: double, default: 0.012, unit: rad, range: "(0, inf)", run_time: restarts_tracks, description: "EKF bearing measurement std"}
+  perception.estimation.initial_position_std: {type: double, default: 0.1, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new filter's position"}
+  perception.estimation.initial_velocity_std: {type: double, default: 1.0, unit: m/s, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new filter's velocity about the static prior"}
+  perception.ego_acceleration.filter_time_constant: {type: double, default: 0.1, unit: s, range: "[0, inf)", run_time: restarts_tracks, description: "low-pass on the acceleration derived from odometry (0 = none)"}
+  perception.max_scan_interval: {type: double, default: 0.5, unit: s, range: "(0, inf)", run_time: restarts_tracks, description: "tracks are restarted after a longer silence between scans"}
+  manipulation.robot_radius: {type: double, default: 0.2, unit: m, range: "(0, inf)", derived_from: robot.radius, run_time: startup, description: "copy of robot.radius"}
+  manipulation.inflation_ratio: {type: double, default: 1.5, range: "[1, inf)", derived_from: robot.inflation_ratio, run_time: startup, description: "copy of robot.inflation_ratio"}
+  manipulation.radial_conversion_angle: {type: double, default: 1.0, unit: rad, range: "[0, pi)", run_time: keeps_tracks, description: "pivot of a radial gap's far point about the near point"}
+  manipulation.max_convex_span: {type: double, default: 3.0, unit: rad, range: "(0, pi)", run_time: keeps_tracks, description: "largest span (< pi) a manipulated gap keeps"}
+  manipulation.max_inflation_angle: {type: double, default: 1.2217304763960306, unit: rad, range: "(0, pi/2)", run_time: keeps_tracks, description: "gaps with a point whose inflation angle asin(r_infl/range) exceeds it are dropped (h = r_infl/cos, unbounded near r_infl)"}
+  propagation.horizon: {type: double, default: 5.0, unit: s, range: "(0, inf)", derived_from: horizon.horizon, run_time: startup, description: "copy of horizon.horizon"}
+  propagation.step: {type: double, default: 0.1, unit: s, range: "(0, inf)", constraint: <= horizon.step (the planner uses the smaller), run_time: keeps_tracks, description: "gap propagation step (events shorter than it can be missed); at most horizon.step"}
+  propagation.event_tolerance: {type: double, default: 0.001, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "precision of event times (bisection)"}
+  propagation.truncate_at_first_change: {type: bool, default: false, derived_from: mode (dgap), run_time: startup, description: "copy of mode (dgap)"}
+  feasibility.lifespan_margin: {type: double, default: 0.2, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "intercept must happen this long before the gap dies"}
+  feasibility.require_passing: {type: bool, default: true, run_time: keeps_tracks, description: "the robot must pass between the gap points, not round one"}
+  feasibility.reject_beyond_horizon: {type: bool, default: false, run_time: keeps_tracks, description: "treat the horizon as the end of the last gap (t_f = T)"}
+  rollout.step: {type: double, default: 0.5, unit: s, range: "(0, inf)", derived_from: horizon.step, run_time: startup, description: "copy of horizon.step"}
+  rollout.horizon: {type: double, default: 5.0, unit: s, range: "(0, inf)", derived_from: horizon.horizon, run_time: startup, description: "copy of horizon.horizon"}
+  rollout.max_speed: {type: double, default: 0.4, unit: m/s, range: "(0, inf)", derived_from: robot.max_linear_velocity, run_time: startup, description: "copy of robot.max_linear_velocity"}
+  rollout.model: {type: enum, values: [holonomic, differential_drive], aliases: {diffdrive: differential_drive}, default: holonomic, derived_from: robot.model, run_time: startup, description: "copy of robot.model"}
+  rollout.max_angular_velocity: {type: double, default: 0.8, unit: rad/s, range: "(0, inf)", derived_from: robot.max_angular_velocity, run_time: startup, description: "copy of robot.max_angular_velocity"}
+  rollout.heading_gain: {type: double, default: 4.0, unit: 1/s, range: "(0, inf)", run_time: keeps_tracks, description: "unicycle rollout heading gain"}
+  rollout.integration_step: {type: double, default: 0.05, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "unicycle rollout integration step"}
+  rollout.pass_distance: {type: double, default: 0.0, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "distance driven through the gap past the intercept"}
+  rollout.trail_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "ungap trailing gain"}
+  scan_propagation.step: {type: double, default: 0.5, unit: s, range: "(0, inf)", derived_from: horizon.step, run_time: startup, description: "copy of horizon.step"}
+  scan_propagation.horizon: {type: double, default: 5.0, unit: s, range: "[0, inf)", derived_from: horizon.horizon, run_time: startup, description: "copy of horizon.horizon"}
+  scan_propagation.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: keeps_tracks, description: "a gap point slower than this is static in propagated scans"}
+  scan_propagation.surface_jump: {type: double, default: 0.3, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "neighbouring beams closer in range than this are one surface"}
+  scoring.terminal_weight: {type: double, default: 1.0, unit: 1/m, range: "[0, inf)", run_time: keeps_tracks, description: "w: weight of the distance from p[N] to p*"}
+  scoring.obstacle_weight: {type: double, default: 1.0, range: "[0, inf)", run_time: keeps_tracks, description: "c_obs: obstacle cost just outside r_infl"}
+  scoring.obstacle_decay: {type: double, default: 5.0, unit: 1/m, range: "[0, inf)", run_time: keeps_tracks, description: "w2: decay rate of the obstacle cost"}
+  scoring.inflated_radius: {type: double, default: 0.3, unit: m, range: "(0, inf)", derived_from: "robot.radius * robot.inflation_ratio", run_time: startup, description: "copy of robot.radius * robot.inflation_ratio"}
+  scoring.max_distance: {type: double, default: 0.5, unit: m, range: "(0, inf)", constraint: "> robot.radius * robot.inflation_ratio", run_time: keeps_tracks, description: "r_max: obstacle cost is 0 beyond (must exceed r_infl)"}
+  scoring.social_weight: {type: double, default: 0.0, range: "[0, inf)", run_time: keeps_tracks, description: "relative-velocity cost weight (0 = off; > 0 is DGap+Social)"}
+  scoring.social_radius: {type: double, default: 1.0, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "moving points farther than this do not count for a pose"}
+  switching.finish_time_margin: {type: double, default: 0.0, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "trajectory finished this long before its end"}
+  switching.finish_distance: {type: double, default: 0.1, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "... or within this distance of its last point"}
+  switching.rescore_lookahead: {type: double, default: 1.0, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "the kept trajectory is re-scored over at least this long"}
+  control.model: {type: enum, values: [holonomic, differential_drive], aliases: {diffdrive: differential_drive}, default: holonomic, derived_from: robot.model, run_time: startup, description: "copy of robot.model"}
+  control.max_linear_velocity: {type: double, default: 0.4, unit: m/s, range: "(0, inf)", derived_from: robot.max_linear_velocity, run_time: startup, description: "copy of robot.max_linear_velocity"}
+  control.max_angular_velocity: {type: double, default: 0.8, unit: rad/s, range: "(0, inf)", derived_from: robot.max_angular_velocity, run_time: startup, description: "copy of robot.max_angular_velocity"}
+  control.max_linear_acceleration: {type: double, default: 1.0, unit: m/s^2, range: "(0, inf)", run_time: keeps_tracks, description: "linear acceleration limit"}
+  control.max_angular_acceleration: {type: double, default: 2.0, unit: rad/s^2, range: "(0, inf)", run_time: keeps_tracks, description: "angular acceleration limit"}
+  control.control_period: {type: double, default: 0.2, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "time a command is held (acceleration limits allow a * period)"}
+  control.position_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "holonomic tracking position gain"}
+  control.heading_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "holonomic tracking heading gain"}
+  control.gain_x: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "Kanayama gain on the along-track error"}
+  control.gain_y: {type: double, default: 6.0, unit: 1/m^2, range: "[0, inf)", run_time: keeps_tracks, description: "Kanayama gain on the cross-track error"}
+  control.gain_theta: {type: double, default: 5.0, unit: 1/m, range: "[0, inf)", run_time: keeps_tracks, description: "Kanayama gain on the heading error"}
+  control.look_ahead: {type: double, default: 0.5, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "diff drive: trajectory point this far ahead decides rotating in place"}
+  control.rotate_in_place_angle: {type: double, default: 1.2, unit: rad, range: "(0, pi]", run_time: keeps_tracks, description: "rotate in place when that point's bearing exceeds this"}
+  control.position_tolerance: {type: double, default: 0.1, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "no rotation in place for a point nearer than this"}
+  projection.enabled: {type: bool, default: true, run_time: keeps_tracks, description: "safety filter (projection operator) on"}
+  projection.unsafe_radius: {type: double, default: 0.35, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "r_u: inside it the approach to the nearest obstacle is removed (holonomic) or scaled by 1 - n_x^2 (diffdrive)"}
+  projection.zero_radius: {type: double, default: 1.0, unit: m, range: "(0, inf)", constraint: "> projection.unsafe_radius", run_time: keeps_tracks, description: "r_z: the filter does nothing beyond it"}
+  projection.join_distance: {type: double, default: 0.1, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "scan points closer than this are one surface"}
+  projection.check_time: {type: double, default: 0.2, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "look-ahead of the filter's check"}
+  projection.min_clearance: {type: double, default: 0.3, unit: m, range: "(0, inf)", derived_from: "robot.radius * robot.inflation_ratio", run_time: startup, description: "r_c: the filter never lets the robot closer"}
+ros:
+  base_frame: {type: string, default: base_link, scope: both, run_time: startup, description: "robot frame: scans are transformed into it (tf), commands are in it"}
+  odom_frame: {type: string, default: odom, scope: both, run_time: startup, description: "odometry frame: goals and paths are kept in it (tf)"}
+  scan_timeout: {type: double, default: 0.5, unit: s, range: "(0, inf)", scope: both, run_time: startup, description: "a scan older than this stops the robot (zero command, reason logged)"}
+  odom_timeout: {type: double, default: 0.5, unit: s, range: "(0, inf)", scope: both, run_time: startup, description: "odometry older than this stops the robot"}
+  plan_rate: {type: double, default: 10.0, unit: Hz, range: "(0, inf)", scope: node, run_time: startup, description: "at most this many planning cycles per second, each right after a scan (every scan is perceived); the plugin runs at move_base's controller_frequency"}
+  yaw_goal_tolerance: {type: double, default: 0.2, unit: rad, range: "(0, inf)", scope: plugin, run_time: startup, description: "isGoalReached also needs the yaw within this (move_base's convention)"}
+  transform_tolerance: {type: double, default: 0.2, unit: s, range: "(0, inf)", scope: both, run_time: startup, description: "a tf lookup (laser, goal/path frame) may be this much older than the data"}
+  markers.enabled: {type: bool, default: true, scope: both, run_time: startup, description: "MarkerArray on ~markers (built only while subscribed)"}
+  markers.raw_gaps: {type: bool, default: true, scope: both, run_time: startup, description: "detected gaps before simplification (grey)"}
+  markers.simplified_gaps: {type: bool, default: true, scope: both, run_time: startup, description: "simplified, tracked gaps with their velocities (blue)"}
+  markers.manipulated_gaps: {type: bool, default: true, scope: both, run_time: startup, description: "manipulated (converted, inflated) gaps (green)"}
+  markers.ungaps: {type: bool, default: true, scope: both, run_time: startup, description: "ungaps (orange; receding ones red)"}
+  markers.tubes: {type: bool, default: true, scope: both, run_time: startup, description: "gap tubes: each predicted gap at its start time, height = time"}
+  markers.goals: {type: bool, default: true, scope: both, run_time: startup, description: "gap goals of the feasible tubes and the local waypoint p*"}
+  markers.candidates: {type: bool, default: true, scope: both, run_time: startup, description: "candidate trajectories (unsafe ones red)"}
+  markers.chosen: {type: bool, default: true, scope: both, run_time: startup, description: "the tracked trajectory (thick green)"}
+ros_groups:
+  markers: MarkerSwitches
