@@ -108,19 +108,22 @@ def run_drive_command(args: argparse.Namespace) -> int:
 
 
 def add_params_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--yaml", type=Path, help="show the values this YAML file gives instead of the defaults")
+    p.add_argument("--yaml", type=Path, help="show the values this planner YAML file (dynamic_gap_node's or the "
+                   "move_base plugin's) gives instead of the defaults")
 
 
 def run_params_command(args: argparse.Namespace) -> int:
-    """Prints every planner parameter by its dotted name, with its value."""
-    from dynamic_gap import PlannerConfig
-    from dynamic_gap import config as cfg
+    """Prints every parameter with its value as a planner YAML file (it loads back)."""
+    from dynamic_gap._core import InvalidConfig
+    from dynamic_gap.parameter_dump import dump_parameters
+    from dynamic_gap.ros.planner_params import planner_parameters, read_planner_yaml
 
-    c = PlannerConfig()
-    if args.yaml:
-        c = cfg.load_yaml(args.yaml, c)
-    for name, value in cfg.flatten(c):
-        print(f"{name} = {value}")
+    try:
+        config, ros = read_planner_yaml(args.yaml, "any") if args.yaml else planner_parameters({}, "any")
+    except InvalidConfig as e:
+        print(f"params: {e}", file=sys.stderr)
+        return 2
+    sys.stdout.write(dump_parameters(config, ros))
     return 0
 
 

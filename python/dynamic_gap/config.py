@@ -2,8 +2,10 @@
 (C++ fields, Python attributes, ROS parameters): ``estimation.process_noise`` is
 ``config.estimation.process_noise``.
 
-Unknown names are errors (a typo in a YAML file must not be silently ignored), values are
-checked by the C++ ``validate()`` of the config, whose message names the field and value.
+Unknown names are errors (a typo in a YAML file must not be silently ignored; the nearest
+known name is suggested), values are checked by the C++ ``validate()`` of the config, whose
+message names the field and value. Enumerations (mode, robot.model) take the spellings of
+parameters.yaml, the canonical one or an alias, in any case.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from dynamic_gap._core import InvalidConfig
+from dynamic_gap.parameter_table import table
 
 
 def _fields(obj: Any) -> list[str]:
@@ -37,14 +40,16 @@ def _coerce(name: str, current: Any, value: Any) -> Any:
     """The value in the type of the parameter's default; a bool must be a bool (YAML's
     yes/no included), an int must be integral."""
     members = getattr(type(current), "__members__", None)
-    if members is not None:  # a bound enum: YAML gives its name, any case
+    if members is not None:  # a bound enum: the table's spellings
         if isinstance(value, type(current)):
             return value
-        key = str(value).upper()
-        if key not in members:
-            names = ", ".join(n.lower() for n in members)
-            raise InvalidConfig(f"{name} must be one of {names} (got {value!r})")
-        return members[key]
+        rows = table().parameters  # a stage config applied alone has a shorter name
+        row = rows.get(name) or next(r for n, r in rows.items() if r.type == "enum" and n.endswith("." + name))
+        try:
+            wanted = row.canonical(value)
+        except ValueError as e:
+            raise InvalidConfig(str(e)) from None
+        return next(m for key, m in members.items() if row.canonical(key) == wanted)
     if isinstance(current, bool):
         if not isinstance(value, bool):
             raise InvalidConfig(f"{name} must be true or false (got {value!r})")
@@ -69,8 +74,10 @@ def apply(config: Any, values: Mapping[str, Any], prefix: str = "") -> Any:
     for key, value in values.items():
         head, _, rest = str(key).partition(".")
         if head not in _fields(config):
+            near = table().nearest(f"{prefix}{key}")
+            hint = f"did you mean '{near}'? " if near else ""
             known = ", ".join(sorted(_fields(config)))
-            raise InvalidConfig(f"unknown parameter '{prefix}{key}' (known here: {known})")
+            raise InvalidConfig(f"unknown parameter '{prefix}{key}' ({hint}known here: {known})")
         target = getattr(config, head)
         if rest:
             apply(target, {rest: value}, f"{prefix}{head}.")
@@ -88,11 +95,11 @@ def apply(config: Any, values: Mapping[str, Any], prefix: str = "") -> Any:
 
 
 def load_yaml(path: str | Path, config: Any) -> Any:
-    """Reads a YAML file of parameters into `config` (see `apply`)."""
-    import yaml
+    """Reads a YAML file of core parameters into `config` (see `apply`); errors name the file."""
+    from dynamic_gap.parameter_file import read_parameter_file
 
-    with open(path) as f:
-        data = yaml.safe_load(f) or {}
-    if not isinstance(data, Mapping):
-        raise InvalidConfig(f"{path}: the top level must be a mapping of parameters")
-    return apply(config, data)
+    data = read_parameter_file(path)
+    try:
+        return apply(config, data)
+    except InvalidConfig as e:
+        raise InvalidConfig(f"{path}: {e}") from None

@@ -161,3 +161,33 @@ TEST(Planner, BlockedEverywhereStops) {
   EXPECT_EQ(out.command.linear_velocity, Vec2::Zero());
   EXPECT_EQ(out.command.angular_velocity, 0.0);
 }
+
+TEST(Planner, RetuneKeepsTheTracksThePerceptionAndTheTrackedTrajectory) {
+  // dynamic_reconfigure of a planning parameter must not cost the robot its tracks: a new
+  // Planner would have perceived nothing and would start a new trajectory.
+  Planner p;
+  const PlannerOutput first = p.update(input(room(), 0.0, {{4.0, 0.0}}));
+  ASSERT_EQ(first.status, Status::Ok) << first.reason;
+  ASSERT_TRUE(first.switched);
+  PlannerConfig c;
+  c.robot.max_linear_velocity = 0.3;
+  c.switching.finish_distance = 0.25;
+  c.perception.estimation.range_noise = 0.5;  // a perception change: not retune's to apply
+  p.retune(c);
+  EXPECT_TRUE(p.perceived().has_value());
+  EXPECT_EQ(p.config().switching.finish_distance, 0.25);
+  EXPECT_EQ(p.config().control.max_linear_velocity, 0.3);  // shared fields resolved again
+  EXPECT_EQ(p.config().perception.estimation.range_noise, PlannerConfig{}.perception.estimation.range_noise);
+  // Planning straight away works on the kept perception, and keeps the tracked trajectory.
+  const PlannerOutput second = p.plan(Pose2{}, {{4.0, 0.0}}, 0.0);
+  ASSERT_EQ(second.status, Status::Ok) << second.reason;
+  EXPECT_FALSE(second.switched);
+}
+
+TEST(Planner, RetuneRejectsAnInvalidConfigAndKeepsTheOldOne) {
+  Planner p;
+  PlannerConfig c;
+  c.scoring.max_distance = 0.1;  // not beyond r_infl = 0.3
+  EXPECT_THROW(p.retune(c), InvalidConfig);
+  EXPECT_EQ(p.config().scoring.max_distance, PlannerConfig{}.scoring.max_distance);
+}

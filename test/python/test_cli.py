@@ -68,8 +68,8 @@ def test_drive_reaches_the_goal_and_saves_a_figure(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_params_lists_dotted_names():
+def test_params_lists_every_parameter_as_yaml():
     result = run_cli("params")
     assert result.returncode == 0, result.stderr
-    assert re.search(r"^robot\.radius = 0\.2$", result.stdout, re.M)
-    assert re.search(r"^perception\.estimation\.process_noise = 0\.1$", result.stdout, re.M)
+    assert re.search(r"^robot:\n(  .*\n)*  radius: 0\.2  # m", result.stdout, re.M)
+    assert re.search(r"^    process_noise: 0\.1  # m\^2/s\^3", result.stdout, re.M)

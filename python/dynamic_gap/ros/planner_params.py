@@ -2,13 +2,11 @@
 Python, so a launch file's YAML is validated by the same core config the C++ node uses.
 
 A planner YAML holds the core config's parameters nested by their dotted names
-(``robot: {radius: 0.2}`` is ``robot.radius``), ``mode`` by the planner names the C++ node
-reads (dgap+, dgap, static-gap), and the ROS layer's own parameters (frames, timeouts,
-markers: the rows of ros/src/parameters.cpp's table, checked against the built
-``dynamic_gap_parameters`` by test_launch_configs.py). Stricter than the C++ loader, which
-ignores names outside its groups: here every name must be known, so a launch file cannot
-carry a parameter that silently does nothing.
-ROS-free: tests and tools call :func:`validate_planner_params` on plain mappings.
+(``robot: {radius: 0.2}`` is ``robot.radius``) and the ROS layer's own parameters (frames,
+timeouts, markers): both sections of parameters.yaml, the one table the C++ loader is
+generated from. Stricter than the C++ loader, which ignores names outside its groups: here
+every name must be known, so a launch file cannot carry a parameter that silently does
+nothing. ROS-free: tests and tools call :func:`validate_planner_params` on plain mappings.
 """
 
 from __future__ import annotations
@@ -21,45 +19,39 @@ from typing import Any
 from dynamic_gap._core import InvalidConfig, PlannerConfig
 from dynamic_gap.config import apply
 from dynamic_gap.modes import planner_config
+from dynamic_gap.parameter_file import read_parameter_file
+from dynamic_gap.parameter_table import Parameter, table
 
-#: `mode` values of the ROS parameters (the C++ node's parse_mode).
-MODES = ("dgap+", "dgap", "static-gap")
-#: robot.model aliases the C++ loader accepts besides the enum names.
-MODEL_ALIASES = {"diffdrive": "differential_drive"}
-
-
-def _frame(name: str, v: Any) -> None:
-    if not isinstance(v, str) or not v:
-        raise InvalidConfig(f"{name} must be a non-empty frame name (got {v!r})")
-
-
-def _positive(name: str, v: Any) -> None:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0):
-        raise InvalidConfig(f"{name} must be a finite number > 0 (got {v!r})")
-
-
-def _flag(name: str, v: Any) -> None:
-    if not isinstance(v, bool):
-        raise InvalidConfig(f"{name} must be true or false (got {v!r})")
-
-
-#: Per-kind marker switches, markers.<kind>.
-MARKER_KINDS = ("raw_gaps", "simplified_gaps", "manipulated_gaps", "ungaps", "tubes", "goals", "candidates",
-                "chosen")
+_ROS = table().section("ros")
+#: `mode` values, canonical spellings (aliases are accepted on input too).
+MODES = table().parameters["mode"].values
 #: The ROS layer's parameters shared by the node and the plugin.
-ROS_LAYER = {
-    "base_frame": _frame,
-    "odom_frame": _frame,
-    "scan_timeout": _positive,
-    "odom_timeout": _positive,
-    "transform_tolerance": _positive,
-    "markers.enabled": _flag,
-    **{f"markers.{k}": _flag for k in MARKER_KINDS},
-}
+ROS_LAYER = {p.name: p for p in _ROS if p.scope == "both"}
 #: Only dynamic_gap_node plans on its own timer; move_base sets the plugin's rate.
-NODE_ONLY = {"plan_rate": _positive}
+NODE_ONLY = {p.name: p for p in _ROS if p.scope == "node"}
 #: Only the plugin answers move_base's isGoalReached, which checks the yaw too.
-PLUGIN_ONLY = {"yaw_goal_tolerance": _positive}
+PLUGIN_ONLY = {p.name: p for p in _ROS if p.scope == "plugin"}
+#: Per-kind marker switches, markers.<kind>.
+MARKER_KINDS = tuple(n.split(".", 1)[1] for n in ROS_LAYER if n.startswith("markers.") and n != "markers.enabled")
+KINDS = ("node", "plugin", "any")
+
+
+def check_ros_value(p: Parameter, value: Any) -> Any:
+    """A ROS-layer value checked against its row (type and range); InvalidConfig otherwise."""
+    if p.type == "string":
+        if not isinstance(value, str) or not value:
+            raise InvalidConfig(f"{p.name} must be a non-empty frame name (got {value!r})")
+    elif p.type == "bool":
+        if not isinstance(value, bool):
+            raise InvalidConfig(f"{p.name} must be true or false (got {value!r})")
+    elif p.type in ("double", "int"):
+        number = not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+        if p.type == "int" and number:
+            number = float(value).is_integer()
+        if not number or (p.range is not None and not p.range.contains(value)):
+            rule = p.range.describe() if p.range is not None else "finite"
+            raise InvalidConfig(f"{p.name} must be a finite number {rule} (got {value!r})")
+    return value
 
 
 def flatten_mapping(data: Mapping, prefix: str = "") -> Iterator[tuple[str, Any]]:
@@ -72,21 +64,26 @@ def flatten_mapping(data: Mapping, prefix: str = "") -> Iterator[tuple[str, Any]
             yield name, value
 
 
-def validate_planner_params(data: Mapping, kind: str = "node") -> PlannerConfig:
-    """The PlannerConfig a planner parameter mapping gives (kind: "node" or "plugin"); an
-    unknown name or a bad value raises InvalidConfig naming the parameter and the value."""
-    if kind not in ("node", "plugin"):
-        raise ValueError(f"kind must be node or plugin (got {kind!r})")
-    ros = {**ROS_LAYER, **(NODE_ONLY if kind == "node" else PLUGIN_ONLY)}
+def planner_parameters(data: Mapping, kind: str = "node") -> tuple[PlannerConfig, dict[str, Any]]:
+    """The PlannerConfig and the ROS-layer values (every row, defaults filled in) a planner
+    parameter mapping gives. kind: "node", "plugin" or "any" (either's ROS parameters, for
+    tools that read both kinds of file); an unknown name or a bad value raises InvalidConfig
+    naming the parameter and the value."""
+    if kind not in KINDS:
+        raise ValueError(f"kind must be one of {', '.join(KINDS)} (got {kind!r})")
+    ros = {**ROS_LAYER, **({} if kind == "plugin" else NODE_ONLY), **({} if kind == "node" else PLUGIN_ONLY)}
+    ros_values = {p.name: p.default for p in _ROS}
     core: dict[str, Any] = {}
-    mode = "dgap+"
+    mode = table().parameters["mode"]
+    canonical_mode = mode.default
     for name, value in flatten_mapping(data):
         if name == "mode":
-            if value not in MODES:
-                raise InvalidConfig(f"mode must be one of {', '.join(MODES)} (got {value!r})")
-            mode = value
+            try:
+                canonical_mode = mode.canonical(value)
+            except ValueError as e:
+                raise InvalidConfig(str(e)) from None
         elif name in ros:
-            ros[name](name, value)
+            ros_values[name] = check_ros_value(ros[name], value)
         elif name in NODE_ONLY:
             raise InvalidConfig(f"{name} is a dynamic_gap_node parameter; the move_base plugin has none such "
                                 f"(move_base's controller_frequency sets its rate)")
@@ -96,24 +93,28 @@ def validate_planner_params(data: Mapping, kind: str = "node") -> PlannerConfig:
         elif name.startswith("markers."):
             raise InvalidConfig(f"unknown parameter '{name}' (marker kinds: {', '.join(MARKER_KINDS)})")
         else:
-            core[name] = MODEL_ALIASES.get(value, value) if name == "robot.model" else value
+            core[name] = value
     # the mode's config first (it sets a default robot.model), then the file's values over it
-    return apply(planner_config(mode), core)
+    return apply(planner_config(canonical_mode), core), ros_values
 
 
-def validate_planner_yaml(path: str | Path, kind: str = "node") -> PlannerConfig:
-    """validate_planner_params on a YAML file; the error names the file too."""
-    import yaml
+def validate_planner_params(data: Mapping, kind: str = "node") -> PlannerConfig:
+    """The PlannerConfig a planner parameter mapping gives (see planner_parameters)."""
+    return planner_parameters(data, kind)[0]
 
-    with open(path) as f:
-        data = yaml.safe_load(f) or {}
+
+def read_planner_yaml(path: str | Path, kind: str = "node") -> tuple[PlannerConfig, dict[str, Any]]:
+    """planner_parameters on a YAML file; every error is one InvalidConfig line naming the file."""
+    data = read_parameter_file(path)
     try:
-        if not isinstance(data, Mapping):
-            raise InvalidConfig("the top level must be a mapping of parameters")
-        return validate_planner_params(data, kind)
+        return planner_parameters(data, kind)
     except InvalidConfig as e:
         raise InvalidConfig(f"{path}: {e}") from None
 
 
-__all__ = ["validate_planner_params", "validate_planner_yaml", "flatten_mapping", "ROS_LAYER", "NODE_ONLY",
-           "PLUGIN_ONLY", "MODES", "MARKER_KINDS"]
+def validate_planner_yaml(path: str | Path, kind: str = "node") -> PlannerConfig:
+    return read_planner_yaml(path, kind)[0]
+
+
+__all__ = ["validate_planner_params", "validate_planner_yaml", "planner_parameters", "read_planner_yaml",
+           "flatten_mapping", "check_ros_value", "ROS_LAYER", "NODE_ONLY", "PLUGIN_ONLY", "MODES", "MARKER_KINDS"]
