@@ -80,7 +80,9 @@ bool DynamicGapPlanner::refuse(geometry_msgs::Twist& cmd_vel, const std::string&
 
 bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
   if (!cycle_) return refuse(cmd_vel, "not initialized: " + init_error_);
-  if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) cycle_->reconfigure(*changed);
+  if (std::optional<PendingConfig> changed = reconfigure_->take_pending()) {
+    cycle_->reconfigure(changed->config, changed->restart_tracks);
+  }
   cycle_->perceive_pending();
   const CycleResult result = cycle_->plan(ros::Time::now().toSec());
   if (result.planned && params_->ros.markers.enabled && markers_pub_.getNumSubscribers() > 0) {

@@ -177,6 +177,14 @@ Planner::Planner(const PlannerConfig& config)
       perception_(config_.perception),
       scorer_(config_.scoring) {}
 
+void Planner::retune(const PlannerConfig& config) {
+  PlannerConfig next = config;
+  next.perception = config_.perception;
+  next.validate();
+  config_ = next.resolved();
+  scorer_ = TrajectoryScorer(config_.scoring);
+}
+
 void Planner::reset() {
   perception_.reset();
   current_.reset();

@@ -65,8 +65,8 @@ void DynamicGapNode::planning_loop() {
       continue;
     }
     next = (next && now < *next + period) ? *next + period : now + period;
-    if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) {
-      cycle_.reconfigure(*changed);
+    if (std::optional<PendingConfig> changed = reconfigure_->take_pending()) {
+      cycle_.reconfigure(changed->config, changed->restart_tracks);
     }
     cycle_.perceive_pending();
     publish(cycle_.plan(now));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -81,38 +82,25 @@ std::string as_string(const std::string& prefix, const std::string& name, const 
 /// Setters of the ROS-layer names.
 using RosSetter = std::function<void(RosLayerConfig&, const std::string&, const std::string&, const XmlRpcValue&)>;
 
-const std::map<std::string, RosSetter>& ros_setters() {
-  static const std::map<std::string, RosSetter> setters = [] {
-    std::map<std::string, RosSetter> s;
-    s["base_frame"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.base_frame = as_string(p, n, v); };
-    s["odom_frame"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.odom_frame = as_string(p, n, v); };
-    s["scan_timeout"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.scan_timeout = as_double(p, n, v); };
-    s["odom_timeout"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.odom_timeout = as_double(p, n, v); };
-    s["plan_rate"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.plan_rate = as_double(p, n, v); };
-    s["yaw_goal_tolerance"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
-      c.yaw_goal_tolerance = as_double(p, n, v);
-    };
-    s["transform_tolerance"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
-      c.transform_tolerance = as_double(p, n, v);
-    };
-    const std::pair<const char*, bool MarkerSwitches::*> switches[] = {
-        {"markers.enabled", &MarkerSwitches::enabled},
-        {"markers.raw_gaps", &MarkerSwitches::raw_gaps},
-        {"markers.simplified_gaps", &MarkerSwitches::simplified_gaps},
-        {"markers.manipulated_gaps", &MarkerSwitches::manipulated_gaps},
-        {"markers.ungaps", &MarkerSwitches::ungaps},
-        {"markers.tubes", &MarkerSwitches::tubes},
-        {"markers.goals", &MarkerSwitches::goals},
-        {"markers.candidates", &MarkerSwitches::candidates},
-        {"markers.chosen", &MarkerSwitches::chosen}};
-    for (const auto& [name, member] : switches) {
-      const auto m = member;
-      s[name] = [m](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.markers.*m = as_bool(p, n, v); };
-    }
-    return s;
-  }();
-  return setters;
+[[noreturn]] void out_of_range(const std::string& name, const std::string& rule, double v) {
+  std::ostringstream os;
+  os << name << " must be " << rule << " (got " << v << ")";
+  throw ParameterError(os.str());
 }
+
+void require_range(double v, double low, bool low_open, double high, bool high_open, const std::string& name,
+                   const std::string& rule) {
+  const bool above = low_open ? v > low : v >= low;
+  const bool below = high_open ? v < high : v <= high;
+  if (!(std::isfinite(v) && above && below)) out_of_range(name, rule, v);
+}
+
+void require_name(const std::string& v, const std::string& name) {
+  if (v.empty()) throw ParameterError(name + " must be a frame name (got '')");
+}
+
+// ros_setters(), validate_ros_layer() and ros_parameter_rows(), from parameters.yaml.
+#include "dynamic_gap_ros/ros_layer_loader.inc"
 
 void set_core(const ParameterInfo& row, dynamic_gap::PlannerConfig& c, const std::string& prefix,
               const XmlRpcValue& v) {
@@ -131,47 +119,11 @@ void set_core(const ParameterInfo& row, dynamic_gap::PlannerConfig& c, const std
   }
 }
 
-void require_positive(double v, const std::string& prefix, const std::string& name) {
-  if (!(std::isfinite(v) && v > 0.0)) {
-    std::ostringstream os;
-    os << prefix << name << " must be finite and > 0 (got " << v << ")";
-    throw ParameterError(os.str());
-  }
-}
-
 }  // namespace
 
-void RosLayerConfig::validate() const {
-  if (base_frame.empty()) throw ParameterError("base_frame must be a frame name (got '')");
-  if (odom_frame.empty()) throw ParameterError("odom_frame must be a frame name (got '')");
-  require_positive(scan_timeout, "", "scan_timeout");
-  require_positive(odom_timeout, "", "odom_timeout");
-  require_positive(plan_rate, "", "plan_rate");
-  require_positive(yaw_goal_tolerance, "", "yaw_goal_tolerance");
-  require_positive(transform_tolerance, "", "transform_tolerance");
-}
+void RosLayerConfig::validate() const { validate_ros_layer(*this); }
 
-const std::vector<RosParameterInfo>& ros_parameter_table() {
-  static const std::vector<RosParameterInfo> table = {
-      {"base_frame", "string", "base_link", "", "robot frame: scans are transformed into it (tf), commands are in it"},
-      {"odom_frame", "string", "odom", "", "odometry frame: goals and paths are kept in it (tf)"},
-      {"scan_timeout", "double", "0.5", "s", "a scan older than this stops the robot (zero command, reason logged)"},
-      {"odom_timeout", "double", "0.5", "s", "odometry older than this stops the robot"},
-      {"plan_rate", "double", "10", "Hz", "node only: at most this many planning cycles per second, each right after a scan (every scan is perceived)"},
-      {"yaw_goal_tolerance", "double", "0.2", "rad", "plugin only: isGoalReached also needs the yaw within this"},
-      {"transform_tolerance", "double", "0.2", "s", "a tf lookup (laser, goal/path frame) may be this much older than the data"},
-      {"markers.enabled", "bool", "true", "", "MarkerArray on ~markers (built only while subscribed)"},
-      {"markers.raw_gaps", "bool", "true", "", "detected gaps before simplification (grey)"},
-      {"markers.simplified_gaps", "bool", "true", "", "simplified, tracked gaps with their velocities (blue)"},
-      {"markers.manipulated_gaps", "bool", "true", "", "manipulated (converted, inflated) gaps (green)"},
-      {"markers.ungaps", "bool", "true", "", "ungaps (orange; receding ones red)"},
-      {"markers.tubes", "bool", "true", "", "gap tubes: each predicted gap at its start time, height = time"},
-      {"markers.goals", "bool", "true", "", "gap goals of the feasible tubes and the local waypoint p*"},
-      {"markers.candidates", "bool", "true", "", "candidate trajectories (unsafe ones red)"},
-      {"markers.chosen", "bool", "true", "", "the tracked trajectory (thick green)"},
-  };
-  return table;
-}
+const std::vector<RosParameterInfo>& ros_parameter_table() { return ros_parameter_rows(); }
 
 LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& prefix) {
   std::map<std::string, XmlRpcValue> leaves;
@@ -192,7 +144,10 @@ LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& pre
     const auto dot = row.name.find('.');
     if (dot != std::string::npos) groups.insert(row.name.substr(0, dot));
   }
-  groups.insert("markers");
+  for (const RosParameterInfo& row : ros_parameter_table()) {
+    const auto dot = row.name.find('.');
+    if (dot != std::string::npos) groups.insert(row.name.substr(0, dot));
+  }
 
   LoadedParameters out;
   for (const auto& [name, value] : leaves) {

@@ -52,7 +52,11 @@ CycleResult PlanningCycle::plan(double now) {
   return result;
 }
 
-void PlanningCycle::reconfigure(const dynamic_gap::PlannerConfig& config) {
+void PlanningCycle::reconfigure(const dynamic_gap::PlannerConfig& config, bool restart_tracks) {
+  if (!restart_tracks) {
+    planner_.retune(config);
+    return;
+  }
   planner_ = dynamic_gap::Planner(config);
   perceived_scan_.reset();  // the new planner has perceived nothing; the next scan restarts it
 }

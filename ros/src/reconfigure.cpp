@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include <boost/any.hpp>
+#include <dynamic_reconfigure/BoolParameter.h>
 #include <dynamic_reconfigure/DoubleParameter.h>
+#include <dynamic_reconfigure/IntParameter.h>
 
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap_ros/parameter_table.hpp"
@@ -16,19 +18,47 @@ const ParameterInfo& row_for(const std::string& cfg_name) {
   for (const ParameterInfo& row : parameter_table()) {
     std::string flat = row.name;
     std::replace(flat.begin(), flat.end(), '.', '_');
-    if (flat == cfg_name && row.type == ParameterType::Double) return row;
+    if (flat == cfg_name && row.run_time != RunTime::Startup) return row;
   }
-  throw std::logic_error("cfg/DynamicGap.cfg parameter '" + cfg_name + "' has no double row in the parameter table");
+  throw std::logic_error("cfg/DynamicGap.cfg parameter '" + cfg_name + "' has no run-time row in the parameter table");
 }
 
-bool unchanged(const dynamic_gap::DynamicGapConfig& values, const dynamic_gap::PlannerConfig& config) {
-  dynamic_gap::PlannerConfig c = config;
-  for (const auto& desc : dynamic_gap::DynamicGapConfig::__getParamDescriptions__()) {
-    boost::any value;
-    desc->getValue(values, value);
-    if (boost::any_cast<double>(value) != row_for(desc->name).as_double(c)) return false;
+/// The cfg's value of a row, set into / read from a config (the cfg holds double, int, bool).
+void set_from(const ParameterInfo& row, const boost::any& value, dynamic_gap::PlannerConfig& c) {
+  switch (row.type) {
+    case ParameterType::Double: row.as_double(c) = boost::any_cast<double>(value); return;
+    case ParameterType::Int: row.as_int(c) = boost::any_cast<int>(value); return;
+    case ParameterType::Bool: row.as_bool(c) = boost::any_cast<bool>(value); return;
+    default: throw std::logic_error("parameter '" + row.name + "' cannot be reconfigured (not a number or flag)");
   }
-  return true;
+}
+
+void add_to(const ParameterInfo& row, const std::string& cfg_name, dynamic_gap::PlannerConfig& c,
+            dynamic_reconfigure::Config& msg) {
+  switch (row.type) {
+    case ParameterType::Double: {
+      dynamic_reconfigure::DoubleParameter p;
+      p.name = cfg_name;
+      p.value = row.as_double(c);
+      msg.doubles.push_back(p);
+      return;
+    }
+    case ParameterType::Int: {
+      dynamic_reconfigure::IntParameter p;
+      p.name = cfg_name;
+      p.value = row.as_int(c);
+      msg.ints.push_back(p);
+      return;
+    }
+    case ParameterType::Bool: {
+      dynamic_reconfigure::BoolParameter p;
+      p.name = cfg_name;
+      p.value = row.as_bool(c);
+      msg.bools.push_back(p);
+      return;
+    }
+    default: throw std::logic_error("parameter '" + row.name + "' cannot be reconfigured (not a number or flag)");
+  }
 }
 
 }  // namespace
@@ -38,7 +68,7 @@ dynamic_gap::PlannerConfig apply_reconfigure(const dynamic_gap::DynamicGapConfig
   for (const auto& desc : dynamic_gap::DynamicGapConfig::__getParamDescriptions__()) {
     boost::any value;
     desc->getValue(values, value);
-    row_for(desc->name).as_double(config) = boost::any_cast<double>(value);
+    set_from(row_for(desc->name), value, config);
   }
   return config;
 }
@@ -47,14 +77,18 @@ dynamic_gap::DynamicGapConfig reconfigure_values(const dynamic_gap::PlannerConfi
   dynamic_gap::PlannerConfig c = config;
   dynamic_reconfigure::Config msg;
   for (const auto& desc : dynamic_gap::DynamicGapConfig::__getParamDescriptions__()) {
-    dynamic_reconfigure::DoubleParameter p;
-    p.name = desc->name;
-    p.value = row_for(desc->name).as_double(c);
-    msg.doubles.push_back(p);
+    add_to(row_for(desc->name), desc->name, c, msg);
   }
   dynamic_gap::DynamicGapConfig values = dynamic_gap::DynamicGapConfig::__getDefault__();
   values.__fromMessage__(msg);
   return values;
+}
+
+bool restarts_tracks(const dynamic_gap::PlannerConfig& before, const dynamic_gap::PlannerConfig& after) {
+  for (const ParameterInfo& row : parameter_table()) {
+    if (row.run_time == RunTime::RestartsTracks && value_text(row, before) != value_text(row, after)) return true;
+  }
+  return false;
 }
 
 Reconfigurator::Reconfigurator(const ros::NodeHandle& private_nh, const dynamic_gap::PlannerConfig& initial)
@@ -76,17 +110,20 @@ void Reconfigurator::on_change(dynamic_gap::DynamicGapConfig& values, uint32_t /
     values = reconfigure_values(current_);  // the server publishes what is really in force
     return;
   }
-  // The server's first call (from setCallback) repeats the values in force: no new planner
-  // (a new planner restarts the tracks).
-  if (unchanged(values, current_)) return;
-  ROS_INFO("dynamic_gap: reconfigured; applied before the next planning cycle");
+  // The server's first call (from setCallback) repeats the values in force: nothing to do.
+  bool changed = false;
+  for (const ParameterInfo& row : parameter_table()) changed = changed || value_text(row, candidate) != value_text(row, current_);
+  if (!changed) return;
+  const bool restart = restarts_tracks(current_, candidate) || (pending_ && pending_->restart_tracks);
+  ROS_INFO("dynamic_gap: reconfigured; applied before the next planning cycle (%s)",
+           restart ? "a perception parameter changed: the gap tracks restart" : "tracks kept");
   current_ = candidate;
-  pending_ = candidate;
+  pending_ = PendingConfig{candidate, restart};
 }
 
-std::optional<dynamic_gap::PlannerConfig> Reconfigurator::take_pending() {
+std::optional<PendingConfig> Reconfigurator::take_pending() {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::optional<dynamic_gap::PlannerConfig> out;
+  std::optional<PendingConfig> out;
   out.swap(pending_);
   return out;
 }

@@ -117,3 +117,23 @@ TEST(PlanningCycle, GoalWithinToleranceIsReachedWithAZeroCommand) {
   EXPECT_TRUE(r.ok());
   EXPECT_EQ(r.command.linear_velocity, Vec2::Zero());
 }
+
+TEST(PlanningCycle, ReconfigureKeepsThePerceptionUnlessTheTracksMustRestart) {
+  SnapshotBuffer buffer(0.5, 0.5);
+  PlanningCycle cycle(dynamic_gap::PlannerConfig{}, buffer);
+  buffer.offer_scan({room_scan(), 1.0});
+  buffer.offer_odometry(still(1.0));
+  buffer.set_path({{Vec2(4.0, 0.0)}, 1.0});
+  ASSERT_EQ(cycle.perceive_pending(), 1u);
+  dynamic_gap::PlannerConfig c;
+  c.scoring.terminal_weight = 2.0;
+  cycle.reconfigure(c, /*restart_tracks=*/false);
+  EXPECT_EQ(cycle.config().scoring.terminal_weight, 2.0);
+  CycleResult r = cycle.plan(1.05);
+  EXPECT_TRUE(r.planned) << r.reason;  // no new scan needed: the perception was kept
+  c.perception.estimation.range_noise = 0.05;
+  cycle.reconfigure(c, /*restart_tracks=*/true);
+  r = cycle.plan(1.1);
+  EXPECT_FALSE(r.planned);
+  EXPECT_EQ(r.reason, "no scan perceived yet");
+}

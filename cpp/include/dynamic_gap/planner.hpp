@@ -154,6 +154,13 @@ class Planner {
 
   /// @brief Forgets tracks, the latest perception and the tracked trajectory.
   void reset();
+  /// @brief A new configuration for every stage after perception, applied without forgetting
+  ///        anything: the tracks, the latest perception and the tracked trajectory are kept
+  ///        (a run-time change of a planning parameter must not cost the robot its tracks).
+  ///        The perception part of `config` is not applied: its filters were built with the
+  ///        current one, so a perception change needs a new Planner (run_time:
+  ///        restarts_tracks in parameters.yaml). Throws InvalidConfig, keeping the old config.
+  void retune(const PlannerConfig& config);
   const PlannerConfig& config() const { return config_; }
 
  private:

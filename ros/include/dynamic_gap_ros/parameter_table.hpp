@@ -3,9 +3,10 @@
 ///        python/dynamic_gap/config.py `flatten` and the YAML files), with its type, unit and
 ///        meaning, so that ROS parameters, the README table and dynamic_reconfigure agree.
 ///
-/// The core has no reflection; this table is the one place that lists the fields for C++.
-/// test/python/test_ros_parameter_table.py compares it with the Python names, so a field
-/// added to the core without a row here fails a test.
+/// The core has no reflection; the rows are generated at build time from the one parameter
+/// table, python/dynamic_gap/parameters.yaml (parameter_codegen.py), with an accessor per
+/// field. test/python/test_ros_parameter_table.py compares them with the Python names, so a
+/// field added to the core without a row in the table fails a test.
 #pragma once
 
 #include <functional>
@@ -18,12 +19,20 @@ namespace dynamic_gap_ros {
 
 enum class ParameterType { Double, Int, Bool, Mode, Model };
 
+/// @brief What a run-time change (dynamic_reconfigure) of a parameter does.
+enum class RunTime {
+  Startup,        ///< not reconfigurable: read once
+  KeepsTracks,    ///< applied between two cycles (Planner::retune), tracks kept
+  RestartsTracks  ///< applied by a new Planner: the gap tracks restart
+};
+
 /// @brief One leaf of PlannerConfig.
 struct ParameterInfo {
   std::string name;  ///< dotted name, e.g. "robot.radius"
   ParameterType type;
   std::string unit;     ///< "m", "m/s", "" for dimensionless
   std::string meaning;  ///< one line
+  RunTime run_time;
   /// The field inside a config (exactly one of these is set, matching type).
   std::function<double&(dynamic_gap::PlannerConfig&)> as_double;
   std::function<int&(dynamic_gap::PlannerConfig&)> as_int;

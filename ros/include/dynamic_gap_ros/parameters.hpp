@@ -31,26 +31,9 @@ class ParameterError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// @brief Which marker kinds are built (only while ~markers has a subscriber).
-struct MarkerSwitches {
-  bool enabled = true;
-  bool raw_gaps = true, simplified_gaps = true, manipulated_gaps = true, ungaps = true, tubes = true,
-       goals = true, candidates = true, chosen = true;
-};
-
-/// @brief The ROS layer's own parameters.
-struct RosLayerConfig {
-  std::string base_frame = "base_link";
-  std::string odom_frame = "odom";
-  double scan_timeout = 0.5;        ///< s: older scan -> zero command
-  double odom_timeout = 0.5;        ///< s: older odometry -> zero command
-  double plan_rate = 10.0;          ///< Hz, node only (the plugin runs at move_base's rate)
-  double yaw_goal_tolerance = 0.2;  ///< rad, plugin's isGoalReached (with goal.xy_tolerance)
-  double transform_tolerance = 0.2; ///< s: how old a tf lookup may be (laser, goal frames)
-  MarkerSwitches markers;
-  /// @brief Throws ParameterError naming the field and value.
-  void validate() const;
-};
+// MarkerSwitches (which marker kinds are built, only while ~markers has a subscriber) and
+// RosLayerConfig (the ROS layer's own parameters), generated from parameters.yaml.
+#include "dynamic_gap_ros/ros_layer_config.hpp"
 
 /// @brief Everything read from a namespace.
 struct LoadedParameters {

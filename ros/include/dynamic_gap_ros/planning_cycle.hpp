@@ -42,9 +42,10 @@ class PlanningCycle {
   /// @brief Plans at `now` (s) on the newest perception. Refuses, with a zero command and a
   ///        reason, when the newest scan or odometry is stale, or nothing was perceived yet.
   CycleResult plan(double now);
-  /// @brief Replaces the planner by one with a new (already validated) configuration; tracks
-  ///        restart, as after a relocalisation. Throws InvalidConfig if it is invalid.
-  void reconfigure(const dynamic_gap::PlannerConfig& config);
+  /// @brief A new (already validated) configuration. With `restart_tracks` the planner is
+  ///        replaced (tracks restart, as after a relocalisation); without, Planner::retune
+  ///        keeps the tracks, the perception and the tracked trajectory. Throws InvalidConfig.
+  void reconfigure(const dynamic_gap::PlannerConfig& config, bool restart_tracks = true);
   const dynamic_gap::PlannerConfig& config() const { return planner_.config(); }
   /// @brief The latest perceived scan (base frame), for markers.
   const std::optional<StampedScan>& perceived_scan() const { return perceived_scan_; }
