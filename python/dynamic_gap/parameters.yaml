@@ -32,7 +32,7 @@ core:
   robot.inflation_ratio: {type: double, default: 1.5, range: "[1, inf)", run_time: keeps_tracks, description: "tau_infl >= 1: r_infl = tau_infl * r_inscr"}
   robot.max_linear_velocity: {type: double, default: 0.4, unit: m/s, range: "(0, inf)", run_time: keeps_tracks, description: "speed limit, also the planning speed v_e"}
   robot.max_angular_velocity: {type: double, default: 0.8, unit: rad/s, range: "(0, inf)", run_time: keeps_tracks, description: "yaw-rate limit"}
-  horizon.horizon: {type: double, default: 5.0, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "planning horizon T"}
+  horizon.horizon: {type: double, default: 5.0, unit: s, range: "(0, inf)", constraint: ">= horizon.step", run_time: keeps_tracks, description: "planning horizon T"}
   horizon.step: {type: double, default: 0.5, unit: s, range: "(0, inf)", constraint: <= horizon.horizon, run_time: keeps_tracks, description: "trajectory sample and propagated-scan spacing"}
   goal.waypoint_distance: {type: double, default: 2.0, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "local waypoint p*: first path point at least this far, else the goal"}
   goal.xy_tolerance: {type: double, default: 0.2, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "goal reached within this distance"}
