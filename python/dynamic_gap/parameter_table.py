@@ -102,7 +102,7 @@ class Parameter:
                 return v
         accepted = ", ".join(self.values)
         others = ", ".join(self.aliases)
-        raise ValueError(f"{self.name} must be one of {accepted} (got {value!r}; also accepted: {others})")
+        raise ValueError(f"{self.name} must be one of {accepted} (got {value!r}); also accepted: {others}")
 
 
 def _parameter(name: str, section: str, row: Any) -> Parameter:

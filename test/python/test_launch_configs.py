@@ -155,9 +155,8 @@ def test_ros_layer_names_and_types_are_the_cpp_nodes():
     cpp_ros = {n: row[1] for n, row in table.items() if n not in core}
     ours = {**pp.ROS_LAYER, **pp.NODE_ONLY, **pp.PLUGIN_ONLY}
     assert set(ours) == set(cpp_ros)
-    checker_of_type = {"string": "_frame", "double": "_positive", "bool": "_flag"}
     for name, kind in cpp_ros.items():
-        assert ours[name].__name__ == checker_of_type[kind], name
+        assert ours[name].type == kind, name
 
 
 # ---------------------------------------------------------------- what the TurtleBot2 deployment must be

@@ -105,7 +105,7 @@ def test_the_mode_is_printed_by_its_canonical_name():
         ("robot:\n  radus: 0.2\n", r"unknown parameter 'robot.radus' (did you mean 'robot.radius'?"),
         ("base_frmae: base_link\n", r"did you mean 'base_frame'?"),
         ("robot:\n  radius: -0.2\n", r"robot.radius must be"),
-        ("mode: fastest\n", r"mode must be one of dgap+, dgap, static-gap (got 'fastest'"),
+        ("mode: fastest\n", r"mode must be one of dgap+, dgap, static-gap (got 'fastest')"),
         ("- 1\n", r"the top level must be a mapping"),
     ],
 )
