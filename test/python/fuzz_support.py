@@ -115,7 +115,7 @@ def assert_output_sane(out) -> None:
 def assert_command_within_limits(out, ego_velocity, ego_omega, model, limits) -> None:
     """Speed limits always; acceleration limits relative to the measured twist whenever that
     twist is itself within the speed limits (otherwise the speed limit wins, by design) and
-    the safety filter did not brake (it may brake harder: see README "Input validation")."""
+    the safety filter did not brake (it may brake harder: see docs/design.md, "Input validation")."""
     eps = 1e-9
     v = np.asarray(out.command.linear_velocity, dtype=float)
     w = out.command.angular_velocity

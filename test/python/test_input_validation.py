@@ -1,4 +1,4 @@
-"""The README's "Input validation" catalogue, row by row, through Planner.update: what is
+"""The "Input validation" catalogue of docs/design.md, row by row, through Planner.update: what is
 rejected (status, reason naming the field, zero command), what is repaired and how, and
 what the planner does next. Each test is named after its row."""
 

@@ -1,21 +1,22 @@
-"""The README's Python examples run as written."""
+"""The Python examples of the README and of docs/ run as written."""
 
 import re
 from pathlib import Path
 
-README = Path(__file__).resolve().parents[2] / "README.md"
+ROOT = Path(__file__).resolve().parents[2]
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 
 
 def python_blocks():
-    return re.findall(r"```python\n(.*?)```", README.read_text(), re.S)
+    return [(page, block) for page in PAGES for block in re.findall(r"```python\n(.*?)```", page.read_text(), re.S)]
 
 
-def test_readme_has_python_examples():
-    assert len(python_blocks()) >= 1
+def test_the_docs_have_python_examples():
+    assert any(page.name == "python_api.md" for page, _ in python_blocks())
 
 
 def test_every_python_example_runs(capsys):
-    for block in python_blocks():
-        exec(compile(block, str(README), "exec"), {})
+    for page, block in python_blocks():
+        exec(compile(block, str(page), "exec"), {})
     out = capsys.readouterr().out
     assert "Status.OK" in out  # the ten lines end by printing the planner's status

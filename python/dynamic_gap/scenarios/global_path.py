@@ -13,10 +13,13 @@ from __future__ import annotations
 import heapq
 import math
 from dataclasses import dataclass
+from typing import Tuple
 
 import numpy as np
 
-Segment = tuple[tuple[float, float], tuple[float, float]]
+# A wall segment ((x0, y0), (x1, y1)). typing.Tuple, not tuple[...]: an alias is evaluated at
+# import, and Ubuntu 20.04 (ROS Noetic) has Python 3.8.
+Segment = Tuple[Tuple[float, float], Tuple[float, float]]
 
 
 def point_segment_distance(points: np.ndarray, segments: np.ndarray) -> np.ndarray:
