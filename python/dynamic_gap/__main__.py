@@ -67,6 +67,30 @@ BENCHMARKS = {
 }
 
 
+#: The benchmarks that build PlannerConfigs (the others test one stage or the simulator).
+PARAMS_BENCHMARKS = ("scenarios", "envs", "timing", "faults", "soak")
+
+
+def add_params_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--params", type=Path, default=None, metavar="FILE",
+                   help="a planner YAML (as `params` prints it) whose values apply over the defaults, the planner "
+                        "mode and the scenario's robot")
+
+
+def with_params(command: str, args: argparse.Namespace, run: Callable[[argparse.Namespace], int]) -> int:
+    """Runs a command with its --params file in force; a bad file is one line, exit code 2."""
+    if getattr(args, "params", None) is not None:
+        from dynamic_gap._core import InvalidConfig
+        from dynamic_gap.parameter_overrides import use_parameter_file
+
+        try:
+            use_parameter_file(args.params)
+        except InvalidConfig as e:
+            print(f"{command}: {e}", file=sys.stderr)
+            return 2
+    return run(args)
+
+
 def add_bench_arguments(p: argparse.ArgumentParser) -> None:
     import importlib
 
@@ -74,12 +98,14 @@ def add_bench_arguments(p: argparse.ArgumentParser) -> None:
     for name, (help_text, module) in BENCHMARKS.items():
         b = sub.add_parser(name, help=help_text, description=help_text)
         importlib.import_module(module).add_arguments(b)
+        if name in PARAMS_BENCHMARKS:
+            add_params_option(b)
 
 
 def run_bench_command(args: argparse.Namespace) -> int:
     import importlib
 
-    return importlib.import_module(BENCHMARKS[args.benchmark][1]).run(args)
+    return with_params("bench", args, importlib.import_module(BENCHMARKS[args.benchmark][1]).run)
 
 
 def add_drive_arguments(p: argparse.ArgumentParser) -> None:
@@ -140,8 +166,8 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
         run_perception_command,
     ),
     "run": ("run one trial of a scenario in the simulator, print its metrics, optionally write a GIF",
-            lambda p: _module("dynamic_gap.run_scenario").add_arguments(p),
-            lambda a: _module("dynamic_gap.run_scenario").run(a)),
+            lambda p: (_module("dynamic_gap.run_scenario").add_arguments(p), add_params_option(p)),
+            lambda a: with_params("run", a, _module("dynamic_gap.run_scenario").run)),
     "bench": ("run a benchmark and save its numbers", add_bench_arguments, run_bench_command),
     "drive": ("drive the planner through a doorway with a moving agent (closed loop)", add_drive_arguments,
               run_drive_command),

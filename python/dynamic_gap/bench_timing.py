@@ -91,7 +91,9 @@ def make_config(recipe: dict):
         config = trial_config(load_scenario(recipe["scenario"], recipe.get("agents")), recipe["planner"],
                               recipe["robot"])
     else:
-        config = planner_config(recipe["planner"], recipe["robot"])
+        from dynamic_gap.parameter_overrides import apply_overrides
+
+        config = apply_overrides(planner_config(recipe["planner"], recipe["robot"]))
     if recipe.get("horizon") is not None:
         h = config.horizon
         h.horizon = float(recipe["horizon"])

@@ -19,6 +19,7 @@ import numpy as np
 from dynamic_gap._core import Planner, PlannerInput, PlannerOutput, Status
 from dynamic_gap.metrics import TrialMetrics, TrialRecorder
 from dynamic_gap.modes import planner_config
+from dynamic_gap.parameter_overrides import apply_overrides
 from dynamic_gap.scenarios import Scenario
 from dynamic_gap.scenarios.global_path import PathFollower
 
@@ -71,7 +72,7 @@ def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int
 
 def trial_config(scenario: Scenario, planner: str, robot: str):
     """The planner's configuration for a scenario: the mode, the robot model, the scenario's
-    robot radius and velocity limits."""
+    robot radius and velocity limits, then the values of a `--params` file if one is in force."""
     config = planner_config(planner, robot)
     rc = config.robot
     rc.radius = scenario.robot.radius
@@ -79,7 +80,7 @@ def trial_config(scenario: Scenario, planner: str, robot: str):
     rc.max_angular_velocity = scenario.robot.max_angular_velocity
     config.robot = rc
     config.validate()
-    return config
+    return apply_overrides(config)
 
 
 def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,

@@ -120,3 +120,37 @@ def test_a_bad_file_is_one_line_and_exit_code_2(tmp_path, text, expected):
 def test_a_missing_file_is_one_line_and_exit_code_2(tmp_path):
     line = one_line_error(params("--yaml", str(tmp_path / "nowhere.yaml")))
     assert line == f"params: {tmp_path / 'nowhere.yaml'}: no such file"
+
+
+# ---------------------------------------------------------------- run and bench take --params
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "dynamic_gap", *args], capture_output=True, text=True, timeout=300,
+                          cwd=ROOT)
+
+
+@pytest.mark.parametrize("command", [["run", "closing_reopening"], ["bench", "scenarios"], ["bench", "timing"]])
+def test_run_and_bench_refuse_a_bad_params_file_in_one_line(tmp_path, command):
+    f = tmp_path / "bad.yaml"
+    f.write_text("robot:\n  radius: -1\n")
+    line = one_line_error(cli(*command, "--params", str(f)))
+    assert line.startswith(f"{command[0]}: {f}: robot.radius must be"), line
+
+
+def test_a_params_file_sets_the_trials_planner_config(tmp_path, monkeypatch):
+    from dynamic_gap.parameter_overrides import use_parameter_file
+    from dynamic_gap.scenarios import load_scenario
+    from dynamic_gap.trial import trial_config
+
+    f = tmp_path / "mine.yaml"
+    f.write_text("mode: dgap\nrobot:\n  max_linear_velocity: 0.35\nscoring:\n  terminal_weight: 2.5\n"
+                 "base_frame: base_footprint\n")
+    monkeypatch.setenv("DYNAMIC_GAP_PARAMS", "")  # restored (unset) after the test
+    scenario = load_scenario("closing_reopening")
+    before = trial_config(scenario, "dgap+", "diffdrive")
+    assert before.scoring.terminal_weight == 1.0
+    use_parameter_file(f)
+    after = trial_config(scenario, "dgap+", "diffdrive")
+    assert after.scoring.terminal_weight == 2.5
+    assert after.robot.max_linear_velocity == 0.35  # over the scenario's 1.0 m/s
+    assert after.mode.name == "DYNAMIC_GAP"
+    assert after.robot.model.name == "DIFFERENTIAL_DRIVE"  # not in the file: --robot's stays
