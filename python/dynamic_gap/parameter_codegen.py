@@ -50,6 +50,20 @@ def meaning(p: Parameter) -> str:
     return p.description + (f" (ignored by the planner: set from {p.derived_from})" if p.derived_from else "")
 
 
+def enum_functions(p: Parameter) -> str:
+    """parse_enum, enum_text and choices of a core enum row: its spellings (canonical and
+    aliases, lower case) against the C++ enumerators listed in the row (cpp_enum, cpp_values)."""
+    if not p.cpp_enum or len(p.cpp_values) != len(p.values):
+        raise SystemExit(f"parameters.yaml: {p.name}: an enum needs cpp_enum and one cpp_values entry per value")
+    enumerator = {v: f"{p.cpp_enum}::{e}" for v, e in zip(p.values, p.cpp_values)}
+    spellings = [(v.lower(), v) for v in p.values] + [(a.lower(), v) for a, v in p.aliases.items()]
+    parse = " ".join(f"if (t == {c_string(s)}) {{ c.{p.name} = {enumerator[v]}; return true; }}" for s, v in spellings)
+    text = " ".join(f"if (c.{p.name} == {enumerator[v]}) return std::string({c_string(v)});" for v in p.values)
+    choices = ", ".join(p.values) + (" (also " + ", ".join(p.aliases) + ")" if p.aliases else "")
+    return (f"[](PlannerConfig& c, const std::string& t) {{ {parse} return false; }}, "
+            f"[](const PlannerConfig& c) {{ {text} return std::string(\"?\"); }}, {c_string(choices)}")
+
+
 def core_rows(table: Table) -> str:
     """Initialisers of ParameterInfo, one per core row (ros/src/parameter_table.cpp)."""
     lines = [f"// {GENERATED}"]
@@ -58,6 +72,9 @@ def core_rows(table: Table) -> str:
                f"RunTime::{RUN_TIME[p.run_time]}, "
         if p.name == "mode":
             lines.append(head % "Mode" + "{}, {}, {}, {}},")
+            continue
+        if p.type == "enum" and not p.name.endswith(".model"):
+            lines.append(head % "Enum" + "{}, {}, {}, {}, " + enum_functions(p) + "},")
             continue
         accessor = f"[](PlannerConfig& c) -> auto& {{ return c.{p.name}; }}"
         slots = ["{}"] * 4

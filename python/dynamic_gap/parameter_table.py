@@ -17,7 +17,7 @@ TYPES = ("double", "int", "bool", "string", "enum")
 RUN_TIME = ("startup", "keeps_tracks", "restarts_tracks")
 SCOPES = ("both", "node", "plugin")
 _FIELDS = {"type", "default", "unit", "range", "constraint", "derived_from", "run_time", "scope", "values",
-           "aliases", "description"}
+           "aliases", "cpp_enum", "cpp_values", "description"}
 
 
 class TableError(ValueError):
@@ -80,6 +80,8 @@ class Parameter:
     scope: str = "both"
     values: tuple[str, ...] = ()               # enum: canonical spellings
     aliases: dict[str, str] = field(default_factory=dict)  # enum: other spelling -> canonical
+    cpp_enum: str = ""                         # enum (core, not mode/model): the C++ enum type
+    cpp_values: tuple[str, ...] = ()           # ... and its enumerators, in the order of values
 
     @property
     def flat_name(self) -> str:
@@ -128,7 +130,8 @@ def _parameter(name: str, section: str, row: Any) -> Parameter:
     return Parameter(name=name, section=section, type=row["type"], default=row["default"],
                      description=row["description"], run_time=run_time, unit=row.get("unit", ""), range=rng,
                      constraint=row.get("constraint", ""), derived_from=row.get("derived_from", ""), scope=scope,
-                     values=tuple(row.get("values", ())), aliases=dict(row.get("aliases", {})))
+                     values=tuple(row.get("values", ())), aliases=dict(row.get("aliases", {})),
+                     cpp_enum=row.get("cpp_enum", ""), cpp_values=tuple(row.get("cpp_values", ())))
 
 
 @dataclass(frozen=True)

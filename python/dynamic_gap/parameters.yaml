@@ -20,6 +20,10 @@
 #                restarts_tracks dynamic_reconfigure applies it; the gap tracks restart
 #                                (perception parameters: the filters were built with them)
 #   scope        (ros section) both | node (dynamic_gap_node only) | plugin (move_base only)
+#   cpp_enum, cpp_values  a core enum other than mode and robot.model: the C++ enum type
+#                and its enumerators in the order of `values` (the ROS loader is generated
+#                from them; the Python loader takes the pybind11 enum's members, whose
+#                lower-case names must be values or aliases)
 #   description  one line
 #
 # core: fields of the C++ PlannerConfig (cpp/include/dynamic_gap/planner.hpp), by dotted name.

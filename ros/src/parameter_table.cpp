@@ -34,7 +34,8 @@ std::string type_name(ParameterType type) {
     case ParameterType::Int: return "int";
     case ParameterType::Bool: return "bool";
     case ParameterType::Mode:
-    case ParameterType::Model: return "string";
+    case ParameterType::Model:
+    case ParameterType::Enum: return "string";
   }
   return "unknown";
 }
@@ -52,6 +53,7 @@ std::string value_text(const ParameterInfo& row, const PlannerConfig& config) {
     case ParameterType::Bool: os << (row.as_bool(c) ? "true" : "false"); break;
     case ParameterType::Mode: os << dynamic_gap::mode_name(c.mode); break;
     case ParameterType::Model: os << model_name(row.as_model(c)); break;
+    case ParameterType::Enum: os << row.enum_text(c); break;
   }
   return os.str();
 }

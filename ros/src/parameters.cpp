@@ -1,6 +1,7 @@
 #include "dynamic_gap_ros/parameters.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -116,6 +117,12 @@ void set_core(const ParameterInfo& row, dynamic_gap::PlannerConfig& c, const std
         fail(prefix, row.name, "one of holonomic, differential_drive (diffdrive)", v);
       }
       break;
+    case ParameterType::Enum: {
+      std::string text = as_string(prefix, row.name, v);
+      std::transform(text.begin(), text.end(), text.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      if (!row.parse_enum(c, text)) fail(prefix, row.name, "one of " + row.choices, v);
+      break;
+    }
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <boost/any.hpp>
 #include <dynamic_reconfigure/BoolParameter.h>
@@ -33,30 +35,20 @@ void set_from(const ParameterInfo& row, const boost::any& value, dynamic_gap::Pl
   }
 }
 
+template <class Parameter, class Value>
+void push(std::vector<Parameter>& list, const std::string& name, Value value) {
+  Parameter p;
+  p.name = name;
+  p.value = value;
+  list.push_back(p);
+}
+
 void add_to(const ParameterInfo& row, const std::string& cfg_name, dynamic_gap::PlannerConfig& c,
             dynamic_reconfigure::Config& msg) {
   switch (row.type) {
-    case ParameterType::Double: {
-      dynamic_reconfigure::DoubleParameter p;
-      p.name = cfg_name;
-      p.value = row.as_double(c);
-      msg.doubles.push_back(p);
-      return;
-    }
-    case ParameterType::Int: {
-      dynamic_reconfigure::IntParameter p;
-      p.name = cfg_name;
-      p.value = row.as_int(c);
-      msg.ints.push_back(p);
-      return;
-    }
-    case ParameterType::Bool: {
-      dynamic_reconfigure::BoolParameter p;
-      p.name = cfg_name;
-      p.value = row.as_bool(c);
-      msg.bools.push_back(p);
-      return;
-    }
+    case ParameterType::Double: return push(msg.doubles, cfg_name, row.as_double(c));
+    case ParameterType::Int: return push(msg.ints, cfg_name, row.as_int(c));
+    case ParameterType::Bool: return push(msg.bools, cfg_name, row.as_bool(c));
     default: throw std::logic_error("parameter '" + row.name + "' cannot be reconfigured (not a number or flag)");
   }
 }

@@ -86,3 +86,20 @@ def test_the_committed_reference_is_what_the_table_generates():
     committed = (ROOT / "docs/parameters.md").read_text()
     assert committed == markdown(table()), (
         "docs/parameters.md is stale: python3 python/dynamic_gap/parameter_codegen.py --markdown docs/parameters.md")
+
+
+def test_a_new_core_enum_row_generates_its_cpp_parser_and_printer():
+    # no core enum besides mode and robot.model exists yet: this is what the next one gets
+    from dynamic_gap.parameter_codegen import enum_functions
+    from dynamic_gap.parameter_table import _parameter
+
+    row = _parameter("perception.scan.nan_means", "core", {
+        "type": "enum", "values": ["obstacle", "free"], "aliases": {"wall": "obstacle"}, "default": "obstacle",
+        "cpp_enum": "dynamic_gap::NanMeaning", "cpp_values": ["Obstacle", "Free"], "description": "what NaN is"})
+    code = enum_functions(row)
+    assert 'if (t == "wall") { c.perception.scan.nan_means = dynamic_gap::NanMeaning::Obstacle; return true; }' in code
+    assert 'if (c.perception.scan.nan_means == dynamic_gap::NanMeaning::Free) return std::string("free");' in code
+    assert code.endswith('"obstacle, free (also wall)"')
+    incomplete = _parameter("x.y", "core", {"type": "enum", "values": ["a"], "default": "a", "description": "d"})
+    with pytest.raises(SystemExit, match="x.y: an enum needs cpp_enum"):
+        enum_functions(incomplete)

@@ -19,7 +19,7 @@ import numpy as np
 
 # A wall segment ((x0, y0), (x1, y1)). typing.Tuple, not tuple[...]: an alias is evaluated at
 # import, and Ubuntu 20.04 (ROS Noetic) has Python 3.8.
-Segment = Tuple[Tuple[float, float], Tuple[float, float]]
+Segment = Tuple[Tuple[float, float], Tuple[float, float]]  # noqa: UP006
 
 
 def point_segment_distance(points: np.ndarray, segments: np.ndarray) -> np.ndarray:

@@ -17,7 +17,9 @@
 
 namespace dynamic_gap_ros {
 
-enum class ParameterType { Double, Int, Bool, Mode, Model };
+/// Mode and Model are the two enums parse_mode/parse_model know; Enum is any other core enum,
+/// read and shown through the row's own generated functions.
+enum class ParameterType { Double, Int, Bool, Mode, Model, Enum };
 
 /// @brief What a run-time change (dynamic_reconfigure) of a parameter does.
 enum class RunTime {
@@ -38,6 +40,11 @@ struct ParameterInfo {
   std::function<int&(dynamic_gap::PlannerConfig&)> as_int;
   std::function<bool&(dynamic_gap::PlannerConfig&)> as_bool;
   std::function<dynamic_gap::RobotModel&(dynamic_gap::PlannerConfig&)> as_model;
+  /// Enum rows: set from a lower-case spelling (false if unknown), the canonical spelling,
+  /// and the accepted spellings for messages.
+  std::function<bool(dynamic_gap::PlannerConfig&, const std::string&)> parse_enum;
+  std::function<std::string(const dynamic_gap::PlannerConfig&)> enum_text;
+  std::string choices;
 };
 
 /// @brief All rows, in the order of the README table.

@@ -18,6 +18,9 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include "dynamic_gap/planner.hpp"
+// MarkerSwitches (which marker kinds are built, only while ~markers has a subscriber) and
+// RosLayerConfig (the ROS layer's own parameters), generated from parameters.yaml.
+#include "dynamic_gap_ros/ros_layer_config.hpp"
 
 namespace ros {
 class NodeHandle;
@@ -30,10 +33,6 @@ class ParameterError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
-
-// MarkerSwitches (which marker kinds are built, only while ~markers has a subscriber) and
-// RosLayerConfig (the ROS layer's own parameters), generated from parameters.yaml.
-#include "dynamic_gap_ros/ros_layer_config.hpp"
 
 /// @brief Everything read from a namespace.
 struct LoadedParameters {
