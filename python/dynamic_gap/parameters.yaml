@@ -26,6 +26,18 @@
 #                lower-case names must be values or aliases)
 #   description  one line
 #
+# Adding a parameter:
+#   core (a field of PlannerConfig): the field with its default in its stage's config struct
+#     (cpp/include/dynamic_gap/*.hpp), its check in that struct's validate(), its pybind11
+#     def_readwrite (python/bindings/bind_<stage>.cpp), and ONE line below. Nothing else:
+#     the ROS loader's row, dynamic_reconfigure (if run_time is not startup) and the docs
+#     come from the line (regenerate docs/parameters.md: python3
+#     python/dynamic_gap/parameter_codegen.py --markdown docs/parameters.md).
+#   ros (the node's or plugin's own): ONE line below; the C++ field (RosLayerConfig), its
+#     loader and its range check are generated; then use c.<name> where it is needed.
+#   test_parameter_table.py fails when a core field has no line or a different default, or
+#     the range is not the one validate() enforces; test_docs.py when the reference is stale.
+#
 # core: fields of the C++ PlannerConfig (cpp/include/dynamic_gap/planner.hpp), by dotted name.
 # ros:  the ROS layer's own parameters (dynamic_gap_node and the move_base plugin); a group
 #       of them (markers.*) becomes a C++ struct named in ros_groups.
