@@ -35,8 +35,8 @@
 #     python/dynamic_gap/parameter_codegen.py --markdown docs/parameters.md).
 #   ros (the node's or plugin's own): ONE line below; the C++ field (RosLayerConfig), its
 #     loader and its range check are generated; then use c.<name> where it is needed.
-#   test_parameter_table.py fails when a core field has no line or a different default, or
-#     the range is not the one validate() enforces; test_docs.py when the reference is stale.
+#   test_parameter_table.py fails when a core field has no line or a different default, when
+#     the range is not the one validate() enforces, or when docs/parameters.md is stale.
 #
 # core: fields of the C++ PlannerConfig (cpp/include/dynamic_gap/planner.hpp), by dotted name.
 # ros:  the ROS layer's own parameters (dynamic_gap_node and the move_base plugin); a group
