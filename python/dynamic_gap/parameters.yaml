@@ -53,7 +53,7 @@ core:
   goal.waypoint_distance: {type: double, default: 2.0, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "local waypoint p*: first path point at least this far, else the goal"}
   goal.xy_tolerance: {type: double, default: 0.2, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "goal reached within this distance"}
   perception.scan.max_fill_beams: {type: int, default: 3, unit: beams, range: "[0, inf)", run_time: restarts_tracks, description: "invalid runs up to this long take the nearer neighbour; longer ones are unknown (obstacle)"}
-  perception.detection.min_gap_width: {type: double, default: 0.0, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "entrance width a gap needs to be kept"}
+  perception.detection.min_gap_width: {type: double, default: 0.6, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "entrance width a gap needs to be kept"}
   perception.detection.keep_swept_span: {type: double, default: 3.141592653589793, unit: rad, range: "(0, 2*pi]", run_time: restarts_tracks, description: "swept gaps at least this wide are kept whatever their chord"}
   perception.ungap.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "v_min: a gap point faster than this is dynamic"}
   perception.association.max_distance: {type: double, default: 1.0, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "tau_assoc: farther matches start a new filter"}
@@ -75,7 +75,7 @@ core:
   propagation.step: {type: double, default: 0.1, unit: s, range: "(0, inf)", constraint: <= horizon.step (the planner uses the smaller), run_time: keeps_tracks, description: "gap propagation step (events shorter than it can be missed); at most horizon.step"}
   propagation.event_tolerance: {type: double, default: 0.001, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "precision of event times (bisection)"}
   propagation.truncate_at_first_change: {type: bool, default: false, derived_from: mode (dgap), run_time: startup, description: "copy of mode (dgap)"}
-  feasibility.lifespan_margin: {type: double, default: 0.2, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "intercept must happen this long before the gap dies"}
+  feasibility.lifespan_margin: {type: double, default: 0.0, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "intercept must happen this long before the gap dies"}
   feasibility.require_passing: {type: bool, default: true, run_time: keeps_tracks, description: "the robot must pass between the gap points, not round one"}
   feasibility.reject_beyond_horizon: {type: bool, default: false, run_time: keeps_tracks, description: "treat the horizon as the end of the last gap (t_f = T)"}
   rollout.step: {type: double, default: 0.5, unit: s, range: "(0, inf)", derived_from: horizon.step, run_time: startup, description: "copy of horizon.step"}
@@ -85,7 +85,7 @@ core:
   rollout.max_angular_velocity: {type: double, default: 0.8, unit: rad/s, range: "(0, inf)", derived_from: robot.max_angular_velocity, run_time: startup, description: "copy of robot.max_angular_velocity"}
   rollout.heading_gain: {type: double, default: 4.0, unit: 1/s, range: "(0, inf)", run_time: keeps_tracks, description: "unicycle rollout heading gain"}
   rollout.integration_step: {type: double, default: 0.05, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "unicycle rollout integration step"}
-  rollout.pass_distance: {type: double, default: 0.0, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "distance driven through the gap past the intercept"}
+  rollout.pass_distance: {type: double, default: 0.5, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "distance driven through the gap past the intercept"}
   rollout.trail_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "ungap trailing gain"}
   scan_propagation.step: {type: double, default: 0.5, unit: s, range: "(0, inf)", derived_from: horizon.step, run_time: startup, description: "copy of horizon.step"}
   scan_propagation.horizon: {type: double, default: 5.0, unit: s, range: "[0, inf)", derived_from: horizon.horizon, run_time: startup, description: "copy of horizon.horizon"}
