@@ -1,6 +1,6 @@
 // dynamic_gap_parameters: prints every parameter of the node and the plugin (the core's
 // dotted names and the ROS layer's) with type, default, unit and meaning.
-//   --markdown   the README table
+//   --markdown   the rows as a markdown table (docs/parameters.md is generated from the table itself)
 //   (default)    tab-separated name, type, default, unit, meaning (read by the tests)
 #include <iostream>
 #include <string>

@@ -163,7 +163,7 @@ LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& pre
     } else if (const auto s = ros_setters().find(name); s != ros_setters().end()) {
       s->second(out.ros, prefix, name, value);
     } else if (groups.count(name.substr(0, name.find('.'))) || core.count(name.substr(0, name.find('.')))) {
-      throw ParameterError("unknown parameter '" + prefix + name + "' (a typo? see the README's parameter table)");
+      throw ParameterError("unknown parameter '" + prefix + name + "' (a typo? every name is in docs/parameters.md)");
     } else if (!flat.count(name)) {  // the reconfigure server's copies are not ours to read
       out.ignored.push_back(name);
     }

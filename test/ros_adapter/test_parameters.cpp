@@ -101,7 +101,7 @@ TEST(Parameters, BadValuesNameTheParameterAndTheValue) {
 TEST(Parameters, TyposInOurGroupsAreErrorsOtherNamesAreReported) {
   XmlRpcValue t;
   t["robot"]["radus"] = 0.2;
-  EXPECT_EQ(load_error(t), "unknown parameter '~robot.radus' (a typo? see the README's parameter table)");
+  EXPECT_EQ(load_error(t), "unknown parameter '~robot.radus' (a typo? every name is in docs/parameters.md)");
   t = XmlRpcValue();
   t["markers"]["gapz"] = true;
   EXPECT_NE(load_error(t).find("unknown parameter '~markers.gapz'"), std::string::npos);

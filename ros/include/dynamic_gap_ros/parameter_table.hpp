@@ -1,7 +1,7 @@
 /// @file parameter_table.hpp
 /// @brief Every field of the core's PlannerConfig under its dotted name (the same names as
 ///        python/dynamic_gap/config.py `flatten` and the YAML files), with its type, unit and
-///        meaning, so that ROS parameters, the README table and dynamic_reconfigure agree.
+///        meaning, so that ROS parameters, docs/parameters.md and dynamic_reconfigure agree.
 ///
 /// The core has no reflection; the rows are generated at build time from the one parameter
 /// table, python/dynamic_gap/parameters.yaml (parameter_codegen.py), with an accessor per
@@ -47,7 +47,7 @@ struct ParameterInfo {
   std::string choices;
 };
 
-/// @brief All rows, in the order of the README table.
+/// @brief All rows, in the order of parameters.yaml.
 const std::vector<ParameterInfo>& parameter_table();
 /// @brief Name of a type for tables ("double", "int", "bool", "string").
 std::string type_name(ParameterType type);

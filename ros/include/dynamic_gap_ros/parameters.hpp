@@ -41,7 +41,7 @@ struct LoadedParameters {
   std::vector<std::string> ignored;    ///< top-level names that are neither (for a warning)
 };
 
-/// @brief The ROS-layer parameter names with type, default, unit and meaning (README table).
+/// @brief The ROS-layer parameter names with type, default, unit and meaning (generated).
 struct RosParameterInfo {
   std::string name, type, default_value, unit, meaning;
 };
