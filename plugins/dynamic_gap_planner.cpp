@@ -143,7 +143,9 @@ bool DynamicGapPlanner::refuse(geometry_msgs::Twist& cmd_vel, const std::string&
 
 bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
   if (!cycle_) return refuse(cmd_vel, "not initialized: " + init_error_);
-  if (std::optional<dynamic_gap::PlannerConfig> changed = reconfigure_->take_pending()) cycle_->reconfigure(*changed);
+  if (std::optional<PendingConfig> changed = reconfigure_->take_pending()) {
+    cycle_->reconfigure(changed->config, changed->restart_tracks);
+  }
   const ros::Time now = ros::Time::now();
   if (plan_.empty()) return refuse(cmd_vel, "refused: no plan from move_base yet");
   std::string error;

@@ -20,6 +20,7 @@ from dynamic_gap._core import Planner, PlannerInput, PlannerOutput, Status
 from dynamic_gap.config import apply
 from dynamic_gap.metrics import TrialMetrics, TrialRecorder
 from dynamic_gap.modes import planner_config
+from dynamic_gap.parameter_overrides import apply_overrides
 from dynamic_gap.scenarios import Scenario
 from dynamic_gap.scenarios.global_path import PathFollower
 
@@ -75,18 +76,18 @@ def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int
 
 def trial_config(scenario: Scenario, planner: str, robot: str, overrides=()):
     """The planner's configuration for a scenario: the mode, the robot model, the scenario's
-    robot radius and velocity limits, then `overrides` ((dotted name, value) pairs or a
-    mapping, as :func:`dynamic_gap.config.apply`; InvalidConfig names a bad one)."""
+    robot radius and velocity limits, then the values of a `--params` file if one is in force,
+    then `overrides` ((dotted name, value) pairs or a mapping, as :func:`dynamic_gap.config.apply`;
+    InvalidConfig names a bad one; `bench sweep` passes them inside each trial's spec)."""
     config = planner_config(planner, robot)
     rc = config.robot
     rc.radius = scenario.robot.radius
     rc.max_linear_velocity = scenario.robot.max_linear_velocity
     rc.max_angular_velocity = scenario.robot.max_angular_velocity
     config.robot = rc
-    if overrides:
-        return apply(config, dict(overrides))  # validates
     config.validate()
-    return config
+    config = apply_overrides(config)
+    return apply(config, dict(overrides)) if overrides else config  # apply validates
 
 
 def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,

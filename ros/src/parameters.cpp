@@ -1,8 +1,10 @@
 #include "dynamic_gap_ros/parameters.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -81,48 +83,25 @@ std::string as_string(const std::string& prefix, const std::string& name, const 
 /// Setters of the ROS-layer names.
 using RosSetter = std::function<void(RosLayerConfig&, const std::string&, const std::string&, const XmlRpcValue&)>;
 
-const std::map<std::string, RosSetter>& ros_setters() {
-  static const std::map<std::string, RosSetter> setters = [] {
-    std::map<std::string, RosSetter> s;
-    s["base_frame"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.base_frame = as_string(p, n, v); };
-    s["odom_frame"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.odom_frame = as_string(p, n, v); };
-    s["scan_timeout"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.scan_timeout = as_double(p, n, v); };
-    s["odom_timeout"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.odom_timeout = as_double(p, n, v); };
-    s["plan_rate"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.plan_rate = as_double(p, n, v); };
-    s["yaw_goal_tolerance"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
-      c.yaw_goal_tolerance = as_double(p, n, v);
-    };
-    s["transform_tolerance"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
-      c.transform_tolerance = as_double(p, n, v);
-    };
-    s["min_in_place_angular_velocity"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
-      c.min_in_place_angular_velocity = as_double(p, n, v);
-    };
-    s["latch_xy_goal_tolerance"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
-      c.latch_xy_goal_tolerance = as_bool(p, n, v);
-    };
-    s["refusal_patience"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) {
-      c.refusal_patience = as_double(p, n, v);
-    };
-    s["use_costmap"] = [](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.use_costmap = as_bool(p, n, v); };
-    const std::pair<const char*, bool MarkerSwitches::*> switches[] = {
-        {"markers.enabled", &MarkerSwitches::enabled},
-        {"markers.raw_gaps", &MarkerSwitches::raw_gaps},
-        {"markers.simplified_gaps", &MarkerSwitches::simplified_gaps},
-        {"markers.manipulated_gaps", &MarkerSwitches::manipulated_gaps},
-        {"markers.ungaps", &MarkerSwitches::ungaps},
-        {"markers.tubes", &MarkerSwitches::tubes},
-        {"markers.goals", &MarkerSwitches::goals},
-        {"markers.candidates", &MarkerSwitches::candidates},
-        {"markers.chosen", &MarkerSwitches::chosen}};
-    for (const auto& [name, member] : switches) {
-      const auto m = member;
-      s[name] = [m](RosLayerConfig& c, auto& p, auto& n, auto& v) { c.markers.*m = as_bool(p, n, v); };
-    }
-    return s;
-  }();
-  return setters;
+[[noreturn]] void out_of_range(const std::string& name, const std::string& rule, double v) {
+  std::ostringstream os;
+  os << name << " must be " << rule << " (got " << v << ")";
+  throw ParameterError(os.str());
 }
+
+void require_range(double v, double low, bool low_open, double high, bool high_open, const std::string& name,
+                   const std::string& rule) {
+  const bool above = low_open ? v > low : v >= low;
+  const bool below = high_open ? v < high : v <= high;
+  if (!(std::isfinite(v) && above && below)) out_of_range(name, rule, v);
+}
+
+void require_name(const std::string& v, const std::string& name) {
+  if (v.empty()) throw ParameterError(name + " must be a frame name (got '')");
+}
+
+// ros_setters(), validate_ros_layer() and ros_parameter_rows(), from parameters.yaml.
+#include "dynamic_gap_ros/ros_layer_loader.inc"
 
 void set_core(const ParameterInfo& row, dynamic_gap::PlannerConfig& c, const std::string& prefix,
               const XmlRpcValue& v) {
@@ -138,64 +117,20 @@ void set_core(const ParameterInfo& row, dynamic_gap::PlannerConfig& c, const std
         fail(prefix, row.name, "one of holonomic, differential_drive (diffdrive)", v);
       }
       break;
-  }
-}
-
-void require_positive(double v, const std::string& prefix, const std::string& name) {
-  if (!(std::isfinite(v) && v > 0.0)) {
-    std::ostringstream os;
-    os << prefix << name << " must be finite and > 0 (got " << v << ")";
-    throw ParameterError(os.str());
-  }
-}
-
-void require_non_negative(double v, const std::string& name) {
-  if (!(std::isfinite(v) && v >= 0.0)) {
-    std::ostringstream os;
-    os << name << " must be finite and >= 0 (got " << v << ")";
-    throw ParameterError(os.str());
+    case ParameterType::Enum: {
+      std::string text = as_string(prefix, row.name, v);
+      std::transform(text.begin(), text.end(), text.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      if (!row.parse_enum(c, text)) fail(prefix, row.name, "one of " + row.choices, v);
+      break;
+    }
   }
 }
 
 }  // namespace
 
-void RosLayerConfig::validate() const {
-  if (base_frame.empty()) throw ParameterError("base_frame must be a frame name (got '')");
-  if (odom_frame.empty()) throw ParameterError("odom_frame must be a frame name (got '')");
-  require_positive(scan_timeout, "", "scan_timeout");
-  require_positive(odom_timeout, "", "odom_timeout");
-  require_positive(plan_rate, "", "plan_rate");
-  require_positive(yaw_goal_tolerance, "", "yaw_goal_tolerance");
-  require_positive(transform_tolerance, "", "transform_tolerance");
-  require_non_negative(min_in_place_angular_velocity, "min_in_place_angular_velocity");
-  require_non_negative(refusal_patience, "refusal_patience");
-}
+void RosLayerConfig::validate() const { validate_ros_layer(*this); }
 
-const std::vector<RosParameterInfo>& ros_parameter_table() {
-  static const std::vector<RosParameterInfo> table = {
-      {"base_frame", "string", "base_link", "", "robot frame: scans are transformed into it (tf), commands are in it"},
-      {"odom_frame", "string", "odom", "", "odometry frame: goals and paths are kept in it (tf)"},
-      {"scan_timeout", "double", "0.5", "s", "a scan older than this stops the robot (zero command, reason logged)"},
-      {"odom_timeout", "double", "0.5", "s", "odometry older than this stops the robot"},
-      {"plan_rate", "double", "10", "Hz", "node only: at most this many planning cycles per second, each right after a scan (every scan is perceived)"},
-      {"yaw_goal_tolerance", "double", "0.2", "rad", "plugin only: isGoalReached also needs the yaw within this"},
-      {"transform_tolerance", "double", "0.2", "s", "a tf lookup (laser, goal/path frame) may be this much older than the data; odometry is paired with a scan only this close to its stamp"},
-      {"min_in_place_angular_velocity", "double", "0.2", "rad/s", "plugin only: slowest in-place turn onto the goal's heading (TurtleBot planners use about 0.6)"},
-      {"latch_xy_goal_tolerance", "bool", "false", "", "plugin only: once within goal.xy_tolerance, only turn onto the heading, even if the turn drifts the base out"},
-      {"refusal_patience", "double", "1", "s", "plugin only: on a refusal, send its own stop command this long (status says why) before returning false to move_base"},
-      {"use_costmap", "bool", "true", "", "plugin only: the local costmap's lethal cells are merged into every scan (nearest range per beam), so scoring and the safety filter see them"},
-      {"markers.enabled", "bool", "true", "", "MarkerArray on ~markers (built only while subscribed)"},
-      {"markers.raw_gaps", "bool", "true", "", "detected gaps before simplification (grey)"},
-      {"markers.simplified_gaps", "bool", "true", "", "simplified, tracked gaps with their velocities (blue)"},
-      {"markers.manipulated_gaps", "bool", "true", "", "manipulated (converted, inflated) gaps (green)"},
-      {"markers.ungaps", "bool", "true", "", "ungaps (orange; receding ones red)"},
-      {"markers.tubes", "bool", "true", "", "gap tubes: each predicted gap at its start time, height = time"},
-      {"markers.goals", "bool", "true", "", "gap goals of the feasible tubes and the local waypoint p*"},
-      {"markers.candidates", "bool", "true", "", "candidate trajectories (unsafe ones red)"},
-      {"markers.chosen", "bool", "true", "", "the tracked trajectory (thick green)"},
-  };
-  return table;
-}
+const std::vector<RosParameterInfo>& ros_parameter_table() { return ros_parameter_rows(); }
 
 LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& prefix) {
   std::map<std::string, XmlRpcValue> leaves;
@@ -216,7 +151,10 @@ LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& pre
     const auto dot = row.name.find('.');
     if (dot != std::string::npos) groups.insert(row.name.substr(0, dot));
   }
-  groups.insert("markers");
+  for (const RosParameterInfo& row : ros_parameter_table()) {
+    const auto dot = row.name.find('.');
+    if (dot != std::string::npos) groups.insert(row.name.substr(0, dot));
+  }
 
   LoadedParameters out;
   for (const auto& [name, value] : leaves) {
@@ -225,7 +163,7 @@ LoadedParameters load_parameters(const XmlRpcValue& tree, const std::string& pre
     } else if (const auto s = ros_setters().find(name); s != ros_setters().end()) {
       s->second(out.ros, prefix, name, value);
     } else if (groups.count(name.substr(0, name.find('.'))) || core.count(name.substr(0, name.find('.')))) {
-      throw ParameterError("unknown parameter '" + prefix + name + "' (a typo? see the README's parameter table)");
+      throw ParameterError("unknown parameter '" + prefix + name + "' (a typo? every name is in docs/parameters.md)");
     } else if (!flat.count(name)) {  // the reconfigure server's copies are not ours to read
       out.ignored.push_back(name);
     }

@@ -65,7 +65,11 @@ void PlanningCycle::set_obstacle_points(std::vector<dynamic_gap::Vec2> odom_poin
   obstacle_margin_ = margin;
 }
 
-void PlanningCycle::reconfigure(const dynamic_gap::PlannerConfig& config) {
+void PlanningCycle::reconfigure(const dynamic_gap::PlannerConfig& config, bool restart_tracks) {
+  if (!restart_tracks) {
+    planner_.retune(config);
+    return;
+  }
   planner_ = dynamic_gap::Planner(config);
   perceived_scan_.reset();  // the new planner has perceived nothing; the next scan restarts it
 }

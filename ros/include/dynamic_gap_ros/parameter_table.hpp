@@ -1,11 +1,12 @@
 /// @file parameter_table.hpp
 /// @brief Every field of the core's PlannerConfig under its dotted name (the same names as
 ///        python/dynamic_gap/config.py `flatten` and the YAML files), with its type, unit and
-///        meaning, so that ROS parameters, the README table and dynamic_reconfigure agree.
+///        meaning, so that ROS parameters, docs/parameters.md and dynamic_reconfigure agree.
 ///
-/// The core has no reflection; this table is the one place that lists the fields for C++.
-/// test/python/test_ros_parameter_table.py compares it with the Python names, so a field
-/// added to the core without a row here fails a test.
+/// The core has no reflection; the rows are generated at build time from the one parameter
+/// table, python/dynamic_gap/parameters.yaml (parameter_codegen.py), with an accessor per
+/// field. test/python/test_ros_parameter_table.py compares them with the Python names, so a
+/// field added to the core without a row in the table fails a test.
 #pragma once
 
 #include <functional>
@@ -16,7 +17,16 @@
 
 namespace dynamic_gap_ros {
 
-enum class ParameterType { Double, Int, Bool, Mode, Model };
+/// Mode and Model are the two enums parse_mode/parse_model know; Enum is any other core enum,
+/// read and shown through the row's own generated functions.
+enum class ParameterType { Double, Int, Bool, Mode, Model, Enum };
+
+/// @brief What a run-time change (dynamic_reconfigure) of a parameter does.
+enum class RunTime {
+  Startup,        ///< not reconfigurable: read once
+  KeepsTracks,    ///< applied between two cycles (Planner::retune), tracks kept
+  RestartsTracks  ///< applied by a new Planner: the gap tracks restart
+};
 
 /// @brief One leaf of PlannerConfig.
 struct ParameterInfo {
@@ -24,14 +34,20 @@ struct ParameterInfo {
   ParameterType type;
   std::string unit;     ///< "m", "m/s", "" for dimensionless
   std::string meaning;  ///< one line
+  RunTime run_time;
   /// The field inside a config (exactly one of these is set, matching type).
   std::function<double&(dynamic_gap::PlannerConfig&)> as_double;
   std::function<int&(dynamic_gap::PlannerConfig&)> as_int;
   std::function<bool&(dynamic_gap::PlannerConfig&)> as_bool;
   std::function<dynamic_gap::RobotModel&(dynamic_gap::PlannerConfig&)> as_model;
+  /// Enum rows: set from a lower-case spelling (false if unknown), the canonical spelling,
+  /// and the accepted spellings for messages.
+  std::function<bool(dynamic_gap::PlannerConfig&, const std::string&)> parse_enum;
+  std::function<std::string(const dynamic_gap::PlannerConfig&)> enum_text;
+  std::string choices;
 };
 
-/// @brief All rows, in the order of the README table.
+/// @brief All rows, in the order of parameters.yaml.
 const std::vector<ParameterInfo>& parameter_table();
 /// @brief Name of a type for tables ("double", "int", "bool", "string").
 std::string type_name(ParameterType type);

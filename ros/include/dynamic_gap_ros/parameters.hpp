@@ -18,6 +18,9 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include "dynamic_gap/planner.hpp"
+// MarkerSwitches (which marker kinds are built, only while ~markers has a subscriber) and
+// RosLayerConfig (the ROS layer's own parameters), generated from parameters.yaml.
+#include "dynamic_gap_ros/ros_layer_config.hpp"
 
 namespace ros {
 class NodeHandle;
@@ -31,31 +34,6 @@ class ParameterError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// @brief Which marker kinds are built (only while ~markers has a subscriber).
-struct MarkerSwitches {
-  bool enabled = true;
-  bool raw_gaps = true, simplified_gaps = true, manipulated_gaps = true, ungaps = true, tubes = true,
-       goals = true, candidates = true, chosen = true;
-};
-
-/// @brief The ROS layer's own parameters.
-struct RosLayerConfig {
-  std::string base_frame = "base_link";
-  std::string odom_frame = "odom";
-  double scan_timeout = 0.5;        ///< s: older scan -> zero command
-  double odom_timeout = 0.5;        ///< s: older odometry -> zero command
-  double plan_rate = 10.0;          ///< Hz, node only (the plugin runs at move_base's rate)
-  double yaw_goal_tolerance = 0.2;  ///< rad, plugin's isGoalReached (with goal.xy_tolerance)
-  double transform_tolerance = 0.2; ///< s: how old a tf lookup may be (laser, goal frames)
-  double min_in_place_angular_velocity = 0.2;  ///< rad/s, plugin: slowest turn onto the goal's heading
-  bool latch_xy_goal_tolerance = false;        ///< plugin: once at the goal's position, only turn
-  double refusal_patience = 1.0;               ///< s, plugin: stop on its own this long before failing
-  bool use_costmap = true;                     ///< plugin: merge the local costmap's lethal cells into scans
-  MarkerSwitches markers;
-  /// @brief Throws ParameterError naming the field and value.
-  void validate() const;
-};
-
 /// @brief Everything read from a namespace.
 struct LoadedParameters {
   dynamic_gap::PlannerConfig planner;  ///< validated
@@ -63,7 +41,7 @@ struct LoadedParameters {
   std::vector<std::string> ignored;    ///< top-level names that are neither (for a warning)
 };
 
-/// @brief The ROS-layer parameter names with type, default, unit and meaning (README table).
+/// @brief The ROS-layer parameter names with type, default, unit and meaning (generated).
 struct RosParameterInfo {
   std::string name, type, default_value, unit, meaning;
 };

@@ -43,9 +43,10 @@ class PlanningCycle {
   /// @brief Plans at `now` (s) on the newest perception. Refuses, with a zero command and a
   ///        reason, when the newest scan or odometry is stale, or nothing was perceived yet.
   CycleResult plan(double now);
-  /// @brief Replaces the planner by one with a new (already validated) configuration; tracks
-  ///        restart, as after a relocalisation. Throws InvalidConfig if it is invalid.
-  void reconfigure(const dynamic_gap::PlannerConfig& config);
+  /// @brief A new (already validated) configuration. With `restart_tracks` the planner is
+  ///        replaced (tracks restart, as after a relocalisation); without, Planner::retune
+  ///        keeps the tracks, the perception and the tracked trajectory. Throws InvalidConfig.
+  void reconfigure(const dynamic_gap::PlannerConfig& config, bool restart_tracks = true);
   /// @brief Obstacle points in the odometry frame (m; the local costmap's lethal cells) that
   ///        every scan perceived from now on is merged with (merge_points, `margin` m), each
   ///        expressed in the robot frame at that scan's odometry pose. Empty: scans as received.
