@@ -1,0 +1,184 @@
+"""What a beam without a return looks like, per sensor (issue 13 item 1): scan.nan_means for
+long runs of invalid readings (obstacle | free | unknown), scan.no_return_margin for drivers
+that report "no return" a hair below range_max, scan.zero_means_no_return for drivers that
+report 0. Checked on the clean scan and on the planner with the scans of the issue: a
+640-beam 58 degree depth-camera scan with every beam NaN, and a 3 m wall with a 20-beam NaN
+patch."""
+
+import math
+
+import dynamic_gap as dg
+import numpy as np
+import pytest
+from dynamic_gap import config as cfg
+
+NAN, INF = math.nan, math.inf
+FOV = math.radians(58.0)
+BEAMS = 640
+INC = FOV / (BEAMS - 1)  # depthimage_to_laserscan: angle_max - angle_min over width - 1
+RANGE_MIN, RANGE_MAX = 0.45, 4.0
+
+
+def depth_scan(ranges):
+    return dg.LaserScan(-0.5 * FOV, INC, RANGE_MIN, RANGE_MAX, [float(r) for r in ranges])
+
+
+def all_nan():
+    return depth_scan([NAN] * BEAMS)
+
+
+def wall_with_nan_patch(distance=3.0, patch=20):
+    """A wall across x = distance, every beam seeing it, the middle `patch` beams NaN."""
+    bearings = -0.5 * FOV + INC * np.arange(BEAMS)
+    r = distance / np.cos(bearings)
+    mid = BEAMS // 2
+    r[mid - patch // 2: mid + patch // 2] = NAN
+    return depth_scan(r)
+
+
+def scan_config(**values):
+    return cfg.apply(dg.ScanConfig(), values)
+
+
+def planner(**scan_values):
+    c = cfg.apply(dg.PlannerConfig(), {"robot.model": dg.RobotModel.HOLONOMIC})
+    c.perception = cfg.apply(c.perception, {"scan": scan_values})
+    return dg.Planner(c)
+
+
+def plan(p, scan, goal):
+    out = None
+    for k in range(3):  # a few cycles: the tracks settle, the chosen trajectory is kept
+        out = p.update(dg.PlannerInput(scan, path=[np.array(goal, dtype=float)], time=0.1 * k))
+    return out
+
+
+# ------------------------------------------------------------------ the clean scan
+def test_default_keeps_a_long_nan_run_an_obstacle_at_range_min():
+    s = dg.PolarScan(all_nan(), dg.ScanConfig())
+    assert dg.ScanConfig().nan_means == dg.NanMeaning.OBSTACLE
+    assert s.count(dg.BeamKind.BLOCKED) == BEAMS
+    np.testing.assert_array_equal(s.ranges, RANGE_MIN)
+
+
+def test_free_makes_a_long_nan_run_no_return():
+    s = dg.PolarScan(all_nan(), scan_config(nan_means="free"))
+    assert s.count(dg.BeamKind.NO_RETURN) == BEAMS
+    np.testing.assert_array_equal(s.ranges, RANGE_MAX)
+    assert all(s.is_free(i) and not s.is_obstacle(i) for i in range(BEAMS))
+
+
+def test_unknown_is_free_for_detection_up_to_unknown_range_and_an_obstacle_for_safety():
+    s = dg.PolarScan(all_nan(), scan_config(nan_means="unknown", unknown_range=1.5))
+    assert s.count(dg.BeamKind.UNKNOWN) == BEAMS
+    np.testing.assert_array_equal(s.ranges, 1.5)
+    assert all(s.is_free(i) and s.is_obstacle(i) for i in range(BEAMS))
+
+
+def test_unknown_range_is_capped_at_range_max():
+    s = dg.PolarScan(all_nan(), scan_config(nan_means="unknown", unknown_range=9.0))
+    np.testing.assert_array_equal(s.ranges, RANGE_MAX)
+
+
+def test_short_nan_runs_are_filled_whatever_nan_means():
+    for meaning in ("obstacle", "free", "unknown"):
+        s = dg.PolarScan(depth_scan([3.0, NAN, NAN, 2.5] + [3.0] * 6), scan_config(nan_means=meaning))
+        assert [s.kind(i) for i in (1, 2)] == [dg.BeamKind.FILLED] * 2, meaning
+        np.testing.assert_allclose(s.ranges[1:3], 2.5)
+
+
+@pytest.mark.parametrize(
+    "meaning, kind, patch_range",
+    [("obstacle", "BLOCKED", RANGE_MIN), ("free", "NO_RETURN", RANGE_MAX), ("unknown", "UNKNOWN", 2.0)],
+)
+def test_nan_patch_in_a_wall(meaning, kind, patch_range):
+    kind = getattr(dg.BeamKind, kind)
+    s = dg.PolarScan(wall_with_nan_patch(), scan_config(nan_means=meaning, unknown_range=2.0))
+    patch = range(BEAMS // 2 - 10, BEAMS // 2 + 10)
+    assert {s.kind(i) for i in patch} == {kind}
+    np.testing.assert_array_equal(s.ranges[BEAMS // 2 - 10: BEAMS // 2 + 10], patch_range)
+    assert s.kind(0) == dg.BeamKind.HIT and s.range(0) == pytest.approx(3.0 / math.cos(0.5 * FOV))
+
+
+def test_nan_means_and_unknown_range_errors_name_parameter_and_value():
+    with pytest.raises(dg.InvalidConfig, match=r"^scan.nan_means must be one of obstacle, free, unknown \(got 'maybe'\)$"):
+        scan_config(nan_means="maybe")
+    with pytest.raises(dg.InvalidConfig, match=r"^scan.unknown_range must be finite and > 0 \(got -1\)$"):
+        scan_config(unknown_range=-1.0)
+    with pytest.raises(dg.InvalidConfig, match=r"^scan.no_return_margin must be finite and >= 0 \(got -0.1\)$"):
+        scan_config(no_return_margin=-0.1)
+
+
+# ------------------------------------------------------------------ no return
+def test_without_margin_a_reading_a_hair_below_range_max_is_a_return():
+    s = dg.PolarScan(depth_scan([RANGE_MAX - 1e-4] * 10), dg.ScanConfig())
+    assert s.count(dg.BeamKind.HIT) == 10
+
+
+def test_no_return_margin_makes_readings_near_range_max_free():
+    c = scan_config(no_return_margin=0.01)
+    s = dg.PolarScan(depth_scan([RANGE_MAX - 1e-4, RANGE_MAX - 0.009, RANGE_MAX - 0.011, INF, 2.0]), c)
+    assert [s.kind(i) for i in range(5)] == [dg.BeamKind.NO_RETURN] * 2 + [dg.BeamKind.HIT, dg.BeamKind.NO_RETURN,
+                                                                            dg.BeamKind.HIT]
+    np.testing.assert_allclose(s.ranges, [RANGE_MAX, RANGE_MAX, RANGE_MAX - 0.011, RANGE_MAX, 2.0])
+
+
+def test_zero_is_invalid_by_default_and_no_return_when_asked():
+    ranges = [2.0] + [0.0] * 8 + [2.0]
+    assert dg.PolarScan(depth_scan(ranges)).count(dg.BeamKind.BLOCKED) == 8
+    s = dg.PolarScan(depth_scan(ranges), scan_config(zero_means_no_return=True))
+    assert [s.kind(i) for i in range(1, 9)] == [dg.BeamKind.NO_RETURN] * 8
+    # only an exact 0: a small positive reading below range_min stays invalid
+    s = dg.PolarScan(depth_scan([2.0, 0.1, 2.0] + [2.0] * 7), scan_config(zero_means_no_return=True))
+    assert s.kind(1) == dg.BeamKind.FILLED
+
+
+def test_zero_with_range_min_zero_is_a_hit_unless_it_means_no_return():
+    scan = dg.LaserScan(-0.5, 0.1, 0.0, 5.0, [2.0, 0.0, 2.0])
+    assert dg.PolarScan(scan).kind(1) == dg.BeamKind.HIT
+    assert dg.PolarScan(scan, scan_config(zero_means_no_return=True)).kind(1) == dg.BeamKind.NO_RETURN
+
+
+# ------------------------------------------------------------------ the planner
+GOAL = (3.0, 0.0)
+
+
+def test_planner_all_nan_obstacle_refuses():
+    out = plan(planner(), all_nan(), GOAL)
+    assert out.status == dg.Status.NO_SAFE_TRAJECTORY
+
+
+def test_planner_all_nan_free_drives_toward_the_goal():
+    out = plan(planner(nan_means="free"), all_nan(), GOAL)
+    assert out.status == dg.Status.OK
+    assert out.command.linear_velocity[0] > 0.1
+    assert max(np.linalg.norm(q.position) for q in out.chosen.points) > 1.5
+
+
+def test_planner_all_nan_unknown_drives_but_stays_short_of_unknown_range():
+    unknown_range = 1.5
+    p = planner(nan_means="unknown", unknown_range=unknown_range)
+    out = plan(p, all_nan(), GOAL)
+    assert out.status == dg.Status.OK
+    assert out.command.linear_velocity[0] > 0.1
+    # scoring sees the unknown beams as obstacles at unknown_range: no pose of the plan comes
+    # within r_infl of them (a pose on the robot's axis is 1.5 - r_infl from the arc at most)
+    r_infl = p.config().resolved().scoring.inflated_radius
+    assert max(np.linalg.norm(q.position) for q in out.chosen.points) < unknown_range - r_infl
+
+
+@pytest.mark.parametrize("meaning, status", [("obstacle", dg.Status.NO_SAFE_TRAJECTORY),
+                                             ("free", dg.Status.OK), ("unknown", dg.Status.OK)])
+def test_planner_wall_with_nan_patch(meaning, status):
+    goal = (2.5, 0.0)  # in front of the wall at 3 m
+    out = plan(planner(nan_means=meaning, unknown_range=2.0), wall_with_nan_patch(), goal)
+    assert out.status == status, out.reason
+    if status == dg.Status.OK:
+        assert out.command.linear_velocity[0] > 0.1
+
+
+def test_a_ring_of_almost_range_max_readings_has_no_gap_without_a_margin_and_is_open_with_one():
+    ring = dg.LaserScan(-math.pi, 2 * math.pi / 360, 0.05, 5.0, [5.0 - 1e-4] * 360)
+    assert dg.detect_gaps(dg.PolarScan(ring)) == []  # a closed wall all round at 5 m
+    gaps = dg.detect_gaps(dg.PolarScan(ring, scan_config(no_return_margin=0.01)))
+    assert len(gaps) == 1 and gaps[0].kind == dg.GapKind.SWEPT  # nothing in range anywhere
