@@ -94,7 +94,7 @@ std::vector<Gap> detect_gaps(const PolarScan& scan, const DetectionConfig& confi
   const bool full = scan.full_circle();
   std::vector<Gap> gaps;
 
-  if (scan.count(BeamKind::NoReturn) == n) {
+  if (scan.count(BeamKind::NoReturn) + scan.count(BeamKind::Unknown) == n) {
     // Nothing in range anywhere: the whole field of view is one swept gap.
     gaps.push_back(make_gap(make_point(scan, 0, !full), make_point(scan, n - 1, !full), GapKind::Swept));
     return gaps;

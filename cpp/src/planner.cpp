@@ -57,7 +57,7 @@ std::vector<Vec2> obstacle_points(const PolarScan& scan) {
   std::vector<Vec2> pts;
   pts.reserve(scan.size());
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (!scan.is_free(i)) pts.push_back(scan.point(i));
+    if (scan.is_obstacle(i)) pts.push_back(scan.point(i));
   }
   return pts;
 }
@@ -67,7 +67,7 @@ std::vector<Vec2> obstacle_points(const PolarScan& scan) {
 bool corridor_clear(const PolarScan& scan, const Vec2& p, double clearance) {
   const double len2 = p.squaredNorm();
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (scan.is_free(i)) continue;
+    if (!scan.is_obstacle(i)) continue;
     const Vec2 q = scan.point(i);
     const double s = len2 > 0.0 ? std::clamp(q.dot(p) / len2, 0.0, 1.0) : 0.0;
     if ((q - s * p).norm() <= clearance) return false;
@@ -80,7 +80,7 @@ bool corridor_clear(const PolarScan& scan, const Vec2& p, double clearance) {
 double free_run(const PolarScan& scan, const Vec2& u, double clearance, double limit) {
   double run = limit;
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (scan.is_free(i)) continue;
+    if (!scan.is_obstacle(i)) continue;
     const Vec2 q = scan.point(i);
     const double along = q.dot(u);
     const double lateral = std::abs(u.x() * q.y() - u.y() * q.x());
@@ -170,6 +170,17 @@ void PlannerConfig::validate() const {
   c.switching.validate();
   c.control.validate();
   c.projection.validate();
+  // An unknown beam is an obstacle at unknown_range for the scoring, and a trajectory through
+  // a gap in unknown space drives toward it for the whole horizon: nearer than v_e * T + r_infl
+  // every such trajectory collides with it and the robot refuses to move.
+  const ScanConfig& scan = c.perception.scan;
+  const double reach = robot.max_linear_velocity * horizon.horizon + c.scoring.inflated_radius;
+  if (scan.nan_means == NanMeaning::Unknown && scan.unknown_range < reach) {
+    std::ostringstream rule;
+    rule << ">= robot.max_linear_velocity * horizon.horizon + robot.radius * robot.inflation_ratio = " << reach
+         << " m when scan.nan_means is unknown";
+    require_config(false, "perception.scan.unknown_range", rule.str(), scan.unknown_range);
+  }
 }
 
 Planner::Planner(const PlannerConfig& config)

@@ -10,6 +10,12 @@ namespace dynamic_gap {
 
 void ScanConfig::validate() const {
   require_config(max_fill_beams >= 0, "scan.max_fill_beams", ">= 0", max_fill_beams);
+  require_config(std::isfinite(unknown_range) && unknown_range > 0.0, "scan.unknown_range",
+                 "finite and > 0", unknown_range);
+  require_config(std::isfinite(no_return_margin) && no_return_margin >= 0.0, "scan.no_return_margin",
+                 "finite and >= 0", no_return_margin);
+  require_config(std::isfinite(isolated_jump) && isolated_jump >= 0.0, "scan.isolated_jump",
+                 "finite and >= 0", isolated_jump);
 }
 
 PolarScan::PolarScan(const LaserScan& scan, const ScanConfig& config)
@@ -69,32 +75,97 @@ std::size_t PolarScan::count(BeamKind k) const {
   return static_cast<std::size_t>(std::count(kinds_.begin(), kinds_.end(), k));
 }
 
-void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
+void PolarScan::classify(const LaserScan& scan, const ScanConfig& config, std::vector<bool>& invalid) {
   const std::size_t n = scan.ranges.size();
   ranges_.assign(n, 0.0);
   kinds_.assign(n, BeamKind::Hit);
-  std::vector<bool> invalid(n, false);
+  invalid.assign(n, false);
+  const double no_return_from = range_max_ - config.no_return_margin;
+  auto no_return = [&](std::size_t i) {
+    kinds_[i] = BeamKind::NoReturn;
+    ranges_[i] = range_max_;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
-    if (std::isnan(r) || (std::isfinite(r) && r < range_min_)) {
+    if (r == 0.0 && config.zero_means_no_return) {
+      no_return(i);
+    } else if (std::isnan(r) || (std::isfinite(r) && r < range_min_)) {
       // REP 117: NaN is an erroneous reading; drivers also used finite values below
       // range_min for errors. Both are resolved from the neighbours below.
       invalid[i] = true;
     } else if (r == -std::numeric_limits<double>::infinity()) {
       kinds_[i] = BeamKind::TooClose;
       ranges_[i] = range_min_;
-    } else if (r >= range_max_) {  // includes +inf: nothing within range
-      kinds_[i] = BeamKind::NoReturn;
-      ranges_[i] = range_max_;
+    } else if (r >= no_return_from) {  // includes +inf: nothing within range
+      no_return(i);
     } else {
       ranges_[i] = r;
     }
   }
+}
+
+void PolarScan::replace_isolated_returns(const ScanConfig& config, const std::vector<bool>& invalid) {
+  if (config.isolated_jump <= 0.0) return;
+  const std::size_t n = ranges_.size();
+  // Decided on the classification as it came from the driver, so that removing one return
+  // does not make its neighbour look isolated.
+  const std::vector<BeamKind> kinds = kinds_;
+  const std::vector<double> ranges = ranges_;
+  // An invalid neighbour says nothing about what is there, so it is never "far".
+  auto far = [&](std::size_t i, std::size_t j) {
+    if (invalid[j]) return false;
+    return kinds[j] == BeamKind::NoReturn || std::abs(ranges[j] - ranges[i]) > config.isolated_jump;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kinds[i] != BeamKind::Hit || invalid[i]) continue;
+    // The first and last beam of a partial scan have one neighbour: not enough evidence.
+    if (!full_circle_ && (i == 0 || i + 1 == n)) continue;
+    const std::size_t before = (i + n - 1) % n, after = (i + 1) % n;
+    if (!far(i, before) || !far(i, after)) continue;
+    if (kinds[before] == BeamKind::NoReturn && kinds[after] == BeamKind::NoReturn) {
+      kinds_[i] = BeamKind::NoReturn;
+      ranges_[i] = range_max_;
+      continue;
+    }
+    double fill = range_max_;
+    for (std::size_t j : {before, after}) {
+      if (kinds[j] != BeamKind::NoReturn) fill = std::min(fill, ranges[j]);
+    }
+    kinds_[i] = BeamKind::Filled;
+    ranges_[i] = fill;
+  }
+}
+
+void PolarScan::resolve_long_run(std::size_t i, const ScanConfig& config, double neighbour) {
+  switch (config.nan_means) {
+    case NanMeaning::Obstacle:
+      kinds_[i] = BeamKind::Blocked;
+      ranges_[i] = range_min_;
+      break;
+    case NanMeaning::Free:
+      kinds_[i] = BeamKind::NoReturn;
+      ranges_[i] = range_max_;
+      break;
+    case NanMeaning::Unknown:
+      // Never nearer than unknown_range (the robot may always plan that far into it), nor
+      // nearer than the surface around it: NaN columns on a wall at 3 m are most likely that
+      // wall, and an obstacle at 2 m in front of it would cut the robot off from the space it
+      // does see. A run without a neighbouring return (neighbour = 0) is at unknown_range.
+      kinds_[i] = BeamKind::Unknown;
+      ranges_[i] = std::max(range_min_, std::min(std::max(config.unknown_range, neighbour), range_max_));
+      break;
+  }
+}
+
+void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
+  const std::size_t n = scan.ranges.size();
+  std::vector<bool> invalid;
+  classify(scan, config, invalid);
+  replace_isolated_returns(config, invalid);
   // Resolve each maximal run of invalid beams (circularly for a full scan).
   const auto valid_count = static_cast<std::size_t>(std::count(invalid.begin(), invalid.end(), false));
   if (valid_count == 0) {
-    std::fill(ranges_.begin(), ranges_.end(), range_min_);
-    std::fill(kinds_.begin(), kinds_.end(), BeamKind::Blocked);
+    for (std::size_t i = 0; i < n; ++i) resolve_long_run(i, config, 0.0);
     return;
   }
   const long nn = static_cast<long>(n);
@@ -107,12 +178,14 @@ void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
     const long len = end - i + 1;
     const long before = i - 1, after = end + 1;
     double fill = range_max_;
+    double surface = 0.0;  // nearer neighbouring return (0: none, both are no return or absent)
     bool have = false;
     auto take = [&](long j) {
       if (!full_circle_ && (j < 0 || j >= nn)) return;
       const std::size_t k = static_cast<std::size_t>((j % nn + nn) % nn);
       fill = have ? std::min(fill, ranges_[k]) : ranges_[k];
       have = true;
+      if (kinds_[k] != BeamKind::NoReturn) surface = surface > 0.0 ? std::min(surface, ranges_[k]) : ranges_[k];
     };
     take(before);
     take(after);
@@ -123,8 +196,7 @@ void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
         kinds_[k] = fill >= range_max_ ? BeamKind::NoReturn : BeamKind::Filled;
         ranges_[k] = fill;
       } else {
-        kinds_[k] = BeamKind::Blocked;
-        ranges_[k] = range_min_;
+        resolve_long_run(k, config, surface);
       }
     }
   }

@@ -12,6 +12,7 @@
   <arg name="scan_topic" default="scan"/>
   <arg name="odom_topic" default="odom"/>
   <arg name="cmd_vel_topic" default="/mobile_base/commands/velocity"/>
+  <arg name="sensor" default="laser" doc="laser, or depth_camera: the Kinect/Astra scan of depthimage_to_laserscan (docs/sensors.md)"/>
 
   <node pkg="move_base" type="move_base" name="move_base" respawn="false" output="screen">
     <rosparam file="$(dirname)/move_base_params.yaml" command="load"/>
@@ -21,6 +22,7 @@
     <rosparam file="$(dirname)/global_costmap_params.yaml" command="load"/>
     <rosparam file="$(dirname)/local_costmap_params.yaml" command="load"/>
     <rosparam file="$(dirname)/dynamic_gap_planner.yaml" command="load" ns="DynamicGapPlanner"/>
+    <rosparam if="$(eval sensor == 'depth_camera')" file="$(dirname)/dynamic_gap_planner_depth_camera.yaml" command="load" ns="DynamicGapPlanner"/>
     <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
     <remap from="scan" to="$(arg scan_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>

@@ -29,11 +29,22 @@ void bind_scan(py::module_& m) {
       .value("NO_RETURN", BeamKind::NoReturn)
       .value("TOO_CLOSE", BeamKind::TooClose)
       .value("FILLED", BeamKind::Filled)
-      .value("BLOCKED", BeamKind::Blocked);
+      .value("BLOCKED", BeamKind::Blocked)
+      .value("UNKNOWN", BeamKind::Unknown);
+
+  py::enum_<NanMeaning>(m, "NanMeaning", "What a long run of invalid readings means (scan.nan_means).")
+      .value("OBSTACLE", NanMeaning::Obstacle)
+      .value("FREE", NanMeaning::Free)
+      .value("UNKNOWN", NanMeaning::Unknown);
 
   py::class_<ScanConfig>(m, "ScanConfig")
       .def(py::init<>())
       .def_readwrite("max_fill_beams", &ScanConfig::max_fill_beams)
+      .def_readwrite("nan_means", &ScanConfig::nan_means)
+      .def_readwrite("unknown_range", &ScanConfig::unknown_range)
+      .def_readwrite("no_return_margin", &ScanConfig::no_return_margin)
+      .def_readwrite("zero_means_no_return", &ScanConfig::zero_means_no_return)
+      .def_readwrite("isolated_jump", &ScanConfig::isolated_jump)
       .def("validate", &ScanConfig::validate);
 
   py::class_<PolarScan>(m, "PolarScan", "A validated scan: finite ranges, classified beams.")
@@ -45,6 +56,7 @@ void bind_scan(py::module_& m) {
       .def("bearing", &PolarScan::bearing)
       .def("point", &PolarScan::point)
       .def("is_free", &PolarScan::is_free)
+      .def("is_obstacle", &PolarScan::is_obstacle)
       .def("beam_at", &PolarScan::beam_at)
       .def("count", &PolarScan::count)
       .def_property_readonly("full_circle", &PolarScan::full_circle)

@@ -13,6 +13,7 @@ that raised (``errors``: must be 0). JSON ``{"protocol", "results": [...], "tria
 Usage::
 
     python3 -m dynamic_gap bench faults                         # every variant, 1 seed
+    python3 -m dynamic_gap bench faults --seeds 0-4             # seeds 0..4, one table
     python3 -m dynamic_gap bench faults --variants baseline popup_agent --trials 3
 """
 
@@ -28,7 +29,8 @@ import time
 import traceback
 from pathlib import Path
 
-from dynamic_gap.metrics import OUTCOMES, summarize
+from dynamic_gap.bench_envs import parse_seeds
+from dynamic_gap.metrics import OUTCOMES, summarize, wilson_interval
 from dynamic_gap.modes import PLANNERS, ROBOTS
 from dynamic_gap.scenarios import CANONICAL, load_scenario
 from dynamic_gap.sim.faults import (
@@ -66,6 +68,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robots", nargs="+", choices=list(ROBOTS), default=list(ROBOTS), help="robot models")
     p.add_argument("--trials", type=int, default=1, help="seeds per scenario, planner and robot")
     p.add_argument("--seed", type=int, default=0, help="base seed (simulator and fault layer)")
+    p.add_argument("--seeds", type=parse_seeds, default=None,
+                   help="several base seeds in one run and one table, e.g. 0-4 or 0,2,5 (replaces --seed); "
+                        "each runs --trials consecutive seeds, a seed in two of them runs once")
     p.add_argument("--time-limit", type=float, default=None, help="seconds per trial (default the scenario's)")
     p.add_argument("--rate", type=float, default=10.0, help="planning rate (Hz)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel processes")
@@ -106,23 +111,33 @@ def aggregate(records: list[dict]) -> list[dict]:
     base = next((r for r in rows if r["variant"] == "baseline"), None)
     for r in rows:
         r["success_delta"] = r["success"] - base["success"] if base else None
+        r["success_interval"] = list(wilson_interval(r["success"], r["trials"]))
+        # the issue's target: every row but the pop-up >= 90 % of the baseline's success rate
+        base_rate = base["success"] / base["trials"] if base and base["success"] else None
+        r["success_ratio"] = (r["success"] / r["trials"]) / base_rate if base_rate else None
     return rows
 
 
 def format_table(rows: list[dict]) -> str:
     head = (f"{'variant':<16}{'trials':>7}" + "".join(f"{k[:6]:>8}" for k in ("succ", "tout", "fail", "f+to"))
+            + f"{'95% CI':>12}{'ratio':>7}"
             + f"{'coll':>6}{'into':>6}{'strk':>6}{'popup':>6}{'t_goal':>8}{'d_succ':>8}{'skipped':>9}{'errors':>7}"
             + "  description")
     lines = [head, "-" * len(head)]
     for r in rows:
         tg = f"{r['mean_time_to_goal']:.1f}" if r.get("mean_time_to_goal") is not None else "-"
         ds = f"{r['success_delta']:+d}" if r["success_delta"] is not None else "-"
+        lo, hi = r["success_interval"]
+        ratio = f"{r['success_ratio']:.2f}" if r["success_ratio"] is not None else "-"
         lines.append(f"{r['variant']:<16}{r['trials']:>7}" + "".join(f"{r.get(k, 0):>8}" for k in OUTCOMES)
+                     + f"{f'{100 * lo:.0f}-{100 * hi:.0f}%':>12}{ratio:>7}"
                      + f"{r.get('collisions', 0):>6}{r.get('contacts_drove_into', 0):>6}"
                      + f"{r.get('contacts_struck', 0):>6}"
                      + f"{r['popup_contacts']:>6}{tg:>8}{ds:>8}"
                      + f"{r['skipped_cycles']:>9}{r['errors']:>7}  {r['description']}")
-    lines.append("coll: collision events (static + agent); into / strk: agent contacts the robot drove into / was "
+    lines.append("95% CI: Wilson interval of the success rate; ratio: success rate over the baseline's "
+                 "(target >= 0.90 for every row but the pop-up)\n"
+                 "coll: collision events (static + agent); into / strk: agent contacts the robot drove into / was "
                  "struck in (see bench envs); popup: of them, with the pop-up agent; d_succ: successes\n"
                  "minus the baseline's; skipped: planning cycles without a delivered scan")
     return "\n".join(lines)
@@ -133,8 +148,10 @@ def run(args: argparse.Namespace) -> int:
     if args.trials < 1 or args.workers < 1 or args.rate <= 0 or bad_limit:
         print("--trials and --workers must be >= 1, --rate and --time-limit > 0", file=sys.stderr)
         return 2
-    jobs = [(v, s, p, r, args.seed + k, args.time_limit, args.rate) for v in args.variants
-            for s in args.scenarios for p in args.planners for r in args.robots for k in range(args.trials)]
+    bases = args.seeds if args.seeds is not None else [args.seed]
+    seeds = list(dict.fromkeys(b + k for b in bases for k in range(args.trials)))
+    jobs = [(v, s, p, r, seed, args.time_limit, args.rate) for v in args.variants
+            for s in args.scenarios for p in args.planners for r in args.robots for seed in seeds]
     for s in args.scenarios:  # plan the global paths once, before forking
         load_scenario(s).global_path(0, 0)
     t0 = time.monotonic()
@@ -155,7 +172,8 @@ def run(args: argparse.Namespace) -> int:
     rows = aggregate(records)
     print(format_table(rows))
     protocol = {"variants": args.variants, "scenarios": args.scenarios, "planners": args.planners,
-                "robots": args.robots, "trials": args.trials, "seed": args.seed, "time_limit": args.time_limit,
+                "robots": args.robots, "trials": args.trials, "seed": args.seed, "seeds": seeds,
+                "time_limit": args.time_limit,
                 "rate": args.rate, "workers": args.workers, "wall_time": time.monotonic() - t0}
     args.json.parent.mkdir(parents=True, exist_ok=True)
     with open(args.json, "w") as f:

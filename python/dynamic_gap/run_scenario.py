@@ -16,6 +16,7 @@ from pathlib import Path
 
 from dynamic_gap.modes import PLANNERS, ROBOTS
 from dynamic_gap.scenarios import ScenarioError, list_scenarios, load_scenario
+from dynamic_gap.sim.sensors import SENSORS
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -27,6 +28,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the scan noise and the agents' speed noise")
     p.add_argument("--time-limit", type=float, default=None, help="s (default: the scenario's)")
     p.add_argument("--rate", type=float, default=10.0, help="planning rate (Hz)")
+    p.add_argument("--sensor", choices=list(SENSORS), default="lidar",
+                   help="sensor profile: " + "; ".join(f"{k}: {v.description}" for k, v in SENSORS.items()))
     p.add_argument("--gif", type=Path, default=None, help="write an animation of the run here")
     p.add_argument("--gif-every", type=int, default=2, help="draw every Nth planning cycle into the GIF")
     p.add_argument("--json", type=Path, default=None, help="also write the metrics as JSON")
@@ -61,7 +64,6 @@ def format_metrics(m) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     from dynamic_gap.run_frames import FrameRecorder
-    from dynamic_gap.sim import Lidar
     from dynamic_gap.trial import run_trial
 
     try:
@@ -75,16 +77,17 @@ def run(args: argparse.Namespace) -> int:
         print(f"run: {error}", file=sys.stderr)
         return 2
     start, goal = trials[args.trial]
-    recorder = FrameRecorder(Lidar(), every=args.gif_every) if args.gif else None
+    recorder = FrameRecorder(SENSORS[args.sensor].make(), every=args.gif_every) if args.gif else None
     metrics = run_trial(scenario, start, goal, args.planner, args.robot, args.seed, args.time_limit, args.rate,
-                        observer=recorder)
+                        observer=recorder, sensor=args.sensor)
     print(f"{scenario.name}, trial {args.trial} (start {start}, goal {goal}), {args.planner} on {args.robot}, "
-          f"seed {args.seed}, {len(scenario.agents)} agents")
+          f"seed {args.seed}, {len(scenario.agents)} agents, sensor {args.sensor}")
     print("\n".join(format_metrics(metrics)))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps({"scenario": scenario.name, "trial": args.trial, "planner": args.planner,
-                                         "robot": args.robot, "seed": args.seed, **metrics.to_dict()}, indent=1))
+                                         "robot": args.robot, "seed": args.seed, "sensor": args.sensor,
+                                         **metrics.to_dict()}, indent=1))
     if recorder is not None:
         from dynamic_gap.animation import render_gif
 

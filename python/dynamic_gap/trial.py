@@ -42,11 +42,14 @@ class TrialSpec:
     agent_model: str = "open_loop"   # or "reacting" (dynamic_gap.sim.reactive)
 
 
-def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int, agent_model: str = "open_loop"):
+def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int, agent_model: str = "open_loop",
+                   sensor: str = "lidar"):
     """The simulator for a trial: the scenario's walls and agents, the robot at `start`;
-    with ``agent_model="reacting"`` the open-loop agents give way (dynamic_gap.sim.reactive)."""
-    from dynamic_gap.sim import Lidar, Robot, Simulator, SocialForceAgent, WaypointAgent, World
+    with ``agent_model="reacting"`` the open-loop agents give way (dynamic_gap.sim.reactive);
+    `sensor` is a profile of dynamic_gap.sim.sensors."""
+    from dynamic_gap.sim import Robot, Simulator, SocialForceAgent, WaypointAgent, World
     from dynamic_gap.sim.reactive import AGENT_MODELS, reacting
+    from dynamic_gap.sim.sensors import sensor_profile
 
     if agent_model not in AGENT_MODELS:
         raise ValueError(f"agent_model must be one of {', '.join(AGENT_MODELS)} (got {agent_model!r})")
@@ -66,18 +69,25 @@ def make_simulator(scenario: Scenario, start: int, robot: str, config, seed: int
                 max_linear_acceleration=config.control.max_linear_acceleration,
                 max_angular_acceleration=config.control.max_angular_acceleration,
                 pose=tuple(float(v) for v in scenario.starts[start]))
-    return Simulator(world, agents, bot, Lidar(), seed=seed)
+    return Simulator(world, agents, bot, sensor_profile(sensor).make(), seed=seed)
 
 
-def trial_config(scenario: Scenario, planner: str, robot: str):
+def trial_config(scenario: Scenario, planner: str, robot: str, sensor: str = "lidar"):
     """The planner's configuration for a scenario: the mode, the robot model, the scenario's
-    robot radius and velocity limits."""
+    robot radius and velocity limits, the sensor profile's scan parameters."""
+    from dynamic_gap.config import apply
+    from dynamic_gap.sim.sensors import fit_horizon, sensor_profile
+
     config = planner_config(planner, robot)
+    scan = sensor_profile(sensor).scan_parameters
+    if scan:
+        config.perception = apply(config.perception, {"scan": scan})
     rc = config.robot
     rc.radius = scenario.robot.radius
     rc.max_linear_velocity = scenario.robot.max_linear_velocity
     rc.max_angular_velocity = scenario.robot.max_angular_velocity
     config.robot = rc
+    fit_horizon(config)  # a sensor that sees less than a plan's length shortens the plan
     config.validate()
     return config
 
@@ -85,12 +95,12 @@ def trial_config(scenario: Scenario, planner: str, robot: str):
 def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: str, seed: int = 0,
               time_limit: float | None = None, rate: float = 10.0,
               observer: Callable[[Observation, PlannerOutput], None] | None = None,
-              faults=None, agent_model: str = "open_loop") -> TrialMetrics:
+              faults=None, agent_model: str = "open_loop", sensor: str = "lidar") -> TrialMetrics:
     """Runs one trial; calls ``observer(observation, planner_output)`` every cycle if given
     (the ``run`` demo records its frames so); `faults` (a dynamic_gap.sim.faults.FaultLayer)
-    sits between the simulator and the planner."""
-    config = trial_config(scenario, planner, robot)
-    sim = make_simulator(scenario, start, robot, config, seed, agent_model)
+    sits between the simulator and the planner; `sensor` names a dynamic_gap.sim.sensors profile."""
+    config = trial_config(scenario, planner, robot, sensor)
+    sim = make_simulator(scenario, start, robot, config, seed, agent_model, sensor)
     follower = PathFollower(scenario.global_path(start, goal))
     limit = scenario.time_limit if time_limit is None else time_limit
     dt = 1.0 / rate

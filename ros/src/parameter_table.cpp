@@ -43,6 +43,16 @@ const std::vector<ParameterInfo>& parameter_table() {
        [](PlannerConfig& c) -> auto& { return c.goal.xy_tolerance; }, {}, {}, {}},
       {"perception.scan.max_fill_beams", ParameterType::Int, "beams", "invalid runs up to this long take the nearer neighbour; longer ones are unknown (obstacle)",
        {}, [](PlannerConfig& c) -> auto& { return c.perception.scan.max_fill_beams; }, {}, {}},
+      {"perception.scan.nan_means", ParameterType::NanMeaning, "", "what a longer invalid run means: obstacle (at range_min), free (no return), unknown (free for gap detection up to unknown_range, an obstacle there for safety and scoring)",
+       {}, {}, {}, {}, [](PlannerConfig& c) -> auto& { return c.perception.scan.nan_means; }},
+      {"perception.scan.unknown_range", ParameterType::Double, "m", "nan_means = unknown: free up to, and an obstacle at, this range (capped at range_max)",
+       [](PlannerConfig& c) -> auto& { return c.perception.scan.unknown_range; }, {}, {}, {}},
+      {"perception.scan.no_return_margin", ParameterType::Double, "m", "readings at or above range_max minus this are no return (free)",
+       [](PlannerConfig& c) -> auto& { return c.perception.scan.no_return_margin; }, {}, {}, {}},
+      {"perception.scan.zero_means_no_return", ParameterType::Bool, "", "an exact 0 is no return (free) instead of an invalid reading",
+       {}, {}, [](PlannerConfig& c) -> auto& { return c.perception.scan.zero_means_no_return; }, {}},
+      {"perception.scan.isolated_jump", ParameterType::Double, "m", "a return whose two neighbours are no return or differ from it by more than this is spurious and replaced (0 = off)",
+       [](PlannerConfig& c) -> auto& { return c.perception.scan.isolated_jump; }, {}, {}, {}},
       {"perception.detection.min_gap_width", ParameterType::Double, "m", "entrance width a gap needs to be kept",
        [](PlannerConfig& c) -> auto& { return c.perception.detection.min_gap_width; }, {}, {}, {}},
       {"perception.detection.keep_swept_span", ParameterType::Double, "rad", "swept gaps at least this wide are kept whatever their chord",
@@ -189,7 +199,8 @@ std::string type_name(ParameterType type) {
     case ParameterType::Int: return "int";
     case ParameterType::Bool: return "bool";
     case ParameterType::Mode:
-    case ParameterType::Model: return "string";
+    case ParameterType::Model:
+    case ParameterType::NanMeaning: return "string";
   }
   return "unknown";
 }
@@ -207,6 +218,7 @@ std::string value_text(const ParameterInfo& row, const PlannerConfig& config) {
     case ParameterType::Bool: os << (row.as_bool(c) ? "true" : "false"); break;
     case ParameterType::Mode: os << dynamic_gap::mode_name(c.mode); break;
     case ParameterType::Model: os << model_name(row.as_model(c)); break;
+    case ParameterType::NanMeaning: os << nan_meaning_name(row.as_nan_meaning(c)); break;
   }
   return os.str();
 }
@@ -236,6 +248,30 @@ bool parse_model(const std::string& text, RobotModel& model) {
     return false;
   }
   return true;
+}
+
+bool parse_nan_meaning(const std::string& text, dynamic_gap::NanMeaning& meaning) {
+  using dynamic_gap::NanMeaning;
+  const std::string t = lower(text);
+  if (t == "obstacle") {
+    meaning = NanMeaning::Obstacle;
+  } else if (t == "free") {
+    meaning = NanMeaning::Free;
+  } else if (t == "unknown") {
+    meaning = NanMeaning::Unknown;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::string nan_meaning_name(dynamic_gap::NanMeaning meaning) {
+  switch (meaning) {
+    case dynamic_gap::NanMeaning::Obstacle: return "obstacle";
+    case dynamic_gap::NanMeaning::Free: return "free";
+    case dynamic_gap::NanMeaning::Unknown: return "unknown";
+  }
+  return "obstacle";
 }
 
 }  // namespace dynamic_gap_ros

@@ -128,6 +128,11 @@ void set_core(const ParameterInfo& row, dynamic_gap::PlannerConfig& c, const std
         fail(prefix, row.name, "one of holonomic, differential_drive (diffdrive)", v);
       }
       break;
+    case ParameterType::NanMeaning:
+      if (!parse_nan_meaning(as_string(prefix, row.name, v), row.as_nan_meaning(c))) {
+        fail(prefix, row.name, "one of obstacle, free, unknown", v);
+      }
+      break;
   }
 }
 

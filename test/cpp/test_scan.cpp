@@ -145,3 +145,71 @@ TEST(Scan, InvalidConfigNamesField) {
     EXPECT_STREQ(e.what(), "scan.max_fill_beams must be >= 0 (got -1)");
   }
 }
+
+// ---- what "no return" and a long invalid run mean (scan.nan_means, no_return_margin,
+// zero_means_no_return), and isolated returns; the planner-level cases are in
+// test/python/test_scan_no_return.py and test_scan_isolated_returns.py.
+
+TEST(Scan, LongInvalidRunMeansWhatNanMeansSays) {
+  const std::vector<double> r = {3.0, kNaN, kNaN, kNaN, kNaN, 3.0};
+  ScanConfig c;
+  c.nan_means = NanMeaning::Free;
+  const PolarScan free_scan(make(r), c);
+  c.nan_means = NanMeaning::Unknown;
+  c.unknown_range = 1.5;
+  const PolarScan unknown_scan(make(r), c);
+  for (int i = 1; i <= 4; ++i) {
+    EXPECT_EQ(free_scan.kind(i), BeamKind::NoReturn);
+    EXPECT_DOUBLE_EQ(free_scan.range(i), 5.0);
+    EXPECT_TRUE(free_scan.is_free(i));
+    EXPECT_FALSE(free_scan.is_obstacle(i));
+    EXPECT_EQ(unknown_scan.kind(i), BeamKind::Unknown);
+    EXPECT_DOUBLE_EQ(unknown_scan.range(i), 1.5);
+    EXPECT_TRUE(unknown_scan.is_free(i));     // for gap detection
+    EXPECT_TRUE(unknown_scan.is_obstacle(i));  // for safety and scoring
+  }
+}
+
+TEST(Scan, NoReturnMarginAndZero) {
+  ScanConfig c;
+  c.no_return_margin = 0.01;
+  const PolarScan s(make({2.0, 5.0 - 1e-4, 5.0 - 0.02, 2.0}), c);
+  EXPECT_EQ(s.kind(1), BeamKind::NoReturn);
+  EXPECT_EQ(s.kind(2), BeamKind::Hit);
+  EXPECT_EQ(PolarScan(make({2.0, 5.0 - 1e-4, 2.0})).kind(1), BeamKind::Hit);
+  c = ScanConfig{};
+  c.zero_means_no_return = true;
+  EXPECT_EQ(PolarScan(make({2.0, 0.0, 2.0}), c).kind(1), BeamKind::NoReturn);
+  EXPECT_EQ(PolarScan(make({2.0, 0.0, 2.0})).kind(1), BeamKind::Filled);
+}
+
+TEST(Scan, IsolatedReturnIsReplacedAndAPairIsKept) {
+  const PolarScan wall(make({3.0, 3.0, 1.0, 3.2, 3.2}));
+  EXPECT_EQ(wall.kind(2), BeamKind::Filled);
+  EXPECT_DOUBLE_EQ(wall.range(2), 3.0);
+  const PolarScan open(make({kInf, kInf, 2.5, kInf, kInf}));
+  EXPECT_EQ(open.kind(2), BeamKind::NoReturn);
+  const PolarScan pair(make({kInf, 1.0, 1.1, kInf, kInf}));
+  EXPECT_EQ(pair.kind(1), BeamKind::Hit);
+  EXPECT_EQ(pair.kind(2), BeamKind::Hit);
+  ScanConfig off;
+  off.isolated_jump = 0.0;
+  EXPECT_EQ(PolarScan(make({3.0, 3.0, 1.0, 3.2, 3.2}), off).kind(2), BeamKind::Hit);
+}
+
+TEST(Scan, NewScanParametersAreValidated) {
+  ScanConfig c;
+  c.unknown_range = 0.0;
+  EXPECT_THROW(c.validate(), InvalidConfig);
+  c = ScanConfig{};
+  c.no_return_margin = kNaN;
+  EXPECT_THROW(c.validate(), InvalidConfig);
+  c = ScanConfig{};
+  c.isolated_jump = -1.0;
+  try {
+    c.validate();
+    FAIL() << "no throw";
+  } catch (const InvalidConfig& e) {
+    EXPECT_STREQ(e.what(), "scan.isolated_jump must be finite and >= 0 (got -1)");
+  }
+}

@@ -37,7 +37,7 @@ def wall_with_nan_patch(distance=3.0, patch=20):
 
 
 def scan_config(**values):
-    return cfg.apply(dg.ScanConfig(), values)
+    return cfg.apply(dg.PerceptionConfig(), {"scan": values}).scan
 
 
 def planner(**scan_values):
@@ -87,21 +87,37 @@ def test_short_nan_runs_are_filled_whatever_nan_means():
         np.testing.assert_allclose(s.ranges[1:3], 2.5)
 
 
+PATCH = slice(BEAMS // 2 - 10, BEAMS // 2 + 10)
+
+
+def patch_neighbour_range(distance=3.0):
+    """The nearer of the two returns beside the patch of wall_with_nan_patch (hand-derived)."""
+    b = -0.5 * FOV + INC * np.array([PATCH.start - 1, PATCH.stop])
+    return float(np.min(distance / np.cos(b)))
+
+
 @pytest.mark.parametrize(
     "meaning, kind, patch_range",
-    [("obstacle", "BLOCKED", RANGE_MIN), ("free", "NO_RETURN", RANGE_MAX), ("unknown", "UNKNOWN", 2.0)],
+    [("obstacle", "BLOCKED", RANGE_MIN), ("free", "NO_RETURN", RANGE_MAX),
+     # unknown_range 2 m, the wall 3 m away: the patch is unknown at the wall's range, not in front of it
+     ("unknown", "UNKNOWN", patch_neighbour_range())],
 )
 def test_nan_patch_in_a_wall(meaning, kind, patch_range):
     kind = getattr(dg.BeamKind, kind)
     s = dg.PolarScan(wall_with_nan_patch(), scan_config(nan_means=meaning, unknown_range=2.0))
-    patch = range(BEAMS // 2 - 10, BEAMS // 2 + 10)
-    assert {s.kind(i) for i in patch} == {kind}
-    np.testing.assert_array_equal(s.ranges[BEAMS // 2 - 10: BEAMS // 2 + 10], patch_range)
+    assert {s.kind(i) for i in range(PATCH.start, PATCH.stop)} == {kind}
+    np.testing.assert_allclose(s.ranges[PATCH], patch_range, rtol=1e-12)
     assert s.kind(0) == dg.BeamKind.HIT and s.range(0) == pytest.approx(3.0 / math.cos(0.5 * FOV))
 
 
+def test_unknown_patch_in_a_near_wall_is_at_unknown_range():
+    s = dg.PolarScan(wall_with_nan_patch(1.0), scan_config(nan_means="unknown", unknown_range=2.0))
+    np.testing.assert_array_equal(s.ranges[PATCH], 2.0)
+
+
 def test_nan_means_and_unknown_range_errors_name_parameter_and_value():
-    with pytest.raises(dg.InvalidConfig, match=r"^scan.nan_means must be one of obstacle, free, unknown \(got 'maybe'\)$"):
+    with pytest.raises(dg.InvalidConfig,
+                       match=r"^scan.nan_means must be one of obstacle, free, unknown \(got 'maybe'\)$"):
         scan_config(nan_means="maybe")
     with pytest.raises(dg.InvalidConfig, match=r"^scan.unknown_range must be finite and > 0 \(got -1\)$"):
         scan_config(unknown_range=-1.0)
@@ -117,10 +133,12 @@ def test_without_margin_a_reading_a_hair_below_range_max_is_a_return():
 
 def test_no_return_margin_makes_readings_near_range_max_free():
     c = scan_config(no_return_margin=0.01)
-    s = dg.PolarScan(depth_scan([RANGE_MAX - 1e-4, RANGE_MAX - 0.009, RANGE_MAX - 0.011, INF, 2.0]), c)
-    assert [s.kind(i) for i in range(5)] == [dg.BeamKind.NO_RETURN] * 2 + [dg.BeamKind.HIT, dg.BeamKind.NO_RETURN,
-                                                                            dg.BeamKind.HIT]
-    np.testing.assert_allclose(s.ranges, [RANGE_MAX, RANGE_MAX, RANGE_MAX - 0.011, RANGE_MAX, 2.0])
+    # two neighbouring returns just outside the margin (a lone one would be an isolated return)
+    ranges = [2.0, RANGE_MAX - 1e-4, RANGE_MAX - 0.009, RANGE_MAX - 0.011, RANGE_MAX - 0.012, INF, 2.0, 2.0]
+    s = dg.PolarScan(depth_scan(ranges), c)
+    hit, free = dg.BeamKind.HIT, dg.BeamKind.NO_RETURN
+    assert [s.kind(i) for i in range(8)] == [hit, free, free, hit, hit, free, hit, hit]
+    np.testing.assert_allclose(s.ranges[1:5], [RANGE_MAX, RANGE_MAX, RANGE_MAX - 0.011, RANGE_MAX - 0.012])
 
 
 def test_zero_is_invalid_by_default_and_no_return_when_asked():
@@ -134,9 +152,10 @@ def test_zero_is_invalid_by_default_and_no_return_when_asked():
 
 
 def test_zero_with_range_min_zero_is_a_hit_unless_it_means_no_return():
-    scan = dg.LaserScan(-0.5, 0.1, 0.0, 5.0, [2.0, 0.0, 2.0])
-    assert dg.PolarScan(scan).kind(1) == dg.BeamKind.HIT
-    assert dg.PolarScan(scan, scan_config(zero_means_no_return=True)).kind(1) == dg.BeamKind.NO_RETURN
+    scan = dg.LaserScan(-0.5, 0.1, 0.0, 5.0, [2.0, 0.0, 0.0, 2.0])  # two: a lone one would be isolated
+    assert [dg.PolarScan(scan).kind(i) for i in (1, 2)] == [dg.BeamKind.HIT] * 2
+    s = dg.PolarScan(scan, scan_config(zero_means_no_return=True))
+    assert [s.kind(i) for i in (1, 2)] == [dg.BeamKind.NO_RETURN] * 2
 
 
 # ------------------------------------------------------------------ the planner
@@ -155,23 +174,31 @@ def test_planner_all_nan_free_drives_toward_the_goal():
     assert max(np.linalg.norm(q.position) for q in out.chosen.points) > 1.5
 
 
-def test_planner_all_nan_unknown_drives_but_stays_short_of_unknown_range():
-    unknown_range = 1.5
-    p = planner(nan_means="unknown", unknown_range=unknown_range)
-    out = plan(p, all_nan(), GOAL)
-    assert out.status == dg.Status.OK
-    assert out.command.linear_velocity[0] > 0.1
-    # scoring sees the unknown beams as obstacles at unknown_range: no pose of the plan comes
-    # within r_infl of them (a pose on the robot's axis is 1.5 - r_infl from the arc at most)
-    r_infl = p.config().resolved().scoring.inflated_radius
-    assert max(np.linalg.norm(q.position) for q in out.chosen.points) < unknown_range - r_infl
+def test_planner_all_nan_unknown_drives_with_unknown_space_an_obstacle_for_scoring():
+    # defaults: v_e = 0.4 m/s over T = 5 s, r_infl = 0.3 m, r_max = 0.5 m (scoring cut-off);
+    # every trajectory ends 2.0 m ahead. Unknown at 2.4 m is 0.4 m from that end, inside
+    # (r_infl, r_max): its obstacle cost is > 0. Free space (at range_max 4 m) costs nothing.
+    free = plan(planner(nan_means="free"), all_nan(), GOAL)
+    unknown = plan(planner(nan_means="unknown", unknown_range=2.4), all_nan(), GOAL)
+    assert unknown.status == dg.Status.OK, unknown.reason
+    assert unknown.command.linear_velocity[0] > 0.1
+    assert min(c.obstacle for c in free.costs) == 0.0
+    assert min(c.obstacle for c in unknown.costs) > 0.0
+
+
+def test_unknown_range_shorter_than_a_plan_is_a_config_error():
+    c = cfg.apply(dg.PlannerConfig(), {"perception.scan.nan_means": "unknown"})
+    with pytest.raises(dg.InvalidConfig, match=r"^perception.scan.unknown_range must be >= robot.max_linear_velocity "
+                       r"\* horizon.horizon \+ robot.radius \* robot.inflation_ratio = 2.3 m when scan.nan_means is "
+                       r"unknown \(got 2.2\)$"):
+        cfg.apply(c, {"perception.scan.unknown_range": 2.2})
 
 
 @pytest.mark.parametrize("meaning, status", [("obstacle", dg.Status.NO_SAFE_TRAJECTORY),
                                              ("free", dg.Status.OK), ("unknown", dg.Status.OK)])
 def test_planner_wall_with_nan_patch(meaning, status):
     goal = (2.5, 0.0)  # in front of the wall at 3 m
-    out = plan(planner(nan_means=meaning, unknown_range=2.0), wall_with_nan_patch(), goal)
+    out = plan(planner(nan_means=meaning), wall_with_nan_patch(), goal)
     assert out.status == status, out.reason
     if status == dg.Status.OK:
         assert out.command.linear_velocity[0] > 0.1

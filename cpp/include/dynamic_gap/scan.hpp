@@ -26,14 +26,44 @@ enum class BeamKind {
   NoReturn,   ///< +inf or >= range_max: free up to range_max (stored range = range_max)
   TooClose,   ///< -inf (REP 117): an obstacle closer than range_min (stored range_min)
   Filled,     ///< invalid reading in a short run: the nearer neighbouring range
-  Blocked,    ///< invalid reading in a long run: unknown, kept as obstacle at range_min
+  Blocked,    ///< invalid reading in a long run, nan_means = obstacle: obstacle at range_min
+  Unknown,    ///< invalid reading in a long run, nan_means = unknown: free for gap detection
+              ///< up to the stored range (max(unknown_range, nearer neighbour)), an obstacle
+              ///< there for safety
 };
 
-/// @brief Rules for invalid readings (NaN, or finite values below range_min).
+/// @brief What a long run of invalid readings means (the driver decides: REP 117 makes NaN
+///        an "erroneous measurement", depth cameras fill every beam without a return with it).
+enum class NanMeaning {
+  Obstacle,  ///< an obstacle at range_min (nothing is known, assume the worst; the default)
+  Free,      ///< no return: free up to range_max, like +inf
+  Unknown,   ///< free for gap detection up to unknown_range, an obstacle at unknown_range for
+             ///< the safety filter, the scan propagation and the scoring (see BeamKind::Unknown)
+};
+
+/// @brief Rules for invalid readings (NaN, or finite values below range_min), for readings
+///        that mean "no return", and for isolated returns. See docs/sensors.md.
 struct ScanConfig {
   /// Runs of at most this many invalid beams take the nearer of their two neighbours'
-  /// ranges; longer runs are unknown space and are treated as obstacles at range_min.
+  /// ranges (whatever nan_means: a short dropout inside a surface is most likely that
+  /// surface); longer runs mean what nan_means says.
   int max_fill_beams = 3;
+  /// What a run of more than max_fill_beams invalid beams means.
+  NanMeaning nan_means = NanMeaning::Obstacle;
+  /// nan_means = unknown: range (m) up to which an unknown beam is free for gap detection,
+  /// and at which it is an obstacle for safety and scoring; a run whose nearer neighbouring
+  /// return is farther takes that return's range (always capped at range_max).
+  double unknown_range = 3.0;
+  /// Readings within this of range_max (>= range_max - margin) are no return (m): drivers
+  /// that report "nothing" as range_max minus a hair must not make a ring of obstacles.
+  double no_return_margin = 0.0;
+  /// An exact 0 is no return (drivers that report "nothing" as 0) rather than invalid.
+  bool zero_means_no_return = false;
+  /// A return whose two neighbouring beams are both no return or returns more than this
+  /// farther or nearer (m) is an isolated return: a spurious reading, replaced like a one-beam
+  /// invalid run (nearer neighbour's range; no return if both neighbours are). An object
+  /// wider than the beam spacing at its range hits two beams and is never isolated. 0 = off.
+  double isolated_jump = 0.3;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -62,8 +92,14 @@ class PolarScan {
   std::size_t size() const { return ranges_.size(); }
   double range(std::size_t i) const { return ranges_[i]; }
   BeamKind kind(std::size_t i) const { return kinds_[i]; }
-  /// @brief True for beams with free space up to range_max.
-  bool is_free(std::size_t i) const { return kinds_[i] == BeamKind::NoReturn; }
+  /// @brief True for beams gap detection treats as free: no return (free up to range_max)
+  ///        and unknown (free up to the stored range, unknown_range).
+  bool is_free(std::size_t i) const {
+    return kinds_[i] == BeamKind::NoReturn || kinds_[i] == BeamKind::Unknown;
+  }
+  /// @brief True for beams that hold an obstacle at their stored range for the safety
+  ///        filter, the scan propagation and the scoring: everything but no return.
+  bool is_obstacle(std::size_t i) const { return kinds_[i] != BeamKind::NoReturn; }
   /// @brief Bearing of beam i in the sensor frame, wrapped to [-pi, pi) (rad).
   double bearing(std::size_t i) const { return table_->bearing[i]; }
   /// @brief Unit vector along beam i (cos, sin of its bearing).
@@ -87,6 +123,10 @@ class PolarScan {
 
  private:
   void clean(const LaserScan& scan, const ScanConfig& config);
+  void classify(const LaserScan& scan, const ScanConfig& config, std::vector<bool>& invalid);
+  void replace_isolated_returns(const ScanConfig& config, const std::vector<bool>& invalid);
+  /// `neighbour`: the nearer range of the run's neighbouring returns (0 if there are none).
+  void resolve_long_run(std::size_t i, const ScanConfig& config, double neighbour);
 
   double angle_min_, angle_increment_, range_min_, range_max_;
   bool full_circle_ = false;

@@ -16,7 +16,7 @@
 
 namespace dynamic_gap_ros {
 
-enum class ParameterType { Double, Int, Bool, Mode, Model };
+enum class ParameterType { Double, Int, Bool, Mode, Model, NanMeaning };
 
 /// @brief One leaf of PlannerConfig.
 struct ParameterInfo {
@@ -29,6 +29,7 @@ struct ParameterInfo {
   std::function<int&(dynamic_gap::PlannerConfig&)> as_int;
   std::function<bool&(dynamic_gap::PlannerConfig&)> as_bool;
   std::function<dynamic_gap::RobotModel&(dynamic_gap::PlannerConfig&)> as_model;
+  std::function<dynamic_gap::NanMeaning&(dynamic_gap::PlannerConfig&)> as_nan_meaning;
 };
 
 /// @brief All rows, in the order of the README table.
@@ -43,5 +44,8 @@ std::string value_text(const ParameterInfo& row, const dynamic_gap::PlannerConfi
 bool parse_mode(const std::string& text, dynamic_gap::PlannerMode& mode);
 bool parse_model(const std::string& text, dynamic_gap::RobotModel& model);
 std::string model_name(dynamic_gap::RobotModel model);
+/// @brief scan.nan_means by its YAML name ("obstacle", "free", "unknown"), any case.
+bool parse_nan_meaning(const std::string& text, dynamic_gap::NanMeaning& meaning);
+std::string nan_meaning_name(dynamic_gap::NanMeaning meaning);
 
 }  // namespace dynamic_gap_ros
