@@ -111,17 +111,22 @@ void PolarScan::replace_isolated_returns(const ScanConfig& config, const std::ve
   // does not make its neighbour look isolated.
   const std::vector<BeamKind> kinds = kinds_;
   const std::vector<double> ranges = ranges_;
-  // An invalid neighbour says nothing about what is there, so it is never "far".
-  auto far = [&](std::size_t i, std::size_t j) {
-    if (invalid[j]) return false;
-    return kinds[j] == BeamKind::NoReturn || std::abs(ranges[j] - ranges[i]) > config.isolated_jump;
+  // +1: the neighbour is no return or a return more than the jump farther; -1: more than the
+  // jump nearer; 0: close, or invalid (which says nothing about what is there). A spike has
+  // both neighbours on the same side; a return between a nearer and a farther one (a wall
+  // seen at a grazing angle, beam after beam) is not isolated.
+  auto side = [&](std::size_t i, std::size_t j) {
+    if (invalid[j]) return 0;
+    if (kinds[j] == BeamKind::NoReturn || ranges[j] - ranges[i] > config.isolated_jump) return 1;
+    return ranges[i] - ranges[j] > config.isolated_jump ? -1 : 0;
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (kinds[i] != BeamKind::Hit || invalid[i]) continue;
     // The first and last beam of a partial scan have one neighbour: not enough evidence.
     if (!full_circle_ && (i == 0 || i + 1 == n)) continue;
     const std::size_t before = (i + n - 1) % n, after = (i + 1) % n;
-    if (!far(i, before) || !far(i, after)) continue;
+    const int s = side(i, before);
+    if (s == 0 || side(i, after) != s) continue;
     if (kinds[before] == BeamKind::NoReturn && kinds[after] == BeamKind::NoReturn) {
       kinds_[i] = BeamKind::NoReturn;
       ranges_[i] = range_max_;

@@ -51,7 +51,7 @@ const std::vector<ParameterInfo>& parameter_table() {
        [](PlannerConfig& c) -> auto& { return c.perception.scan.no_return_margin; }, {}, {}, {}},
       {"perception.scan.zero_means_no_return", ParameterType::Bool, "", "an exact 0 is no return (free) instead of an invalid reading",
        {}, {}, [](PlannerConfig& c) -> auto& { return c.perception.scan.zero_means_no_return; }, {}},
-      {"perception.scan.isolated_jump", ParameterType::Double, "m", "a return whose two neighbours are no return or differ from it by more than this is spurious and replaced (0 = off)",
+      {"perception.scan.isolated_jump", ParameterType::Double, "m", "a return whose two neighbours are both farther (or no return) or both nearer by more than this is spurious and replaced (0 = off)",
        [](PlannerConfig& c) -> auto& { return c.perception.scan.isolated_jump; }, {}, {}, {}},
       {"perception.detection.min_gap_width", ParameterType::Double, "m", "entrance width a gap needs to be kept",
        [](PlannerConfig& c) -> auto& { return c.perception.detection.min_gap_width; }, {}, {}, {}},

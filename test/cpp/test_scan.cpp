@@ -192,6 +192,8 @@ TEST(Scan, IsolatedReturnIsReplacedAndAPairIsKept) {
   const PolarScan pair(make({kInf, 1.0, 1.1, kInf, kInf}));
   EXPECT_EQ(pair.kind(1), BeamKind::Hit);
   EXPECT_EQ(pair.kind(2), BeamKind::Hit);
+  const PolarScan grazing(make({1.0, 1.5, 2.0, 2.5, 3.0}));  // one neighbour nearer, one farther
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(grazing.kind(i), BeamKind::Hit);
   ScanConfig off;
   off.isolated_jump = 0.0;
   EXPECT_EQ(PolarScan(make({3.0, 3.0, 1.0, 3.2, 3.2}), off).kind(2), BeamKind::Hit);

@@ -1,7 +1,7 @@
 """Isolated returns (issue 12 item 4): a single spurious return must not make a pair of gaps
 and new tracks. Rule (scan.isolated_jump): a return whose two neighbouring beams are both
-"far" from it (no return, or a return more than isolated_jump away in range) is an isolated
-return and is replaced like an invalid reading (the nearer neighbour's range, or no return
+farther than it by more than isolated_jump (no return counts as farther), or both nearer by
+more than it, is an isolated return (a spike) and is replaced like an invalid reading (the nearer neighbour's range, or no return
 when both neighbours are free). A real object wider than the beam spacing r * increment at
 its range hits two beams or more and is never isolated: a table leg near the robot stays."""
 
@@ -78,6 +78,20 @@ def test_a_table_leg_near_the_robot_is_kept():
     s = dg.PolarScan(scan)
     assert all(s.kind(i) == dg.BeamKind.HIT for i in hits)
     np.testing.assert_allclose([s.range(i) for i in hits], [scan.ranges[i] for i in hits])
+
+
+def test_a_wall_at_a_grazing_angle_is_kept():
+    # ranges rising by 0.5 m a beam: each differs from both neighbours by more than the jump,
+    # but one is nearer and one farther: not a spike
+    ranges = [1.0, 1.5, 2.0, 2.5, 3.0, 3.5]
+    s = dg.PolarScan(dg.LaserScan(-1.0, 0.1, 0.05, 5.0, ranges))
+    assert [s.kind(i) for i in range(6)] == [dg.BeamKind.HIT] * 6
+    np.testing.assert_array_equal(s.ranges, ranges)
+
+
+def test_a_return_farther_than_both_neighbours_takes_the_nearer_one():
+    s = dg.PolarScan(dg.LaserScan(-1.0, 0.1, 0.05, 5.0, [2.0, 2.0, 4.0, 2.1, 2.1]))
+    assert s.kind(2) == dg.BeamKind.FILLED and s.range(2) == pytest.approx(2.0)
 
 
 def test_two_adjacent_returns_close_in_range_are_kept():
