@@ -72,3 +72,15 @@ def test_run_command_with_the_depth_camera_profile(scenario_file):
     assert out.returncode == 0, out.stderr
     assert "sensor depth_camera" in out.stdout
     assert "outcome                 success" in out.stdout
+
+
+def test_without_the_profile_nan_as_obstacle_keeps_the_robot_in_place(scenario_file, monkeypatch):
+    # the same camera with the default scan parameters (nan_means: obstacle), as before the
+    # profile existed: every NaN run is an obstacle at 0.45 m and the robot does not get going
+    from dynamic_gap.sim import sensors
+
+    monkeypatch.setitem(sensors.SENSORS, "nan_obstacle", sensors.SensorProfile("test", depth_camera, {}))
+    scenario = load_scenario(str(scenario_file))
+    m = run_trial(scenario, 0, 0, "dgap+", "holonomic", seed=0, sensor="nan_obstacle")
+    assert m.outcome != "success"
+    assert m.path_length < 1.0
