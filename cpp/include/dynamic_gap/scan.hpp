@@ -59,11 +59,10 @@ struct ScanConfig {
   double no_return_margin = 0.0;
   /// An exact 0 is no return (drivers that report "nothing" as 0) rather than invalid.
   bool zero_means_no_return = false;
-  /// A return whose two neighbouring beams are both farther than it by more than this (m; no
-  /// return counts as farther), or both nearer by more than this, is an isolated return: a
-  /// spurious reading, replaced like a one-beam invalid run (the nearer neighbour's range; no
-  /// return if both neighbours are). An object wider than the beam spacing at its range hits
-  /// two beams and is never isolated. 0 = off.
+  /// A return whose neighbours are both farther (or no return), or both nearer, by more than
+  /// this (m) is an isolated return, a spike: replaced like a one-beam invalid run (nearer
+  /// neighbour's range; no return if both are). An object wider than the beam spacing at its
+  /// range hits two beams and is never isolated. 0 = off.
   double isolated_jump = 0.3;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
