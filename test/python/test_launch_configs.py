@@ -163,13 +163,34 @@ def test_ros_layer_names_and_types_are_the_cpp_nodes():
 # ---------------------------------------------------------------- what the TurtleBot2 deployment must be
 def test_turtlebot2_plugin_yaml_is_the_kobuki_deployment():
     # one plugin YAML, loaded by the deployment and by the simulator's move_base_sim.launch
-    loads = [p for p in planner_loads() if p.kind == "plugin" and p.yaml is not None]
-    assert {p.yaml.resolve() for p in loads} == {(LAUNCH_DIR / "turtlebot2" / "dynamic_gap_planner.yaml").resolve()}
+    # (and the depth-camera overlay over it, see the next test)
+    base = (LAUNCH_DIR / "turtlebot2" / "dynamic_gap_planner.yaml").resolve()
+    loads = [p for p in planner_loads() if p.kind == "plugin" and p.yaml is not None and p.yaml.resolve() == base]
     assert {p.launch.name for p in loads} == {"move_base.launch", "move_base_sim.launch"}
+    overlays = {p.yaml.resolve() for p in planner_loads() if p.kind == "plugin" and p.yaml is not None} - {base}
+    assert overlays == {(LAUNCH_DIR / "turtlebot2" / "dynamic_gap_planner_depth_camera.yaml").resolve()}
     c = validate_planner_yaml(loads[0].yaml, "plugin")
     assert 0.15 <= c.robot.radius <= 0.2
     assert c.robot.max_linear_velocity == 0.4 and c.robot.max_angular_velocity == 0.8
     assert c.robot.model == dg.RobotModel.DIFFERENTIAL_DRIVE
+
+
+def test_depth_camera_overlay_is_picked_by_the_sensor_argument_over_the_kobuki_values():
+    import xml.etree.ElementTree as ET
+
+    launch = LAUNCH_DIR / "turtlebot2" / "move_base.launch"
+    node = next(n for n in ET.parse(launch).getroot().iter("node") if n.get("type") == "move_base")
+    files = [(t.get("file"), t.get("if")) for t in node.iter("rosparam")]
+    names = [f.rsplit("/", 1)[-1] for f, _ in files]
+    base, overlay = names.index("dynamic_gap_planner.yaml"), names.index("dynamic_gap_planner_depth_camera.yaml")
+    assert overlay > base  # loaded over the base values
+    assert files[overlay][1] == "$(eval sensor == 'depth_camera')" and files[base][1] is None
+    merged = yaml.safe_load((LAUNCH_DIR / "turtlebot2" / "dynamic_gap_planner.yaml").read_text())
+    over = yaml.safe_load((LAUNCH_DIR / "turtlebot2" / "dynamic_gap_planner_depth_camera.yaml").read_text())
+    merged.setdefault("perception", {}).setdefault("scan", {}).update(over["perception"]["scan"])
+    c = validate_planner_params(merged, "plugin")
+    assert c.perception.scan.nan_means == dg.NanMeaning.UNKNOWN
+    assert c.robot.max_linear_velocity == 0.4  # the Kobuki values stay
 
 
 def test_turtlebot2_move_base_uses_the_plugin_and_drives_the_kobuki():
