@@ -18,9 +18,17 @@ def chord(r1, r2, dtheta):
     return math.sqrt(r1 * r1 + r2 * r2 - 2 * r1 * r2 * math.cos(dtheta))
 
 
-def detect(scan, config=None):
+def keep_every_return():
+    """A scan config that keeps single-beam returns: the tests below use a lone return as an
+    obstacle, which the default scan config would take for a spurious one (scan.isolated_jump)."""
+    c = dg.ScanConfig()
+    c.isolated_jump = 0.0
+    return c
+
+
+def detect(scan, config=None, scan_config=None):
     config = config or dg.DetectionConfig()
-    p = dg.PolarScan(scan)
+    p = dg.PolarScan(scan, scan_config or dg.ScanConfig())
     raw = dg.detect_gaps(p, config)
     return p, raw, dg.simplify_gaps(p, raw, config)
 
@@ -153,7 +161,7 @@ def test_run_across_the_seam_is_one_gap():
 def test_lone_return_on_a_full_scan_leaves_the_whole_circle_free():
     r = [INF] * 360
     r[90] = 3.0
-    _, raw, _ = detect(full(r))
+    _, raw, _ = detect(full(r), scan_config=keep_every_return())
     assert keys(raw) == [("S", 90, 90)]
     assert raw[0].angular_span == pytest.approx(2 * math.pi)
 
@@ -182,7 +190,7 @@ def test_two_near_edges_with_free_space_between_merge():
 def test_obstacle_between_the_points_prevents_the_merge():
     r = two_obstacles()
     r[12] = 1.0  # nearer than the segment A-B there (2 cos 0.25 = 1.94 m)
-    p, raw, simp = detect(make_scan(r, AMIN, INC))
+    p, raw, simp = detect(make_scan(r, AMIN, INC), scan_config=keep_every_return())
     assert not dg.segment_is_free(p, raw[1].right, raw[4].left)
     assert keys(simp) == [("R", 4, 5), ("S", 7, 12), ("S", 12, 17), ("R", 19, 20)]
 
