@@ -151,7 +151,8 @@ TEST(Scan, InvalidConfigNamesField) {
 // test/python/test_scan_no_return.py and test_scan_isolated_returns.py.
 
 TEST(Scan, LongInvalidRunMeansWhatNanMeansSays) {
-  const std::vector<double> r = {3.0, kNaN, kNaN, kNaN, kNaN, 3.0};
+  // returns at 1 m beside the run: nearer than unknown_range, which therefore holds
+  const std::vector<double> r = {1.0, kNaN, kNaN, kNaN, kNaN, 1.0};
   ScanConfig c;
   c.nan_means = NanMeaning::Free;
   const PolarScan free_scan(make(r), c);
@@ -176,7 +177,7 @@ TEST(Scan, NoReturnMarginAndZero) {
   const PolarScan s(make({2.0, 5.0 - 1e-4, 5.0 - 0.02, 2.0}), c);
   EXPECT_EQ(s.kind(1), BeamKind::NoReturn);
   EXPECT_EQ(s.kind(2), BeamKind::Hit);
-  EXPECT_EQ(PolarScan(make({2.0, 5.0 - 1e-4, 2.0})).kind(1), BeamKind::Hit);
+  EXPECT_EQ(PolarScan(make({2.0, 5.0 - 1e-4, 5.0 - 1e-4, 2.0})).kind(1), BeamKind::Hit);  // two: not a spike
   c = ScanConfig{};
   c.zero_means_no_return = true;
   EXPECT_EQ(PolarScan(make({2.0, 0.0, 2.0}), c).kind(1), BeamKind::NoReturn);
