@@ -25,6 +25,14 @@ using dynamic_gap::testing::Scene;
 using dynamic_gap::testing::Segment;
 
 namespace {
+/// Keeps single-beam returns: several tests below use one beam as a thin obstacle, which the
+/// default scan config takes for a spurious return (scan.isolated_jump).
+ScanConfig keep_every_return() {
+  ScanConfig c;
+  c.isolated_jump = 0.0;
+  return c;
+}
+
 const double kInf = std::numeric_limits<double>::infinity();
 
 LaserScan make(std::vector<double> ranges, double angle_min, double inc, double range_max = 5.0) {
@@ -348,7 +356,7 @@ TEST(SweptGap, LoneReturnOnAFullScanLeavesTheWholeCircleFree) {
   // at the pole, so both points of the swept gap are beam 90 and the gap spans 2 pi.
   std::vector<double> r(360, kInf);
   r[90] = 3.0;
-  const PolarScan scan(full(r));
+  const PolarScan scan(full(r), keep_every_return());
   const auto gaps = detect_gaps(scan, {});
   ASSERT_EQ(keys(gaps), (std::vector<Key>{swept(90, 90)}));
   EXPECT_NEAR(gaps[0].angular_span(), kTwoPi, 1e-9);
@@ -417,7 +425,7 @@ TEST(Simplification, ObstacleBetweenThePointsPreventsTheMerge) {
   // A third obstacle on beam 12 at 1 m, nearer than the segment A-B (about 1.94 m there).
   auto r = two_obstacles();
   r[12] = 1.0;
-  const PolarScan scan(make(r, kAmin, kInc));
+  const PolarScan scan(make(r, kAmin, kInc), keep_every_return());
   const auto raw = detect_gaps(scan, {});
   ASSERT_EQ(keys(raw), (std::vector<Key>{radial(4, 5), radial(7, 8), radial(11, 12), radial(12, 13),
                                          radial(16, 17), radial(19, 20)}));
@@ -513,9 +521,9 @@ TEST(Simplification, SegmentIsFreeChecksEveryBeamBetween) {
   const double mid = 2.0 * std::cos(5 * kInc);
   auto r = two_obstacles();
   r[12] = mid - 1e-6;
-  EXPECT_FALSE(segment_is_free(PolarScan(make(r, kAmin, kInc)), a, b));
+  EXPECT_FALSE(segment_is_free(PolarScan(make(r, kAmin, kInc), keep_every_return()), a, b));
   r[12] = mid + 1e-6;
-  EXPECT_TRUE(segment_is_free(PolarScan(make(r, kAmin, kInc)), a, b));
+  EXPECT_TRUE(segment_is_free(PolarScan(make(r, kAmin, kInc), keep_every_return()), a, b));
   // Adjacent beams: nothing strictly between.
   b.beam = 8;
   b.position = scan.point(8);
@@ -681,7 +689,7 @@ TEST(DetectionProperty, RandomScenes) {
       const int n = 181 + static_cast<int>(360 * u(rng));
       ls = scene.scan(n, -fov / 2, fov / (n - 1), range_max);
     }
-    const PolarScan scan(ls);
+    const PolarScan scan(ls, keep_every_return());  // expected_raw reads the raw ranges
     const std::size_t n = scan.size();
     const bool fullc = scan.full_circle();
     ASSERT_EQ(fullc, k % 2 == 0);

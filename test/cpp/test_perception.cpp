@@ -464,7 +464,9 @@ TEST(Perception, AReturnEndingTwoGapsIsOneTrack) {
   for (bool mirrored : {false, true}) {
     SCOPED_TRACE(mirrored ? "mirrored" : "original");
     const std::size_t shared = mirrored ? 230 : 130;
-    GapPerception p;
+    PerceptionConfig keep;  // beam 130 alone in frame 1 would be an isolated return
+    keep.scan.isolated_jump = 0.0;
+    GapPerception p(keep);
     const PerceptionOutput first = p.update(input(shared_point_scan(0, mirrored), 0.0));
     ASSERT_EQ(first.status, Status::Ok);
     long before = -1;
