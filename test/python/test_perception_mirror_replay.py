@@ -116,7 +116,11 @@ def test_recorded_sequence_has_the_configuration_it_pins():
     shared by two gaps (a swept gap ending on the return that starts a radial gap) appearing
     where one point was tracked before, with moving points, in the last frames."""
     doc, n, increment, frames = load()
-    outputs = replay(dg.PlannerConfig().resolved().perception, doc, increment, frames, mirrored=False)
+    config = dg.PlannerConfig().resolved().perception
+    scan = config.scan
+    scan.isolated_jump = 0.0  # recorded before the isolated-return filter: its shared return is one beam
+    config.scan = scan
+    outputs = replay(config, doc, increment, frames, mirrored=False)
     shared = []
     for out in outputs:
         beams = [g.point(s).beam for g in out.gaps for s in (dg.Side.RIGHT, dg.Side.LEFT)]

@@ -108,7 +108,9 @@ def test_from_detected_gaps_of_a_full_scan():
     # Open behind, wall at 1 m on beams 60-299, recess at 3 m on beams 61-120 (see C++ test).
     r = [math.inf] * 60 + [1.0] * 240 + [math.inf] * 60
     r[61:121] = [3.0] * 60
-    p = dg.PolarScan(full(r))
+    keep = dg.ScanConfig()
+    keep.isolated_jump = 0.0  # beam 60 alone is wall between free space and the recess: a spike
+    p = dg.PolarScan(full(r), keep)
     gaps = dg.simplify_gaps(p, dg.detect_gaps(p))
     assert [(g.right.beam, g.left.beam) for g in gaps] == [(60, 121), (299, 60)]
     moving = []
