@@ -179,7 +179,9 @@ TEST(Ungap, FromDetectedGapsOfAFullScan) {
   ls.range_min = 0.05;
   ls.range_max = 5.0;
   ls.ranges = r;
-  const PolarScan scan(ls);
+  ScanConfig keep;  // beam 60 alone is wall between free space and the recess: a spike
+  keep.isolated_jump = 0.0;
+  const PolarScan scan(ls, keep);
   auto gaps = simplify_gaps(scan, detect_gaps(scan, {}), {});
   ASSERT_EQ(gaps.size(), 2u);
   EXPECT_EQ(gaps[0].right().beam, 60u);
