@@ -253,7 +253,9 @@ TEST(ScanPropagation, NearestPointWinsWhenTwoLandInOneBeam) {
   r[190] = 3.0;
   // Gap points: beam 180 and the free beam 185 move alike, so beam 180 is dynamic (its
   // neighbours are 180 itself, bearing <=, and 185); beam 190 is its own static neighbour.
-  const PolarScan scan(LaserScan{-kPi, kDeg, 0.05, 5.0, r});
+  ScanConfig keep;  // the two returns are single beams in free space: keep them
+  keep.isolated_jump = 0.0;
+  const PolarScan scan(LaserScan{-kPi, kDeg, 0.05, 5.0, r}, keep);
   const Vec2 v(0.0, 0.35);
   ScanPropagationConfig c;
   c.step = 1.0;
