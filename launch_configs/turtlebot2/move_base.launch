@@ -24,6 +24,7 @@
   <arg name="base_frame" default="base_footprint"/>
   <arg name="global_costmap_params" default="$(dirname)/global_costmap_params.yaml"
        doc="global_costmap_odom_only_params.yaml for a robot without a map"/>
+  <arg name="sensor" default="laser" doc="laser, or depth_camera: the Kinect/Astra scan of depthimage_to_laserscan (docs/sensors.md)"/>
 
   <node pkg="move_base" type="move_base" name="move_base" respawn="false" output="screen">
     <rosparam file="$(dirname)/move_base_params.yaml" command="load"/>
@@ -33,6 +34,7 @@
     <rosparam file="$(arg global_costmap_params)" command="load"/>
     <rosparam file="$(dirname)/local_costmap_params.yaml" command="load"/>
     <rosparam file="$(dirname)/dynamic_gap_planner.yaml" command="load" ns="DynamicGapPlanner"/>
+    <rosparam if="$(eval sensor == 'depth_camera')" file="$(dirname)/dynamic_gap_planner_depth_camera.yaml" command="load" ns="DynamicGapPlanner"/>
     <param name="global_costmap/global_frame" value="$(arg global_frame)"/>
     <param name="global_costmap/robot_base_frame" value="$(arg base_frame)"/>
     <param name="local_costmap/global_frame" value="$(arg odom_frame)"/>

@@ -103,8 +103,8 @@ class Parameter:
             if text == alias.lower():
                 return v
         accepted = ", ".join(self.values)
-        others = ", ".join(self.aliases)
-        raise ValueError(f"{self.name} must be one of {accepted} (got {value!r}); also accepted: {others}")
+        others = f"; also accepted: {', '.join(self.aliases)}" if self.aliases else ""
+        raise ValueError(f"{self.name} must be one of {accepted} (got {value!r}){others}")
 
 
 def _parameter(name: str, section: str, row: Any) -> Parameter:

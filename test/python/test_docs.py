@@ -11,9 +11,6 @@ from dynamic_gap.parameter_table import table
 ROOT = Path(__file__).resolve().parents[2]
 README = ROOT / "README.md"
 #: Pages other branches write (issue 13): skipped, with this reason, until they are merged.
-WRITTEN_ELSEWHERE = {"docs/deploying_turtlebot2.md", "docs/sensors.md"}
-
-
 def links(page: Path):
     return [m for m in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text()) if "://" not in m]
 
@@ -23,8 +20,7 @@ def test_every_relative_link_resolves(page):
     missing = []
     for target in links(page):
         path = (page.parent / target).resolve()
-        rel = str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
-        if not path.exists() and rel not in WRITTEN_ELSEWHERE:
+        if not path.exists():
             missing.append(target)
     assert not missing, f"{page.name} links to missing files: {missing}"
 
