@@ -14,6 +14,7 @@ import argparse
 import hashlib
 import logging
 import multiprocessing
+import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -169,7 +170,12 @@ def fingerprint() -> dict:
     sources = hashlib.sha256()
     for name, digest in sorted(entries):
         sources.update(name.encode() + b"\0" + digest.encode())
-    return {"version": dynamic_gap.__version__, "sources": sources.hexdigest()[:16],
+    # The --params file in force (named by an environment variable of this machine only).
+    from dynamic_gap.parameter_overrides import ENV, core_values
+
+    path = os.environ.get(ENV)
+    params = repr(sorted(core_values(path).items())) if path else "none"
+    return {"version": dynamic_gap.__version__, "params": hashlib.sha256(params.encode()).hexdigest()[:16], "sources": sources.hexdigest()[:16],
             "core": hashlib.sha256(core.read_bytes()).hexdigest()[:16]}
 
 
@@ -185,6 +191,12 @@ def check_workers(client) -> None:
         if isinstance(fp, BaseException):  # e.g. an older dynamic_gap without this module
             raise BackendError(f"worker {worker} cannot run this dynamic_gap ({type(fp).__name__}: {fp}): "
                                "install the same dynamic_gap on every machine")
+        if fp.get("params") != mine["params"]:
+            from dynamic_gap.parameter_overrides import ENV
+
+            raise BackendError(f"worker {worker} does not apply this run's --params values (the file is named by "
+                               f"{ENV} on this machine only): start the workers with the same {ENV}, or sweep "
+                               "the values with bench sweep PARAM=value")
         for key in ("version", "sources"):
             if fp[key] != mine[key]:
                 raise BackendError(f"worker {worker} runs dynamic_gap {key} {fp[key]}, this machine {mine[key]}: "

@@ -91,7 +91,7 @@ class _FakeClient:
 
 def test_workers_with_other_sources_or_version_are_refused_another_core_is_a_warning(capsys):
     mine = bench_backend.fingerprint()
-    assert set(mine) == {"version", "sources", "core"} and all(mine.values())
+    assert set(mine) == {"version", "sources", "params", "core"} and all(mine.values())
     bench_backend.check_workers(_FakeClient({"tcp://a:1": dict(mine), "tcp://b:1": dict(mine)}))
     assert capsys.readouterr().err == ""
     for key in ("version", "sources"):
@@ -104,6 +104,23 @@ def test_workers_with_other_sources_or_version_are_refused_another_core_is_a_war
         bench_backend.check_workers(_FakeClient({"tcp://a:1": ModuleNotFoundError("dynamic_gap.bench_backend")}))
     with pytest.raises(bench_backend.BackendError, match="no workers"):
         bench_backend.check_workers(_FakeClient({}))
+
+
+def test_workers_without_this_runs_params_file_are_refused(tmp_path, monkeypatch):
+    """`--params FILE` is named by an environment variable of this machine: a remote worker
+    without it would run the trials with other parameters, silently. Its fingerprint differs,
+    and it is refused in one line that says what to do."""
+    from dynamic_gap import parameter_overrides
+
+    monkeypatch.delenv(parameter_overrides.ENV, raising=False)
+    worker = bench_backend.fingerprint()
+    params = tmp_path / "planner.yaml"
+    params.write_text("robot:\n  max_linear_velocity: 0.3\n")
+    monkeypatch.setenv(parameter_overrides.ENV, str(params))
+    mine = bench_backend.fingerprint()
+    assert mine["params"] != worker["params"] and mine["sources"] == worker["sources"]
+    with pytest.raises(bench_backend.BackendError, match=f"worker tcp://a:1 does not apply this run's --params"):
+        bench_backend.check_workers(_FakeClient({"tcp://a:1": worker}))
 
 
 def test_fingerprint_changes_with_a_source_file(tmp_path, monkeypatch):
