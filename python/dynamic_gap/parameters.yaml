@@ -119,7 +119,7 @@ core:
   control.max_angular_velocity: {type: double, default: 0.8, unit: rad/s, range: "(0, inf)", derived_from: robot.max_angular_velocity, run_time: startup, description: "copy of robot.max_angular_velocity"}
   control.max_linear_acceleration: {type: double, default: 1.0, unit: m/s^2, range: "(0, inf)", run_time: keeps_tracks, description: "linear acceleration limit"}
   control.max_angular_acceleration: {type: double, default: 2.0, unit: rad/s^2, range: "(0, inf)", run_time: keeps_tracks, description: "angular acceleration limit"}
-  control.control_period: {type: double, default: 0.2, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "time a command is held (acceleration limits allow a * period)"}
+  control.control_period: {type: double, default: 0.2, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "bound on the time a command is held: the acceleration step is a times the measured time since the previous cycle, at most this (this on a first cycle or after a pause)"}
   control.position_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "holonomic tracking position gain"}
   control.heading_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "holonomic tracking heading gain"}
   control.gain_x: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "Kanayama gain on the along-track error"}
