@@ -94,7 +94,8 @@ def trial_config(scenario: Scenario, planner: str, robot: str, overrides=(), sen
     rc.max_linear_velocity = scenario.robot.max_linear_velocity
     rc.max_angular_velocity = scenario.robot.max_angular_velocity
     config.robot = rc
-    fit_horizon(config)  # a sensor that sees less than a plan's length shortens the plan
+    if scan:  # a sensor that sees less than a plan's length shortens the plan
+        fit_horizon(config)
     config.validate()
     config = apply_overrides(config)
     return apply(config, dict(overrides)) if overrides else config  # apply validates
