@@ -418,7 +418,7 @@ TEST_P(PlannerRates, AccelerationLimitHoldsAtEveryRate) {
   const auto [model, rate] = GetParam();
   PlannerConfig c = tracking_config(model);
   PlannerLoop loop(c, closed_room(), Vec2(3.0, 0.0));
-  const ControlConfig& limits = Planner(c).config().control;
+  const ControlConfig limits = Planner(c).config().control;  // a copy: the Planner is a temporary
   const double dt = 1.0 / rate;
   double fastest = 0.0;
   for (int k = 0; loop.time < 3.0; ++k) {
