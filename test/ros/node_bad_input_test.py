@@ -175,5 +175,7 @@ class BadParameterTest(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("node_bad_input_test")
-    # "__main__": every TestCase of this script (BadInputTest and BadParameterTest).
-    rostest.rosrun("dynamic_gap", "node_bad_input", "__main__")
+    # Every TestCase of this script (BadInputTest and BadParameterTest), loaded by the
+    # script's module name: catkin's devel-space relay executes this file inside its own
+    # "__main__", so loading "__main__" found no test at all (0 tests, which CI reports).
+    rostest.rosrun("dynamic_gap", "node_bad_input", os.path.splitext(os.path.basename(__file__))[0])
