@@ -19,6 +19,7 @@ void ControlConfig::validate() const {
   require_config(positive(max_angular_acceleration), "control.max_angular_acceleration", "> 0",
                  max_angular_acceleration);
   require_config(positive(control_period), "control.control_period", "> 0", control_period);
+  require_config(non_negative(odometry_latency), "control.odometry_latency", ">= 0", odometry_latency);
   require_config(non_negative(position_gain), "control.position_gain", ">= 0", position_gain);
   require_config(non_negative(heading_gain), "control.heading_gain", ">= 0", heading_gain);
   require_config(non_negative(gain_x), "control.gain_x", ">= 0", gain_x);

@@ -217,6 +217,7 @@ void Planner::reset() {
   current_.reset();
   perceived_.reset();
   last_plan_time_.reset();
+  motion_.reset();
 }
 
 std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceived,
@@ -403,7 +404,7 @@ Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double 
                                   wrap_angle(now.yaw - t.origin.yaw));
 }
 
-double Planner::command_period(double time) {
+Planner::CyclePeriod Planner::command_period(double time) {
   // The acceleration step is a * (time the command is held). That is the time to the next
   // cycle, unknown yet: the time since the previous cycle stands in for it (a loop at 10 Hz
   // with the fixed 0.2 s period accelerated at twice the limit). Bounded by control_period,
@@ -411,12 +412,15 @@ double Planner::command_period(double time) {
   // the clock went back, or after a pause longer than control_period (a stalled loop says
   // nothing about the next hold, and a * pause would allow any jump).
   const double nominal = config_.control.control_period;
-  if (!std::isfinite(time)) return nominal;
+  if (!std::isfinite(time)) return {nominal, false};
   const std::optional<double> previous = last_plan_time_;
   last_plan_time_ = time;
-  if (!previous) return nominal;
+  if (!previous) return {nominal, false};
   const double measured = time - *previous;
-  return measured > 0.0 && measured <= nominal ? measured : nominal;
+  // A relative hair of tolerance: stamps summed at a rate whose period is control_period
+  // (0.1 + 0.1 + 0.1 - 0.2 = 0.10000000000000003) are that period, not a pause.
+  if (measured > 0.0 && measured <= nominal * (1.0 + 1e-9)) return {std::min(measured, nominal), true};
+  return {nominal, false};
 }
 
 bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
@@ -469,16 +473,19 @@ PlannerOutput Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& pat
   Stopwatch total;
   PlannerOutput out;
   if (!perceived_) {
+    motion_.reset();  // a zero command outside the measured cycles: start again from the twist
     return stopped(std::move(out), Status::InvalidScan, "no scan perceived yet (perceive() before plan())");
   }
   if (perceived_->status == Status::Ok && !(std::isfinite(time) && time >= perceived_time_)) {
     std::ostringstream rule;
     rule << "finite and >= the latest scan's time " << perceived_time_;
+    motion_.reset();
     return stopped(std::move(out), Status::InvalidTime, detail::describe("plan time", rule.str(), time));
   }
-  const double period = command_period(time);
+  const CyclePeriod period = command_period(time);
+  const EgoMotion motion = motion_.estimate(perceived_ego_, period.seconds, period.measured, config_.control);
   try {
-    out = plan_on(*perceived_, perceived_ego_, odom_pose, path, time, period);
+    out = plan_on(*perceived_, motion, odom_pose, path, time, period.seconds);
   } catch (const InvalidInput& e) {
     // A stage refused data that passed the checks above (degenerate geometry): stop rather
     // than act on it, and say which check fired.
@@ -486,12 +493,13 @@ PlannerOutput Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& pat
     out = stopped(PlannerOutput{}, Status::NoSafeTrajectory,
                   std::string("a planning stage rejected its input: ") + e.what());
   }
+  motion_.commanded(out.command);
   out.timings.perception = perception_ms_;
   out.timings.total = perception_ms_ + total.lap();
   return out;
 }
 
-PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& ego,
+PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion,
                                const Pose2& odom_pose, const std::vector<Vec2>& path, double time,
                                double period) {
   Stopwatch watch;
@@ -525,7 +533,7 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
   out.waypoint = local_waypoint(path, config_.goal.waypoint_distance);
 
   std::vector<std::array<long, 2>> ids;
-  const StartMotion start{ego.linear_velocity, ego.angular_velocity};
+  const StartMotion start{motion.linear_velocity, motion.angular_velocity};
   const bool waypoint_is_goal = out.waypoint == path.back();
   out.candidates = make_candidates(perceived, out, out.waypoint, waypoint_is_goal, start, ids);
   watch.lap();
@@ -603,8 +611,8 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
   out.chosen = current_now;
 
   RobotState state;
-  state.velocity = ego.linear_velocity;
-  state.angular_velocity = ego.angular_velocity;
+  state.velocity = motion.linear_velocity;
+  state.angular_velocity = motion.angular_velocity;
   ControlConfig control = config_.control;
   control.control_period = period;
   const Command raw = track(out.chosen, 0.0, state, control);

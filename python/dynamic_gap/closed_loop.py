@@ -47,6 +47,23 @@ def to_world(pose: Pose, trajectory) -> np.ndarray:
     return pts @ np.array([[c, s], [-s, c]]) + pose.position
 
 
+def followed(twist: Twist, command, limits, dt: float) -> Twist:
+    """The twist a robot reaches in dt from `twist` when told `command`, as fast as the
+    acceleration limits allow (the planner's; v_y = 0 for differential drive), as the
+    simulator's robot does."""
+    v = np.array(command.linear_velocity, dtype=float)
+    if limits.model == RobotModel.DIFFERENTIAL_DRIVE:
+        v[1] = 0.0
+    dv = v - (twist.vx, twist.vy)
+    norm = float(np.hypot(*dv))
+    dv_max = limits.max_linear_acceleration * dt
+    if norm > dv_max:
+        dv *= dv_max / norm
+    dw_max = limits.max_angular_acceleration * dt
+    dw = min(dw_max, max(-dw_max, float(command.angular_velocity) - twist.omega))
+    return Twist(twist.vx + float(dv[0]), twist.vy + float(dv[1]), twist.omega + dw)
+
+
 def run(scene: Scene, goal, config: PlannerConfig | None = None, rate: float = 10.0,
         timeout: float = 40.0, geometry: ScanGeometry | None = None) -> LoopResult:
     """Drives from scene.start to `goal` (world x, y); the path is the straight line to it."""
@@ -77,10 +94,7 @@ def run(scene: Scene, goal, config: PlannerConfig | None = None, rate: float = 1
         if out.status == Status.GOAL_REACHED:
             result.reached, result.time = True, t
             return result
-        v = np.array(out.command.linear_velocity, dtype=float)
-        if config.robot.model == RobotModel.DIFFERENTIAL_DRIVE:
-            v[1] = 0.0
-        twist = Twist(float(v[0]), float(v[1]), float(out.command.angular_velocity))
+        twist = followed(twist, out.command, planner.config.control, dt)
         pose = integrate_pose(pose, twist, dt)
     result.time = timeout
     return result

@@ -458,21 +458,62 @@ TEST(PlannerRates, FirstCycleAfterResetOrPauseAssumesTheControlPeriod) {
   PlannerOutput out = loop.cycle();
   ASSERT_EQ(out.status, Status::Ok) << out.reason;
   EXPECT_NEAR(out.command.linear_velocity.norm(), step, 1e-9);
-  // 0.05 s later: a * 0.05 more.
+  // 0.05 s later the robot has reached a * 0.05 of it (0.05 m/s); the next step is a * 0.05
+  // from there: 0.1 m/s.
   loop.hold(out.command, 0.05);
   out = loop.cycle();
-  EXPECT_NEAR(out.command.linear_velocity.norm(), step + c.control.max_linear_acceleration * 0.05, 1e-9);
+  EXPECT_NEAR(out.command.linear_velocity.norm(), 2.0 * c.control.max_linear_acceleration * 0.05, 1e-9);
   // A 2 s pause at that speed: the next step is a * control_period, not a * 2 s.
   loop.hold(out.command, 2.0);
   const double speed = loop.twist.linear_velocity.norm();
   out = loop.cycle();
   EXPECT_NEAR(out.command.linear_velocity.norm() - speed, step, 1e-9);
-  // After reset(): as on the first cycle.
+  // After reset(): as on the first cycle, from the twist (told to stop for 0.05 s, the
+  // robot is 0.05 m/s slower).
   loop.planner.reset();
   loop.hold(Command{}, 0.05);
+  const double slower = loop.twist.linear_velocity.norm();
+  EXPECT_NEAR(slower, speed - c.control.max_linear_acceleration * 0.05, 1e-9);
   out = loop.cycle();
-  EXPECT_NEAR(out.command.linear_velocity.norm(), step, 1e-9);
+  EXPECT_NEAR(out.command.linear_velocity.norm(), slower + step, 1e-9);
 }
+
+// ---------------------------------------------------------------------------------------
+// Odometry that lags the robot (scans and odometry 0.2 s late, a robot base whose twist is
+// filtered): the acceleration step starts from the command the robot was given, so the
+// commands accelerate and brake at the configured limits. From the lagging twist they
+// changed by a * dt relative to a speed of two cycles ago: from rest 0.1, 0.1, 0.1, 0.2,
+// 0.2, 0.2, 0.3 m/s (a third of the limit), and braking took three times as long.
+
+class PlannerOdometryLag : public ::testing::TestWithParam<RobotModel> {};
+
+TEST_P(PlannerOdometryLag, AcceleratesAtTheLimitWhenTheTwistLags) {
+  // A 10 Hz loop whose command period is the cycle time (every step a * 0.1 s, which the
+  // loop's robot follows exactly), odometry two cycles late; the goal 3 m ahead.
+  PlannerConfig c = tracking_config(GetParam());
+  c.control.control_period = 0.1;
+  const double dt = 0.1, step = c.control.max_linear_acceleration * dt, v_max = c.robot.max_linear_velocity;
+  PlannerLoop loop(c, closed_room(), Vec2(3.0, 0.0));
+  loop.twist_lag = 2;
+  std::vector<double> speeds;
+  PlannerOutput out;
+  for (int k = 0; k < 150; ++k) {
+    out = loop.cycle();
+    if (out.status == Status::GoalReached) break;
+    ASSERT_EQ(out.status, Status::Ok) << "cycle " << k << ": " << out.reason;
+    speeds.push_back(out.command.linear_velocity.x());
+    loop.hold(out.command, dt);
+  }
+  ASSERT_EQ(out.status, Status::GoalReached) << out.reason;
+  // Accelerating at the limit: 0.1, 0.2, 0.3, 0.4 m/s (braking with a lagging twist:
+  // CommandedMotion's tests in test_control.cpp).
+  ASSERT_GE(speeds.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(speeds[k], std::min((k + 1) * step, v_max), 1e-6) << "cycle " << k;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, PlannerOdometryLag,
+                         ::testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
+                         [](const ::testing::TestParamInfo<RobotModel>& info) { return model_label(info.param); });
 
 TEST(Planner, RetuneKeepsTheTracksThePerceptionAndTheTrackedTrajectory) {
   // dynamic_reconfigure of a planning parameter must not cost the robot its tracks: a new

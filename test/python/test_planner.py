@@ -318,8 +318,10 @@ def test_diffdrive_kanayama_gains_act_on_the_offset_from_the_plan(scale):
 @pytest.mark.parametrize("rate", [5.0, 10.0, 20.0])
 def test_acceleration_limit_holds_at_every_planning_rate(model, rate):
     """From rest toward a goal 4 m ahead, the command changes by at most a / rate per cycle
-    (the first cycle, with nothing to measure, by a * control_period). With the fixed 0.2 s
-    period a 10 Hz loop accelerated at twice the limit."""
+    (the first cycle, with nothing to measure, by a * control_period) from the robot's twist,
+    the robot reaching each command as fast as the limits allow. With the fixed 0.2 s period
+    a 10 Hz loop accelerated at twice the limit."""
+    from dynamic_gap.closed_loop import followed
     from dynamic_gap.scene import Twist, integrate_pose
 
     config = planner_config(model)
@@ -334,7 +336,7 @@ def test_acceleration_limit_holds_at_every_planning_rate(model, rate):
         assert np.linalg.norm(v - [twist.vx, twist.vy]) <= limits.max_linear_acceleration * period + 1e-9, k
         assert abs(out.command.angular_velocity - twist.omega) <= limits.max_angular_acceleration * period + 1e-9, k
         fastest = max(fastest, float(np.linalg.norm(v)))
-        twist = Twist(float(v[0]), float(v[1]), float(out.command.angular_velocity))
+        twist = followed(twist, out.command, limits, dt)
         pose = integrate_pose(pose, twist, dt)
     assert fastest > 0.3
 

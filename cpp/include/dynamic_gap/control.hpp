@@ -32,6 +32,11 @@ struct ControlConfig {
   /// reset() and after a longer pause (see Planner::plan()). So it is the longest hold the
   /// planner assumes: set it to the controller's period or longer.
   double control_period = 0.2;
+  /// Largest age of the odometry twist when a cycle plans (s): the robot's velocity is taken
+  /// from the commands it was given and kept within acceleration * this of the reported
+  /// twist (CommandedMotion); 0 uses the reported twist as it is. 0.2 s: scans and
+  /// odometry two cycles late at 10 Hz.
+  double odometry_latency = 0.2;
   /// Holonomic: v = v_ref + position_gain (p_ref - p) (1/s).
   double position_gain = 1.0;
   /// Holonomic: omega = omega_ref + heading_gain wrap(theta_ref - theta) (1/s).

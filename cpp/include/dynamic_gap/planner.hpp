@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamic_gap/commanded_motion.hpp"
 #include "dynamic_gap/control.hpp"
 #include "dynamic_gap/feasibility.hpp"
 #include "dynamic_gap/manipulation.hpp"
@@ -160,10 +161,12 @@ class Planner {
   /// @brief Planning on the latest perceive() result. `odom_pose` and `path` describe the
   ///        robot at `time`, which must not precede the latest scan's time; the gaps are
   ///        used as that scan saw them (no extrapolation), so callers that want no latency
-  ///        error pass the scan's time and the odometry pose at it. The tracking controller
-  ///        starts from the ego twist given to perceive(); its acceleration limits assume
-  ///        the command is held as long as the time since the previous plan(), at most
-  ///        control.control_period (that value on the first cycle and after reset()). Never throws.
+  ///        error pass the scan's time and the odometry pose at it. The rollouts and the
+  ///        tracking controller start from the robot's velocity as CommandedMotion estimates
+  ///        it (the previous commands, within reach of the ego twist given to perceive());
+  ///        the acceleration limits assume the command is held as long as the time since
+  ///        the previous plan(), at most control.control_period (that value on the first
+  ///        cycle and after reset()). Never throws.
   PlannerOutput plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time);
   /// @brief The latest perceive() result, if any.
   const std::optional<PerceptionOutput>& perceived() const { return perceived_; }
@@ -187,7 +190,8 @@ class Planner {
     std::array<long, 2> track_ids{-1, -1};  ///< gap (or ungap) point tracks it was built for
   };
 
-  PlannerOutput plan_on(const PerceptionOutput& perceived, const EgoMotion& ego,
+  /// `motion`: the robot's velocity (CommandedMotion), where rollouts and control start.
+  PlannerOutput plan_on(const PerceptionOutput& perceived, const EgoMotion& motion,
                         const Pose2& odom_pose, const std::vector<Vec2>& path, double time,
                         double period);
   /// `start`: the robot's present motion, for the kinematic feasibility checks;
@@ -204,10 +208,13 @@ class Planner {
                               std::vector<std::array<long, 2>>& ids);
   Trajectory in_current_frame(const Tracked& t, const Pose2& now, double time) const;
   bool still_feasible(const Tracked& t, const PlannerOutput& out) const;
-  /// The hold time the acceleration limits assume for this cycle's command (s): the time
-  /// since the previous plan() when in (0, control.control_period], else control_period.
-  /// Records `time` as the latest cycle.
-  double command_period(double time);
+  struct CyclePeriod {
+    double seconds;  ///< hold time the acceleration limits assume for this cycle's command
+    bool measured;   ///< the time since the previous plan() (else control_period)
+  };
+  /// The time since the previous plan() when in (0, control.control_period], else
+  /// control_period. Records `time` as the latest cycle.
+  CyclePeriod command_period(double time);
 
   PlannerConfig config_;  ///< resolved
   GapPerception perception_;
@@ -218,6 +225,7 @@ class Planner {
   double perceived_time_ = 0.0;
   double perception_ms_ = 0.0;
   std::optional<double> last_plan_time_;  ///< time of the latest plan() (s)
+  CommandedMotion motion_;                 ///< the robot's velocity from the commands issued
 };
 
 }  // namespace dynamic_gap
