@@ -20,6 +20,8 @@ void ControlConfig::validate() const {
                  max_angular_acceleration);
   require_config(positive(control_period), "control.control_period", "> 0", control_period);
   require_config(non_negative(odometry_latency), "control.odometry_latency", ">= 0", odometry_latency);
+  require_config(odometry_jump_distance > 0.0, "control.odometry_jump_distance", "> 0", odometry_jump_distance);
+  require_config(odometry_jump_angle > 0.0, "control.odometry_jump_angle", "> 0", odometry_jump_angle);
   require_config(non_negative(position_gain), "control.position_gain", ">= 0", position_gain);
   require_config(non_negative(heading_gain), "control.heading_gain", ">= 0", heading_gain);
   require_config(non_negative(gain_x), "control.gain_x", ">= 0", gain_x);

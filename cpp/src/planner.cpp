@@ -218,6 +218,7 @@ void Planner::reset() {
   perceived_.reset();
   last_plan_time_.reset();
   motion_.reset();
+  odometry_.reset();
 }
 
 std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceived,
@@ -515,6 +516,13 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     current_.reset();
     return stopped(std::move(out), Status::InvalidEgoMotion,
                    detail::describe("odom_pose", "finite", odom_pose.position.transpose()));
+  }
+  // A jump of the odometry pose is not a tracking error: re-anchor the tracked plan so the
+  // robot keeps to where it was on it (see OdometryJumps).
+  if (const std::optional<Pose2> jump =
+          odometry_.update(odom_pose, perceived_ego_, time, config_.control.control_period, config_.control)) {
+    out.odometry_jump = true;
+    if (current_) current_->origin = compose(*jump, current_->origin);
   }
   if (path.empty()) return stopped(std::move(out), Status::NoPath, "no global path or goal");
   for (const Vec2& p : path) {

@@ -19,6 +19,8 @@ void bind_control(py::module_& m) {
       .def_readwrite("max_angular_acceleration", &ControlConfig::max_angular_acceleration)
       .def_readwrite("control_period", &ControlConfig::control_period)
       .def_readwrite("odometry_latency", &ControlConfig::odometry_latency)
+      .def_readwrite("odometry_jump_distance", &ControlConfig::odometry_jump_distance)
+      .def_readwrite("odometry_jump_angle", &ControlConfig::odometry_jump_angle)
       .def_readwrite("position_gain", &ControlConfig::position_gain)
       .def_readwrite("heading_gain", &ControlConfig::heading_gain)
       .def_readwrite("gain_x", &ControlConfig::gain_x)

@@ -102,6 +102,7 @@ void bind_planner(py::module_& m) {
       .def_readonly("feasibility", &PlannerOutput::feasibility)
       .def_readonly("waypoint", &PlannerOutput::waypoint)
       .def_readonly("projection_active", &PlannerOutput::projection_active)
+      .def_readonly("odometry_jump", &PlannerOutput::odometry_jump)
       .def_readonly("timings", &PlannerOutput::timings);
 
   py::class_<Planner>(m, "Planner", "The Dynamic Gap planner: scan, odometry and path in, command out.")

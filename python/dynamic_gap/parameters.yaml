@@ -121,6 +121,8 @@ core:
   control.max_angular_acceleration: {type: double, default: 2.0, unit: rad/s^2, range: "(0, inf)", run_time: keeps_tracks, description: "angular acceleration limit"}
   control.control_period: {type: double, default: 0.2, unit: s, range: "(0, inf)", run_time: keeps_tracks, description: "bound on the time a command is held: the acceleration step is a times the measured time since the previous cycle, at most this (this on a first cycle or after a pause)"}
   control.odometry_latency: {type: double, default: 0.2, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "largest age of the odometry twist when a cycle plans: the robot's velocity is taken from the commands it was given, kept within acceleration times this of the reported twist; 0 = the reported twist as is"}
+  control.odometry_jump_distance: {type: double, default: 0.1, unit: m, range: "(0, inf]", run_time: keeps_tracks, description: "an odometry pose farther than this from where the twist carries the previous one is a jump (slip, reset, filter correction): the tracked plan is re-anchored instead of the difference being fed back; inf = never"}
+  control.odometry_jump_angle: {type: double, default: 0.1, unit: rad, range: "(0, inf]", run_time: keeps_tracks, description: "as odometry_jump_distance, for the yaw"}
   control.position_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "holonomic tracking position gain"}
   control.heading_gain: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "holonomic tracking heading gain"}
   control.gain_x: {type: double, default: 1.0, unit: 1/s, range: "[0, inf)", run_time: keeps_tracks, description: "Kanayama gain on the along-track error"}

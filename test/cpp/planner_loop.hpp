@@ -36,7 +36,7 @@ struct PlannerLoop {
     const Command& reported = reported_twist();
     in.ego.linear_velocity = reported.linear_velocity;
     in.ego.angular_velocity = reported.angular_velocity;
-    in.odom_pose = pose;
+    in.odom_pose = compose(odometry_jump, pose);
     in.path = {rotation(-pose.yaw) * (goal - pose.position)};
     in.time = time;
     return planner.update(in);
@@ -72,6 +72,7 @@ struct PlannerLoop {
   Command twist;  ///< current body twist
   double time = 0.0;
   int twist_lag = 0;                ///< cycles the reported twist lags the true one
+  Pose2 odometry_jump;              ///< the reported pose is this * the true one (a reset, a slip, a correction)
   std::deque<Command> past_twists;  ///< the twist before each hold(), oldest first
 };
 

@@ -515,6 +515,40 @@ INSTANTIATE_TEST_SUITE_P(Models, PlannerOdometryLag,
                          ::testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
                          [](const ::testing::TestParamInfo<RobotModel>& info) { return model_label(info.param); });
 
+// ---------------------------------------------------------------------------------------
+// An odometry jump (a wheel slip, an odometry reset, an EKF correction: the pose moves
+// while the twist says the robot did not) is not a tracking error: the tracked plan is
+// re-anchored, so the robot does not swerve to "correct" it. With the plan anchored to the
+// odometry pose, a 0.3 m / 0.2 rad jump made the holonomic robot side-step at 0.3 m/s and
+// the differential-drive one turn (bench faults odometry_jumps, seeds 0-4: 33 of 40 trials
+// fed back, 35 re-anchored).
+
+class PlannerOdometryJump : public ::testing::TestWithParam<RobotModel> {};
+
+TEST_P(PlannerOdometryJump, IsNotFedBackAsATrackingError) {
+  const PlannerConfig c = tracking_config(GetParam());
+  PlannerLoop jumped = straight_ahead(c), steady = straight_ahead(c);
+  double worst_v = 0.0, worst_w = 0.0, worst_y = 0.0;
+  for (int k = 0; k < 25; ++k) {
+    if (k == 5) jumped.odometry_jump = {Vec2(0.1, 0.3), 0.2};
+    const PlannerOutput a = jumped.cycle(), b = steady.cycle();
+    ASSERT_EQ(a.status, Status::Ok) << "cycle " << k << ": " << a.reason;
+    ASSERT_EQ(b.status, Status::Ok) << "cycle " << k << ": " << b.reason;
+    worst_v = std::max(worst_v, (a.command.linear_velocity - b.command.linear_velocity).norm());
+    worst_w = std::max(worst_w, std::abs(a.command.angular_velocity - b.command.angular_velocity));
+    jumped.hold(a.command, 0.1);
+    steady.hold(b.command, 0.1);
+    worst_y = std::max(worst_y, std::abs(jumped.pose.position.y()));
+  }
+  EXPECT_LT(worst_v, 0.02);
+  EXPECT_LT(worst_w, 0.02);
+  EXPECT_LT(worst_y, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, PlannerOdometryJump,
+                         ::testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
+                         [](const ::testing::TestParamInfo<RobotModel>& info) { return model_label(info.param); });
+
 TEST(Planner, RetuneKeepsTheTracksThePerceptionAndTheTrackedTrajectory) {
   // dynamic_reconfigure of a planning parameter must not cost the robot its tracks: a new
   // Planner would have perceived nothing and would start a new trajectory.

@@ -83,6 +83,22 @@ def test_odometry_jumps_every_period_and_persist():
     assert all(p.pose == (0.0, 0.0, 0.0) for p in poses)  # the ground truth is untouched
 
 
+def test_jumped_odometry_stays_self_consistent():
+    """After a jump the odometry integrates from the jumped pose, as a real one does: the
+    reported motion runs along the reported heading (a diff-drive robot's odometry never
+    moves sideways), at the true speed. Adding the offsets to position and yaw separately
+    moved it at 0.2 rad to its own heading."""
+    _, fsim, _ = attach([OdometryJumps(period=0.35, distance=0.5, yaw=0.2)], seed=3)
+    poses = [fsim.observe()] + [fsim.step((0.5, 0.0, 0.0), 0.1) for _ in range(6)]
+    assert abs(poses[4].odom_pose.yaw) == pytest.approx(0.2)  # jumped at t = 0.4 (the next at 0.7)
+    for before, after in zip(poses[4:], poses[5:]):  # steps after the jump, straight ahead
+        d = np.asarray(after.odom_pose.position) - np.asarray(before.odom_pose.position)
+        true_step = math.hypot(after.pose[0] - before.pose[0], after.pose[1] - before.pose[1])
+        assert true_step > 0.01
+        assert np.hypot(*d) == pytest.approx(true_step, abs=1e-9)
+        assert math.atan2(d[1], d[0]) == pytest.approx(after.odom_pose.yaw, abs=1e-9)
+
+
 def test_popup_agent_appears_inside_the_inflated_radius_and_leaves():
     sim = room_sim()
     layer, fsim, _ = attach([PopUpAgent(at_time=0.2, bearing=0.0, depth=0.5, radius=0.25, duration=0.2)], sim=sim)

@@ -37,6 +37,11 @@ struct ControlConfig {
   /// twist (CommandedMotion); 0 uses the reported twist as it is. 0.2 s: scans and
   /// odometry two cycles late at 10 Hz.
   double odometry_latency = 0.2;
+  /// An odometry pose farther than this (m) or odometry_jump_angle (rad) from where the
+  /// twist carries the previous one is a jump, not motion: the tracked plan is re-anchored
+  /// instead of the difference being fed back (OdometryJumps). Infinite: never a jump.
+  double odometry_jump_distance = 0.1;
+  double odometry_jump_angle = 0.1;
   /// Holonomic: v = v_ref + position_gain (p_ref - p) (1/s).
   double position_gain = 1.0;
   /// Holonomic: omega = omega_ref + heading_gain wrap(theta_ref - theta) (1/s).

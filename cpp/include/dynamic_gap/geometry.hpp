@@ -52,4 +52,10 @@ inline Vec2 cross_z(double omega, const Vec2& p) { return {-omega * p.y(), omega
 /// @brief z component of the cross product a x b.
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// @brief A planar pose (m, m, rad).
+struct Pose2 {
+  Vec2 position = Vec2::Zero();
+  double yaw = 0.0;
+};
+
 }  // namespace dynamic_gap

@@ -15,6 +15,7 @@
 #include "dynamic_gap/control.hpp"
 #include "dynamic_gap/feasibility.hpp"
 #include "dynamic_gap/manipulation.hpp"
+#include "dynamic_gap/odometry_jumps.hpp"
 #include "dynamic_gap/perception.hpp"
 #include "dynamic_gap/projection.hpp"
 #include "dynamic_gap/propagation.hpp"
@@ -102,12 +103,6 @@ struct PlannerConfig {
   void validate() const;
 };
 
-/// @brief A planar pose (m, m, rad).
-struct Pose2 {
-  Vec2 position = Vec2::Zero();
-  double yaw = 0.0;
-};
-
 /// @brief Everything one cycle needs.
 struct PlannerInput {
   LaserScan scan;          ///< in the robot frame (the ROS layer applies the mounting offset)
@@ -142,6 +137,7 @@ struct PlannerOutput {
   std::vector<FeasibilityResult> feasibility;  ///< one per tube
   Vec2 waypoint = Vec2::Zero();       ///< p* used this cycle (robot frame)
   bool projection_active = false;     ///< the safety filter changed the command
+  bool odometry_jump = false;         ///< the odometry pose jumped: the tracked plan was re-anchored (OdometryJumps)
   StageTimings timings;
 };
 
@@ -226,6 +222,7 @@ class Planner {
   double perception_ms_ = 0.0;
   std::optional<double> last_plan_time_;  ///< time of the latest plan() (s)
   CommandedMotion motion_;                 ///< the robot's velocity from the commands issued
+  OdometryJumps odometry_;                 ///< tells odometry jumps from motion
 };
 
 }  // namespace dynamic_gap

@@ -76,25 +76,30 @@ class PartialFieldOfView:
 
 @dataclass(frozen=True)
 class OdometryJumps:
-    """Every ``period`` seconds the odometry pose jumps (a wheel slip, an odometry reset):
-    a translation of ``distance`` (m) in a random direction and a rotation of +/- ``yaw``
-    (rad), kept from then on. The twist is untouched."""
+    """Every ``period`` seconds the odometry pose jumps (a wheel slip, an odometry reset, a
+    filter's correction): by ``distance`` (m) in a random direction and by +/- ``yaw`` (rad),
+    kept from then on. The odometry stays self-consistent, as a real one integrating from
+    its jumped pose does: the reported pose is J * true pose for a rigid transform J, so the
+    robot's later motion turns with its reported heading. (Adding the offsets to position and
+    yaw separately made an odometry whose position moved sideways to its own heading.) The
+    twist is untouched."""
 
     period: float = 5.0
     distance: float = 0.5
     yaw: float = 0.3
 
     def observe(self, obs, rng, layer):
-        state = layer.state.setdefault(id(self), {"offset": np.zeros(3), "next": self.period})
+        state = layer.state.setdefault(id(self), {"jump": (0.0, 0.0, 0.0), "next": self.period})
+        x, y, th = obs.odom_pose.position[0], obs.odom_pose.position[1], obs.odom_pose.yaw
         while obs.time >= state["next"] - 1e-9:
+            rx, ry, rth = _compose(state["jump"], (x, y, th))  # reported before this jump
             heading = rng.uniform(-math.pi, math.pi)
-            state["offset"] = state["offset"] + (self.distance * math.cos(heading),
-                                                 self.distance * math.sin(heading),
-                                                 self.yaw * rng.choice([-1.0, 1.0]))
+            jumped = (rx + self.distance * math.cos(heading), ry + self.distance * math.sin(heading),
+                      rth + self.yaw * rng.choice([-1.0, 1.0]))
+            state["jump"] = _compose(jumped, _inverse((x, y, th)))
             state["next"] += self.period
-        off = state["offset"]
-        pose = Pose2(np.asarray(obs.odom_pose.position, float) + off[:2], obs.odom_pose.yaw + off[2])
-        return dataclasses.replace(obs, odom_pose=pose)
+        rx, ry, rth = _compose(state["jump"], (x, y, th))
+        return dataclasses.replace(obs, odom_pose=Pose2(np.array([rx, ry]), rth))
 
 
 @dataclass(frozen=True)
@@ -259,6 +264,17 @@ class FaultyPlanner:
 
 
 # ---------------------------------------------------------------------------- helpers
+def _compose(a, b):
+    """a * b for planar poses (x, y, yaw)."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2])
+
+
+def _inverse(a):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (-(c * a[0] + s * a[1]), s * a[0] - c * a[1], -a[2])
+
+
 def _scan_like(scan, ranges) -> LaserScan:
     return LaserScan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max, ranges)
 
