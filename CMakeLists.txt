@@ -10,7 +10,7 @@ endif()
 # ROS 1 layer (ros/, plugins/): all from Debian's ROS packages. nav_core is optional and
 # looked up in plugins/CMakeLists.txt.
 set(DYNAMIC_GAP_ROS_COMPONENTS roscpp sensor_msgs nav_msgs geometry_msgs visualization_msgs std_msgs
-    tf2 tf2_ros dynamic_reconfigure xmlrpcpp)
+    tf2 tf2_ros dynamic_reconfigure xmlrpcpp diagnostic_msgs)
 find_package(catkin REQUIRED COMPONENTS ${DYNAMIC_GAP_ROS_COMPONENTS})
 catkin_python_setup()
 generate_dynamic_reconfigure_options(cfg/DynamicGap.cfg)

@@ -36,6 +36,8 @@
   <depend>tf2_ros</depend>
   <depend>xmlrpcpp</depend>
   <depend>dynamic_reconfigure</depend>
+  <!-- the planning cycle's timings on /diagnostics (cycle_diagnostics.hpp) -->
+  <depend>diagnostic_msgs</depend>
   <depend>pluginlib</depend>
   <!-- optional: the plugin is built only when nav_core is found (Debian has none) -->
   <build_depend>nav_core</build_depend>

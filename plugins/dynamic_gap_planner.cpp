@@ -1,5 +1,6 @@
 #include "dynamic_gap_planner.hpp"
 
+#include <chrono>
 #include <limits>
 
 #include <costmap_2d/costmap_2d_ros.h>
@@ -54,6 +55,12 @@ void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costma
   costmap_ = costmap;
   goal_.emplace(goal_settings());
   patience_.emplace(params_->ros.refusal_patience);
+  // A cycle must fit into move_base's controller period (its own default, 20 Hz).
+  double controller_frequency = 20.0;
+  ros::NodeHandle("~").param("controller_frequency", controller_frequency, controller_frequency);
+  diagnostics_ = std::make_unique<CycleDiagnostics>(
+      nh, params_->ros.diagnostics_period, controller_frequency > 0.0 ? 1.0 / controller_frequency : 0.0,
+      ros::this_node::getName() + "/" + name);
   markers_pub_ = private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1);
   status_pub_ = private_nh.advertise<std_msgs::String>("status", 10);
   goal_reached_pub_ = private_nh.advertise<std_msgs::Bool>("goal_reached", 1, /*latch=*/true);
@@ -154,10 +161,13 @@ bool DynamicGapPlanner::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
   if (!inputs_->set_path(plan_, plan_.front().header.frame_id, now, error)) {
     return refuse(cmd_vel, "refused: plan not placed in " + params_->ros.odom_frame + ": " + error);
   }
+  const auto started = std::chrono::steady_clock::now();  // the cycle: costmap, perception, planning
   const std::string costmap_problem = update_costmap_points();
   if (!costmap_problem.empty()) ROS_WARN_THROTTLE(5.0, "dynamic_gap: %s", costmap_problem.c_str());
   cycle_->perceive_pending();
   const CycleResult result = cycle_->plan(now.toSec());
+  diagnostics_->record(now.toSec(), result,
+                       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
   if (result.planned) {
     const ros::Time stamp(result.scan_stamp);
     if (params_->ros.markers.enabled && markers_pub_.getNumSubscribers() > 0) {

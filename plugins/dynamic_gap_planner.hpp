@@ -20,6 +20,9 @@
 ///   isGoalReached);
 /// - a refusal is answered with the planner's own stop command for refusal_patience seconds
 ///   (~status says so) before computeVelocityCommands returns false.
+///
+/// The cycle timings go to /diagnostics as the node's do (CycleDiagnostics), from the
+/// controller thread, so only while move_base is driving to a goal.
 #pragma once
 
 #include <memory>
@@ -30,6 +33,7 @@
 #include <nav_core/base_local_planner.h>
 #include <ros/ros.h>
 
+#include "dynamic_gap_ros/cycle_diagnostics.hpp"
 #include "dynamic_gap_ros/goal_check.hpp"
 #include "dynamic_gap_ros/input_subscriber.hpp"
 #include "dynamic_gap_ros/parameters.hpp"
@@ -70,6 +74,7 @@ class DynamicGapPlanner : public nav_core::BaseLocalPlanner {
   std::unique_ptr<PlanningCycle> cycle_;
   std::unique_ptr<InputSubscriber> inputs_;
   std::unique_ptr<Reconfigurator> reconfigure_;
+  std::unique_ptr<CycleDiagnostics> diagnostics_;
   /// Publishes ~goal_reached when it changes (latched), as the node does.
   void publish_goal_reached(bool reached);
 

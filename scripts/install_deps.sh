@@ -21,6 +21,8 @@ PACKAGES=(
   libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libstd-msgs-dev libxmlrpcpp-dev libdynamic-reconfigure-config-init-mutex-dev pluginlib-dev librostest-dev
   python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-rosgraph-msgs
+  # the planning cycle's timings on /diagnostics (C++ publisher, rostest and benchmark readers)
+  libdiagnostic-msgs-dev python3-diagnostic-msgs
   # sim_node, launch files, rostest end-to-end (rospy message classes, RViz)
   python3-std-msgs python3-visualization-msgs python3-tf2-msgs python3-rostopic rviz
   # Python side: tests, tooling, plots

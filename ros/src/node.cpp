@@ -1,5 +1,7 @@
 #include "dynamic_gap_ros/node.hpp"
 
+#include <chrono>
+
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <std_msgs/Bool.h>
@@ -31,6 +33,8 @@ DynamicGapNode::DynamicGapNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   local_plan_pub_ = private_nh_.advertise<nav_msgs::Path>("local_plan", 1);
   inputs_ = std::make_unique<InputSubscriber>(nh_, tf_, buffer_, params_.ros, /*with_goal=*/true);
   reconfigure_ = std::make_unique<Reconfigurator>(private_nh_, params_.planner);
+  diagnostics_ = std::make_unique<CycleDiagnostics>(nh_, params_.ros.diagnostics_period, 1.0 / params_.ros.plan_rate,
+                                                    ros::this_node::getName());
   ROS_INFO("dynamic_gap: mode %s, planning at %.1f Hz in frame %s (odometry frame %s)",
            dynamic_gap::mode_name(params_.planner.mode).c_str(), params_.ros.plan_rate,
            params_.ros.base_frame.c_str(), params_.ros.odom_frame.c_str());
@@ -73,8 +77,12 @@ void DynamicGapNode::planning_loop() {
     if (std::optional<PendingConfig> changed = reconfigure_->take_pending()) {
       cycle_.reconfigure(changed->config, changed->restart_tracks);
     }
+    const auto started = std::chrono::steady_clock::now();
     cycle_.perceive_pending();
-    publish(cycle_.plan(now));
+    const CycleResult result = cycle_.plan(now);
+    const double cycle_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    publish(result);
+    diagnostics_->record(now, result, cycle_ms);
   }
 }
 

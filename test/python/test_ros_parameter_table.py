@@ -50,7 +50,7 @@ def test_every_python_parameter_is_in_the_ros_table_with_its_default(table):
     python = {n: v for n, v in cfg.flatten(config) if settable(config, n)}
     ros_layer = {"base_frame", "odom_frame", "scan_timeout", "odom_timeout", "plan_rate", "yaw_goal_tolerance",
                  "transform_tolerance", "min_in_place_angular_velocity", "latch_xy_goal_tolerance",
-                 "refusal_patience", "use_costmap"}
+                 "refusal_patience", "use_costmap", "diagnostics_period"}
     ros_only = ros_layer | {n for n in table if n.startswith("markers.")}
     assert set(table) - ros_only == set(python)
     for name, value in python.items():

@@ -13,14 +13,17 @@ endforeach()
 find_package(rostest REQUIRED)
 # dynamic_gap_node on bad input (test/ros/node_bad_input*). roslaunch finds a test node only
 # among the package's installed executables, so the test script is installed with them.
-# The same for the node under load (test/ros/node_under_load*).
+# The same for the node under load (test/ros/node_under_load*) and its diagnostics.
 catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/test/ros/node_bad_input_test.py
                                ${PROJECT_SOURCE_DIR}/test/ros/node_under_load_test.py
+                               ${PROJECT_SOURCE_DIR}/test/ros/node_diagnostics_test.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES ${PROJECT_SOURCE_DIR}/test/ros/robot_messages.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # (Paths from PROJECT_SOURCE_DIR, so the result is named after test/ros/node_bad_input.test.)
 add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_bad_input.test DEPENDENCIES dynamic_gap_node)
 add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_under_load.test DEPENDENCIES dynamic_gap_node)
+# The planning cycle's timings on /diagnostics (test/ros/node_diagnostics*).
+add_rostest(${PROJECT_SOURCE_DIR}/test/ros/node_diagnostics.test DEPENDENCIES dynamic_gap_node)
 
 # The plugin through pluginlib and computeVelocityCommands on a recorded scan, when nav_core
 # is present. Without it the test cannot run: a JUnit file with one skipped test (and the

@@ -157,3 +157,18 @@ TEST(Parameters, PluginGoalAndPatienceSettings) {
   t["latch_xy_goal_tolerance"] = 1;
   EXPECT_EQ(load_error(t), "~latch_xy_goal_tolerance must be true or false (got 1)");
 }
+
+// diagnostics_period: 1 s by default, 0 switches the publication off, a negative or
+// non-finite value is an error naming the parameter and the value.
+TEST(Parameters, DiagnosticsPeriod) {
+  EXPECT_EQ(load_parameters(XmlRpcValue(), "~").ros.diagnostics_period, 1.0);
+  XmlRpcValue t;
+  t["diagnostics_period"] = 0.0;
+  EXPECT_EQ(load_parameters(t).ros.diagnostics_period, 0.0);
+  t["diagnostics_period"] = 2.5;
+  EXPECT_EQ(load_parameters(t).ros.diagnostics_period, 2.5);
+  t["diagnostics_period"] = -1.0;
+  EXPECT_EQ(load_error(t), "~diagnostics_period must be finite and >= 0 (got -1)");
+  t["diagnostics_period"] = "often";
+  EXPECT_EQ(load_error(t), "~diagnostics_period must be a number (got 'often')");
+}

@@ -8,7 +8,8 @@
 /// a scan as well) it applies a pending reconfiguration, perceives every scan that arrived
 /// since the previous cycle (in stamp order, each with the odometry at its stamp), plans
 /// once on the newest perception and publishes. A slow cycle therefore delays the next
-/// cycle, never a callback.
+/// cycle, never a callback. The planning thread also publishes the cycle timings on
+/// /diagnostics (CycleDiagnostics).
 #pragma once
 
 #include <atomic>
@@ -19,6 +20,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "dynamic_gap_ros/cycle_diagnostics.hpp"
 #include "dynamic_gap_ros/input_subscriber.hpp"
 #include "dynamic_gap_ros/parameters.hpp"
 #include "dynamic_gap_ros/planning_cycle.hpp"
@@ -49,6 +51,7 @@ class DynamicGapNode {
   PlanningCycle cycle_;
   std::unique_ptr<InputSubscriber> inputs_;
   std::unique_ptr<Reconfigurator> reconfigure_;
+  std::unique_ptr<CycleDiagnostics> diagnostics_;
   ros::Publisher cmd_pub_, status_pub_, goal_reached_pub_, markers_pub_, local_plan_pub_;
   std::optional<bool> goal_reached_;
   std::atomic<bool> running_{false};
