@@ -172,6 +172,11 @@ class BadParameterTest(unittest.TestCase):
         self.assertIn("robot.radius", done.stderr)
         self.assertIn("-0.1", done.stderr)
 
+    def test_negative_diagnostics_period_is_printed(self):
+        done = self.run_node("bad_diagnostics_node", "_diagnostics_period:=-1.0")
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn("diagnostics_period must be finite and >= 0 (got -1)", done.stderr)
+
 
 if __name__ == "__main__":
     rospy.init_node("node_bad_input_test")
