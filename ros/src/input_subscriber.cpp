@@ -12,8 +12,12 @@ namespace dynamic_gap_ros {
 InputSubscriber::InputSubscriber(ros::NodeHandle& nh, tf2_ros::Buffer& tf, SnapshotBuffer& buffer,
                                  const RosLayerConfig& config, bool with_goal)
     : tf_(tf), buffer_(buffer), config_(config) {
-  scan_sub_ = nh.subscribe("scan", 5, &InputSubscriber::on_scan, this);
-  odom_sub_ = nh.subscribe("odom", 20, &InputSubscriber::on_odometry, this);
+  // TCP_NODELAY asked of the publishers: a sensor message must not wait in the publisher's
+  // socket for Nagle's algorithm (benchmarks/node_latency.py: about 3 ms less from scan to
+  // command; docs/benchmarks.md, "End-to-end latency").
+  const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
+  scan_sub_ = nh.subscribe("scan", 5, &InputSubscriber::on_scan, this, no_delay);
+  odom_sub_ = nh.subscribe("odom", 20, &InputSubscriber::on_odometry, this, no_delay);
   if (with_goal) {
     goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &InputSubscriber::on_goal, this);
     path_sub_ = nh.subscribe("plan", 1, &InputSubscriber::on_path, this);
