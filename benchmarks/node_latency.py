@@ -106,7 +106,9 @@ class Listener:
         from nav_msgs.msg import Path
 
         self.lock = threading.Lock()
-        self.cmds, self.plans, self.diagnostics = [], [], []
+        self.cmds, self.plans, self.diagnostics, self.statuses = [], [], [], []
+        from std_msgs.msg import String
+        rospy.Subscriber("dynamic_gap_node/status", String, self.on_status, queue_size=100)
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd, queue_size=100, tcp_nodelay=nodelay)
         rospy.Subscriber("dynamic_gap_node/local_plan", Path, self.on_plan, queue_size=100, tcp_nodelay=nodelay)
         rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics, queue_size=100)
@@ -120,6 +122,11 @@ class Listener:
         t = time.time()
         with self.lock:
             self.plans.append((t, msg.header.stamp.to_nsec()))
+
+    def on_status(self, msg):
+        t = time.time()
+        with self.lock:
+            self.statuses.append((t, msg.data))
 
     def on_diagnostics(self, msg):
         for s in msg.status:
@@ -238,7 +245,7 @@ def run(args, env, procs, odometry, scans, sim, path):
         gc.disable()
     start = time.time()
     measure_from = start + args.warmup
-    cpu0 = None
+    cpu0, behind = None, 0.0  # behind: the playback's worst lateness (s)
     for k, (pose, twist) in enumerate(odometry):
         target = start + k * STEP
         delay = target - time.time()
@@ -247,6 +254,7 @@ def run(args, env, procs, odometry, scans, sim, path):
         if cpu0 is None and time.time() >= measure_from:
             cpu0, wall0 = cpu_seconds(pid), time.time()
         now = time.time()
+        behind = max(behind, now - target)
         odom_pub.publish(messages.odometry(pose, twist, now, "odom", "base_link"))
         if k in scans:
             msg = messages.laser_scan(lidar, scans[k], now, "laser", SCAN_EVERY * STEP)
@@ -260,6 +268,7 @@ def run(args, env, procs, odometry, scans, sim, path):
 
     with listener.lock:
         cmds, plans, diags = list(listener.cmds), list(listener.plans), list(listener.diagnostics)
+        stale = sum(1 for t, text in listener.statuses if t >= measure_from and text.startswith("refused"))
     lat, unpaired = latencies(cmds, plans, published, measure_from)
     if not lat:
         sys.exit("node_latency: no cycle could be matched to a scan (did the node plan?)")
@@ -276,6 +285,9 @@ def run(args, env, procs, odometry, scans, sim, path):
         "latency_ms": {"median": percentile(lat, 50), "p90": percentile(lat, 90), "p99": percentile(lat, 99),
                        "max": max(lat), "min": min(lat)},
         "cpu_percent": cpu,
+        # A loaded machine shows here: cycles the node refused (a scan older than scan_timeout
+        # when it planned) and how late this process published against its schedule.
+        "cycles_refused": stale, "playback_behind_max_s": behind,
         "node_cycle_max_ms_per_window": cycles,
         "latencies_ms": lat,
     }
@@ -289,6 +301,7 @@ def run(args, env, procs, odometry, scans, sim, path):
     print("|---|---|---|---|---|---|")
     print(f"| {len(lat)} | {L['median']:.1f} ms | {L['p90']:.1f} ms | {L['p99']:.1f} ms | {L['max']:.1f} ms "
           f"| {cpu:.1f} % |")
+    print(f"cycles refused (stale data): {stale}; playback at most {1000 * behind:.0f} ms behind schedule")
     if cycles:
         print(f"node's own cycle (diagnostics, max per 1 s window): median {np.median(cycles):.2f} ms, "
               f"max {max(cycles):.2f} ms")
