@@ -16,6 +16,9 @@ void ScanConfig::validate() const {
                  "finite and >= 0", no_return_margin);
   require_config(std::isfinite(isolated_jump) && isolated_jump >= 0.0, "scan.isolated_jump",
                  "finite and >= 0", isolated_jump);
+  require_config(smoothing_beams >= 0, "scan.smoothing_beams", ">= 0", smoothing_beams);
+  require_config(std::isfinite(smoothing_jump) && smoothing_jump > 0.0, "scan.smoothing_jump",
+                 "finite and > 0", smoothing_jump);
 }
 
 PolarScan::PolarScan(const LaserScan& scan, const ScanConfig& config)
@@ -167,6 +170,7 @@ void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
   std::vector<bool> invalid;
   classify(scan, config, invalid);
   replace_isolated_returns(config, invalid);
+  smooth_surfaces(config);
   // Resolve each maximal run of invalid beams (circularly for a full scan).
   const auto valid_count = static_cast<std::size_t>(std::count(invalid.begin(), invalid.end(), false));
   if (valid_count == 0) {

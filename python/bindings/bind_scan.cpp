@@ -45,6 +45,8 @@ void bind_scan(py::module_& m) {
       .def_readwrite("no_return_margin", &ScanConfig::no_return_margin)
       .def_readwrite("zero_means_no_return", &ScanConfig::zero_means_no_return)
       .def_readwrite("isolated_jump", &ScanConfig::isolated_jump)
+      .def_readwrite("smoothing_beams", &ScanConfig::smoothing_beams)
+      .def_readwrite("smoothing_jump", &ScanConfig::smoothing_jump)
       .def("validate", &ScanConfig::validate);
 
   py::class_<PolarScan>(m, "PolarScan", "A validated scan: finite ranges, classified beams.")

@@ -58,6 +58,8 @@ core:
   perception.scan.no_return_margin: {type: double, default: 0.0, unit: m, range: "[0, inf)", run_time: restarts_tracks, description: "readings at or above range_max minus this are no return (free)"}
   perception.scan.zero_means_no_return: {type: bool, default: false, run_time: restarts_tracks, description: "an exact 0 is no return (free) instead of an invalid reading"}
   perception.scan.isolated_jump: {type: double, default: 0.3, unit: m, range: "[0, inf)", run_time: restarts_tracks, description: "a return whose two neighbours are both farther (or no return) or both nearer by more than this is spurious and replaced (0 = off)"}
+  perception.scan.smoothing_beams: {type: int, default: 0, unit: beams, range: "[0, inf)", run_time: restarts_tracks, description: "range noise: each return becomes the mean of the returns within this many beams either side on its surface (within smoothing_jump); 0 = off"}
+  perception.scan.smoothing_jump: {type: double, default: 0.15, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "neighbouring returns farther than this from a return are another surface, never averaged into it"}
   perception.detection.min_gap_width: {type: double, default: 0.0, unit: m, range: "[0, inf)", run_time: restarts_tracks, description: "entrance width a gap needs to be kept; 0: 3 robot.radius"}
   perception.detection.keep_swept_span: {type: double, default: 3.141592653589793, unit: rad, range: "(0, 2*pi]", run_time: restarts_tracks, description: "swept gaps at least this wide are kept whatever their chord"}
   perception.ungap.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "v_min: a gap point faster than this is dynamic"}

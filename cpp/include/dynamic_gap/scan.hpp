@@ -64,6 +64,13 @@ struct ScanConfig {
   /// neighbour's range; no return if both are). An object wider than the beam spacing at its
   /// range hits two beams and is never isolated. 0 = off.
   double isolated_jump = 0.3;
+  /// Range noise: each return becomes the mean of the returns within this many beams on
+  /// either side that lie on its surface (within smoothing_jump of it), so a surface edge,
+  /// a thin object and a gap point stay where they are (scan_smoothing.cpp). 0 = off.
+  int smoothing_beams = 0;
+  /// Neighbouring returns farther than this (m) from a return are another surface and are
+  /// not averaged into it.
+  double smoothing_jump = 0.15;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -125,6 +132,7 @@ class PolarScan {
   void clean(const LaserScan& scan, const ScanConfig& config);
   void classify(const LaserScan& scan, const ScanConfig& config, std::vector<bool>& invalid);
   void replace_isolated_returns(const ScanConfig& config, const std::vector<bool>& invalid);
+  void smooth_surfaces(const ScanConfig& config);
   /// `neighbour`: the nearer range of the run's neighbouring returns (0 if there are none).
   void resolve_long_run(std::size_t i, const ScanConfig& config, double neighbour);
 
