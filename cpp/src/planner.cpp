@@ -522,7 +522,10 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
   if (const std::optional<Pose2> jump =
           odometry_.update(odom_pose, perceived_ego_, time, config_.control.control_period, config_.control)) {
     out.odometry_jump = true;
-    if (current_) current_->origin = compose(*jump, current_->origin);
+    if (current_) {
+      current_->origin = compose(*jump, current_->origin);
+      current_->goal = compose(*jump, {current_->goal, 0.0}).position;
+    }
   }
   if (path.empty()) return stopped(std::move(out), Status::NoPath, "no global path or goal");
   for (const Vec2& p : path) {
@@ -539,6 +542,7 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     return stopped(std::move(out), Status::GoalReached, os.str());
   }
   out.waypoint = local_waypoint(path, config_.goal.waypoint_distance);
+  const Vec2 goal_in_odom = odom_pose.position + rotation(odom_pose.yaw) * path.back();
 
   std::vector<std::array<long, 2>> ids;
   const StartMotion start{motion.linear_velocity, motion.angular_velocity};
@@ -585,6 +589,7 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     // dithered in place while a person walked into it; dropped for any safe candidate, it
     // was left for a retreat along the person's path (corridor_approaching: a gap tube back
     // down the corridor, costlier than the sideways escape, then a contact).
+    c.goal_moved = (goal_in_odom - current_->goal).norm();
     c.feasible = current_->track_ids[0] == kEvasiveTrack
                      ? !best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total
                      : still_feasible(*current_, out);
@@ -612,7 +617,7 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
       return stopped(std::move(out), Status::NoSafeTrajectory, os.str());
     }
     const std::size_t b = static_cast<std::size_t>(chosen);
-    current_ = Tracked{out.candidates[b], odom_pose, time, ids[b]};
+    current_ = Tracked{out.candidates[b], odom_pose, time, ids[b], goal_in_odom};
     current_now = in_current_frame(*current_, odom_pose, time);
     out.switched = true;
   }

@@ -14,11 +14,13 @@ void SwitchingConfig::validate() const {
                  "switching.finish_distance", "finite and >= 0", finish_distance);
   require_config(std::isfinite(rescore_lookahead) && rescore_lookahead >= 0.0,
                  "switching.rescore_lookahead", "finite and >= 0", rescore_lookahead);
+  require_config(new_goal_distance > 0.0, "switching.new_goal_distance", "> 0", new_goal_distance);
 }
 
 std::string switch_reason_name(SwitchReason r) {
   switch (r) {
     case SwitchReason::NoCurrent: return "no_current";
+    case SwitchReason::NewGoal: return "new_goal";
     case SwitchReason::FinishedTime: return "finished_time";
     case SwitchReason::FinishedDistance: return "finished_distance";
     case SwitchReason::CollisionCourse: return "collision_course";
@@ -39,6 +41,10 @@ SwitchDecision decide_switch(const std::optional<CurrentTrajectory>& current,
   }
   const CurrentTrajectory& c = *current;
   std::ostringstream os;
+  if (c.goal_moved > config.new_goal_distance) {
+    os << "the goal moved " << c.goal_moved << " m > " << config.new_goal_distance << " m";
+    return decide(true, SwitchReason::NewGoal, os.str());
+  }
   const double duration = c.trajectory.duration();
   if (c.elapsed >= duration - config.finish_time_margin) {
     os << "elapsed " << c.elapsed << " s >= duration " << duration << " s - margin "

@@ -14,11 +14,13 @@ void bind_switching(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("finish_time_margin", &SwitchingConfig::finish_time_margin)
       .def_readwrite("finish_distance", &SwitchingConfig::finish_distance)
+      .def_readwrite("new_goal_distance", &SwitchingConfig::new_goal_distance)
       .def_readwrite("rescore_lookahead", &SwitchingConfig::rescore_lookahead)
       .def("validate", &SwitchingConfig::validate);
 
   py::enum_<SwitchReason>(m, "SwitchReason")
       .value("NO_CURRENT", SwitchReason::NoCurrent)
+      .value("NEW_GOAL", SwitchReason::NewGoal)
       .value("FINISHED_TIME", SwitchReason::FinishedTime)
       .value("FINISHED_DISTANCE", SwitchReason::FinishedDistance)
       .value("COLLISION_COURSE", SwitchReason::CollisionCourse)
@@ -32,7 +34,8 @@ void bind_switching(py::module_& m) {
       .def_readwrite("elapsed", &CurrentTrajectory::elapsed)
       .def_readwrite("robot_position", &CurrentTrajectory::robot_position)
       .def_readwrite("cost", &CurrentTrajectory::cost)
-      .def_readwrite("feasible", &CurrentTrajectory::feasible);
+      .def_readwrite("feasible", &CurrentTrajectory::feasible)
+      .def_readwrite("goal_moved", &CurrentTrajectory::goal_moved);
 
   py::class_<SwitchDecision>(m, "SwitchDecision")
       .def_readonly("switch_trajectory", &SwitchDecision::switch_trajectory)

@@ -115,6 +115,7 @@ core:
   scoring.social_radius: {type: double, default: 1.0, unit: m, range: "(0, inf)", run_time: keeps_tracks, description: "moving points farther than this do not count for a pose"}
   switching.finish_time_margin: {type: double, default: 0.0, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "trajectory finished this long before its end"}
   switching.finish_distance: {type: double, default: 0.1, unit: m, range: "[0, inf)", run_time: keeps_tracks, description: "... or within this distance of its last point"}
+  switching.new_goal_distance: {type: double, default: 0.25, unit: m, range: "(0, inf]", run_time: keeps_tracks, description: "a goal (the path's last point) farther than this from the one the tracked trajectory was planned for is a new goal: the trajectory is replaced at once"}
   switching.rescore_lookahead: {type: double, default: 1.0, unit: s, range: "[0, inf)", run_time: keeps_tracks, description: "the kept trajectory is re-scored over at least this long"}
   control.model: {type: enum, values: [holonomic, differential_drive], aliases: {diffdrive: differential_drive}, default: holonomic, derived_from: robot.model, run_time: startup, description: "copy of robot.model"}
   control.max_linear_velocity: {type: double, default: 0.4, unit: m/s, range: "(0, inf)", derived_from: robot.max_linear_velocity, run_time: startup, description: "copy of robot.max_linear_velocity"}

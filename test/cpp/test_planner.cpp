@@ -549,6 +549,42 @@ INSTANTIATE_TEST_SUITE_P(Models, PlannerOdometryJump,
                          ::testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
                          [](const ::testing::TestParamInfo<RobotModel>& info) { return model_label(info.param); });
 
+// ---------------------------------------------------------------------------------------
+// A new goal (move_base's next goal, a goal moved by its user) replaces the tracked
+// trajectory on the next cycle. Kept under the paper's switching rules until it ended or
+// collided, the old plan was driven for seconds: toward a goal 3 m ahead at 0.4 m/s, a new
+// goal 1 m behind the robot left the command at 0.4 m/s forward for at least four cycles.
+
+class PlannerNewGoal : public ::testing::TestWithParam<RobotModel> {};
+
+TEST_P(PlannerNewGoal, ReplacesTheTrackedTrajectoryAtOnce) {
+  const PlannerConfig c = tracking_config(GetParam());
+  PlannerLoop loop = straight_ahead(c);
+  for (int k = 0; k < 5; ++k) {
+    const PlannerOutput out = loop.cycle();
+    ASSERT_EQ(out.status, Status::Ok) << out.reason;
+    loop.hold(out.command, 0.1);
+  }
+  const double cruising = loop.twist.linear_velocity.x();
+  ASSERT_GT(cruising, 0.3);
+  loop.goal = loop.pose.position - Vec2(1.0, 0.0);
+  const PlannerOutput out = loop.cycle();
+  ASSERT_EQ(out.status, Status::Ok) << out.reason;
+  EXPECT_TRUE(out.switched);
+  EXPECT_EQ(out.switch_decision.reason, SwitchReason::NewGoal) << out.switch_decision.detail;
+  // Braking toward it at once: the step of a * dt = 0.1 m/s points mostly backward (the
+  // holonomic one partly sideways): the forward speed drops by more than half of it.
+  EXPECT_LT(out.command.linear_velocity.x(), cruising - 0.05);
+  // The same goal given again (a global plan re-planned to it) is not a new goal.
+  loop.hold(out.command, 0.1);
+  const PlannerOutput again = loop.cycle();
+  EXPECT_NE(again.switch_decision.reason, SwitchReason::NewGoal) << again.switch_decision.detail;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, PlannerNewGoal,
+                         ::testing::Values(RobotModel::Holonomic, RobotModel::DifferentialDrive),
+                         [](const ::testing::TestParamInfo<RobotModel>& info) { return model_label(info.param); });
+
 TEST(Planner, RetuneKeepsTheTracksThePerceptionAndTheTrackedTrajectory) {
   // dynamic_reconfigure of a planning parameter must not cost the robot its tracks: a new
   // Planner would have perceived nothing and would start a new trajectory.

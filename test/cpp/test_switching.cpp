@@ -115,8 +115,32 @@ TEST(Switching, FirstApplicableReasonWins) {
   EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::CollisionCourse);
 }
 
+TEST(Switching, NewGoalComesBeforeEveryOtherReason) {
+  // The goal moved 0.3 m (> 0.25 m): replaced, though it is also finished and colliding;
+  // 0.2 m is the same goal.
+  CurrentTrajectory c = tracking(4.5);
+  c.cost = std::numeric_limits<double>::infinity();
+  c.goal_moved = 0.3;
+  const SwitchDecision d = decide_switch(c, {});
+  EXPECT_TRUE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::NewGoal);
+  EXPECT_EQ(d.detail, "new_goal: the goal moved 0.3 m > 0.25 m");
+  c = tracking(1.0);
+  c.goal_moved = 0.2;
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Keep);
+  SwitchingConfig bad;
+  bad.new_goal_distance = 0.0;
+  try {
+    bad.validate();
+    FAIL() << "no throw";
+  } catch (const InvalidConfig& e) {
+    EXPECT_STREQ(e.what(), "switching.new_goal_distance must be > 0 (got 0)");
+  }
+}
+
 TEST(Switching, ReasonNames) {
   EXPECT_EQ(switch_reason_name(SwitchReason::NoCurrent), "no_current");
+  EXPECT_EQ(switch_reason_name(SwitchReason::NewGoal), "new_goal");
   EXPECT_EQ(switch_reason_name(SwitchReason::FinishedTime), "finished_time");
   EXPECT_EQ(switch_reason_name(SwitchReason::FinishedDistance), "finished_distance");
   EXPECT_EQ(switch_reason_name(SwitchReason::CollisionCourse), "collision_course");

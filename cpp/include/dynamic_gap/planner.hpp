@@ -184,6 +184,7 @@ class Planner {
     Pose2 origin;           ///< odometry pose at planning time
     double planned_at = 0.0;
     std::array<long, 2> track_ids{-1, -1};  ///< gap (or ungap) point tracks it was built for
+    Vec2 goal = Vec2::Zero();               ///< the path's last point, odometry frame
   };
 
   /// `motion`: the robot's velocity (CommandedMotion), where rollouts and control start.

@@ -24,6 +24,9 @@ struct SwitchingConfig {
   /// at 0.9 m/s into a crossing person (bench envs, Empty, 15 agents, start 3 goal 0).
   /// 0 re-scores the remaining part only.
   double rescore_lookahead = 1.0;
+  /// A goal (the path's last point) farther than this (m) from the one the current
+  /// trajectory was planned for is a new goal: the trajectory is replaced at once.
+  double new_goal_distance = 0.25;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -31,6 +34,7 @@ struct SwitchingConfig {
 /// @brief Why a decision was taken. The first that applies, in this order.
 enum class SwitchReason {
   NoCurrent,        ///< nothing is being tracked (or it is empty): take the incoming one
+  NewGoal,          ///< the goal moved more than new_goal_distance since it was planned
   FinishedTime,     ///< the current trajectory's time is up
   FinishedDistance, ///< the robot reached the current trajectory's end
   CollisionCourse,  ///< re-scored under the current propagated scans, its cost is not finite
@@ -52,6 +56,8 @@ struct CurrentTrajectory {
   double cost = 0.0;
   /// Its gap tube (or ungap) still passes the feasibility analysis now.
   bool feasible = true;
+  /// How far the goal has moved since it was planned (m, odometry frame).
+  double goal_moved = 0.0;
 };
 
 struct SwitchDecision {
