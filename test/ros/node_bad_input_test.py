@@ -19,6 +19,7 @@ import threading
 import time
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 import tf2_ros
@@ -158,8 +159,12 @@ class BadParameterTest(unittest.TestCase):
     message used to be logged while ROS shut down and never printed."""
 
     def run_node(self, name, *args):
-        return subprocess.run(["rosrun", "dynamic_gap", "dynamic_gap_node", f"__name:={name}", *args],
-                              capture_output=True, text=True, timeout=30)
+        # The executable as roslaunch finds it, the first on the package path: `rosrun` asks
+        # which one on its stdin when several builds are on the path (CI has the sanitizer
+        # build's beside this one) and, with no answer, exits 127.
+        found = roslib.packages.find_node("dynamic_gap", "dynamic_gap_node")
+        self.assertTrue(found, "dynamic_gap_node not found on the package path")
+        return subprocess.run([found[0], f"__name:={name}", *args], capture_output=True, text=True, timeout=30)
 
     def test_unknown_mode_is_printed(self):
         done = self.run_node("bad_mode_node", "_mode:=dgap+social")
