@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace dynamic_gap {
 
@@ -25,22 +26,23 @@ class InvalidInput : public std::invalid_argument {
 
 namespace detail {
 template <typename T>
-std::string describe(const std::string& field, const std::string& rule, const T& value) {
+std::string describe(std::string_view field, std::string_view rule, const T& value) {
   std::ostringstream os;
   os << field << " must be " << rule << " (got " << value << ")";
   return os.str();
 }
 }  // namespace detail
 
-/// @brief Throws InvalidConfig "field must be rule (got value)" unless ok.
+/// @brief Throws InvalidConfig "field must be rule (got value)" unless ok. The names are views,
+///        so a check that passes builds no string (they run on every cycle).
 template <typename T>
-void require_config(bool ok, const std::string& field, const std::string& rule, const T& value) {
+void require_config(bool ok, std::string_view field, std::string_view rule, const T& value) {
   if (!ok) throw InvalidConfig(detail::describe(field, rule, value));
 }
 
 /// @brief Throws InvalidInput "field must be rule (got value)" unless ok.
 template <typename T>
-void require_input(bool ok, const std::string& field, const std::string& rule, const T& value) {
+void require_input(bool ok, std::string_view field, std::string_view rule, const T& value) {
   if (!ok) throw InvalidInput(detail::describe(field, rule, value));
 }
 
