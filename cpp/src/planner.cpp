@@ -450,8 +450,14 @@ bool Planner::still_feasible(const Tracked& t, const PlannerOutput& out) const {
 }
 
 PlannerOutput Planner::update(const PlannerInput& in) {
+  PlannerOutput out;
+  update(in, out);
+  return out;
+}
+
+void Planner::update(const PlannerInput& in, PlannerOutput& out) {
   perceive(in.scan, in.ego, in.time);
-  return plan(in.odom_pose, in.path, in.time);
+  out = plan(in.odom_pose, in.path, in.time);
 }
 
 const PerceptionOutput& Planner::perceive(const LaserScan& scan, const EgoMotion& ego, double time) {

@@ -19,4 +19,6 @@ foreach(src ${DYNAMIC_GAP_GTESTS})
   # Our tests have no main(): gtest_main supplies it (catkin_add_gtest links gtest only).
   target_link_libraries(${name} dynamic_gap_core GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+  # Recorded scenes (recorded_cycles.hpp reads them from the source tree).
+  target_compile_definitions(${name} PRIVATE DYNAMIC_GAP_TEST_DATA="${CMAKE_CURRENT_LIST_DIR}/../data")
 endforeach()

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdlib>  // the declarations the replacements below must match (noexcept)
 
 namespace dynamic_gap::testing {
 
@@ -47,23 +48,23 @@ void* __libc_calloc(std::size_t n, std::size_t size);
 void* __libc_realloc(void* p, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 
-void* malloc(std::size_t size) {
+void* malloc(std::size_t size) noexcept {
   if (dynamic_gap::testing::allocation_detail::counting) ++dynamic_gap::testing::allocation_detail::count;
   return __libc_malloc(size);
 }
-void* calloc(std::size_t n, std::size_t size) {
+void* calloc(std::size_t n, std::size_t size) noexcept {
   if (dynamic_gap::testing::allocation_detail::counting) ++dynamic_gap::testing::allocation_detail::count;
   return __libc_calloc(n, size);
 }
-void* realloc(void* p, std::size_t size) {
+void* realloc(void* p, std::size_t size) noexcept {
   if (dynamic_gap::testing::allocation_detail::counting) ++dynamic_gap::testing::allocation_detail::count;
   return __libc_realloc(p, size);
 }
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
+void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
   if (dynamic_gap::testing::allocation_detail::counting) ++dynamic_gap::testing::allocation_detail::count;
   return __libc_memalign(alignment, size);
 }
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
   if (dynamic_gap::testing::allocation_detail::counting) ++dynamic_gap::testing::allocation_detail::count;
   void* p = __libc_memalign(alignment, size);
   if (p == nullptr) return 12;  // ENOMEM

@@ -149,6 +149,9 @@ class Planner {
   ///        non-Ok status with a reason and a zero command. Throws InvalidConfig only from
   ///        the constructor.
   PlannerOutput update(const PlannerInput& input);
+  /// @brief update() written into `out`, whose buffers are reused: once the planner and `out`
+  ///        have seen a scene's largest cycle, a cycle allocates nothing on the heap.
+  void update(const PlannerInput& input, PlannerOutput& out);
 
   /// @brief The scan stage alone (gaps, tracks, ungaps), for callers that perceive at the
   ///        scan rate and plan more slowly (the ROS node). The result is kept for plan();
