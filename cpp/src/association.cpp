@@ -27,16 +27,30 @@ double gate_distance(const AssociationConfig& config, double dt) {
 PointAssociation associate_points(const std::vector<Vec2>& previous,
                                   const std::vector<Vec2>& current,
                                   const AssociationConfig& config) {
+  PointAssociation out;
+  associate_points(previous, current, config, out);
+  return out;
+}
+
+namespace {
+/// Throws InvalidInput naming the first non-finite point as "<name>[i]" (the name is built
+/// only then: this check runs on every point of every scan).
+void require_finite_points(const std::vector<Vec2>& points, const char* name) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
+      require_input(false, std::string(name) + "[" + std::to_string(i) + "]", "finite",
+                    points[i].transpose());
+    }
+  }
+}
+}  // namespace
+
+void associate_points(const std::vector<Vec2>& previous, const std::vector<Vec2>& current,
+                      const AssociationConfig& config, PointAssociation& out) {
   config.validate();
   const long np = static_cast<long>(previous.size()), nc = static_cast<long>(current.size());
-  for (long i = 0; i < np; ++i) {
-    require_input(previous[i].allFinite(), "previous[" + std::to_string(i) + "]", "finite",
-                  previous[i].transpose());
-  }
-  for (long j = 0; j < nc; ++j) {
-    require_input(current[j].allFinite(), "current[" + std::to_string(j) + "]", "finite",
-                  current[j].transpose());
-  }
+  require_finite_points(previous, "previous");
+  require_finite_points(current, "current");
   const double tau = config.max_distance;
   // Gating inside the assignment, not only after it. The paper solves the assignment on raw
   // distances and then discards pairs over tau; but an assignment of min(np, nc) pairs is
@@ -56,7 +70,6 @@ PointAssociation associate_points(const std::vector<Vec2>& previous,
       cost(i, j) = distance(i, j) <= tau ? distance(i, j) : out_of_gate;
     }
   }
-  PointAssociation out;
   out.previous_of_current.assign(nc, -1);
   out.distance.assign(nc, std::numeric_limits<double>::infinity());
   const Assignment a = solve_assignment(cost);
@@ -67,16 +80,20 @@ PointAssociation associate_points(const std::vector<Vec2>& previous,
       out.distance[j] = distance(i, j);
     }
   }
-  return out;
 }
 
 std::vector<Vec2> compensate_ego_motion(const std::vector<Vec2>& previous, const Vec2& velocity,
                                         double omega, double dt) {
-  const Displacement d = integrate_twist(velocity, omega, dt);
   std::vector<Vec2> out;
-  out.reserve(previous.size());
-  for (const Vec2& p : previous) out.push_back(to_frame_after(d, p));
+  compensate_ego_motion(previous, velocity, omega, dt, out);
   return out;
+}
+
+void compensate_ego_motion(const std::vector<Vec2>& previous, const Vec2& velocity, double omega,
+                           double dt, std::vector<Vec2>& out) {
+  const Displacement d = integrate_twist(velocity, omega, dt);
+  out.clear();
+  for (const Vec2& p : previous) out.push_back(to_frame_after(d, p));
 }
 
 }  // namespace dynamic_gap

@@ -69,9 +69,18 @@ Reference reference_at(const Trajectory& trajectory, double time) {
 Trajectory remaining_in_robot_frame(const Trajectory& planned, double elapsed, const Vec2& position,
                                     double yaw) {
   Trajectory out;
+  remaining_in_robot_frame(planned, elapsed, position, yaw, out);
+  return out;
+}
+
+void remaining_in_robot_frame(const Trajectory& planned, double elapsed, const Vec2& position, double yaw,
+                              Trajectory& out) {
+  out.points.clear();
+  out.arrival_time.reset();
+  out.arrival_segment = -1;
   out.source = planned.source;
   out.index = planned.index;
-  if (planned.empty()) return out;
+  if (planned.empty()) return;
   const Mat2 to_robot = rotation(-yaw);
   const auto in_robot = [&](double time, const Vec2& p, double heading, const Vec2& v) {
     return TrajectoryPoint{time, to_robot * (p - position), wrap_angle(heading - yaw), to_robot * v};
@@ -86,7 +95,6 @@ Trajectory remaining_in_robot_frame(const Trajectory& planned, double elapsed, c
     if (p.time > elapsed + kSameTime)
       out.points.push_back(in_robot(p.time - elapsed, p.position, p.heading, p.velocity));
   }
-  return out;
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/small_sort.hpp"
 
 namespace dynamic_gap {
 namespace {
@@ -89,15 +90,21 @@ void DetectionConfig::validate() const {
 }
 
 std::vector<Gap> detect_gaps(const PolarScan& scan, const DetectionConfig& config) {
+  std::vector<Gap> gaps;
+  detect_gaps(scan, config, gaps);
+  return gaps;
+}
+
+void detect_gaps(const PolarScan& scan, const DetectionConfig& config, std::vector<Gap>& gaps) {
   config.validate();
   const std::size_t n = scan.size();
   const bool full = scan.full_circle();
-  std::vector<Gap> gaps;
+  gaps.clear();
 
   if (scan.count(BeamKind::NoReturn) + scan.count(BeamKind::Unknown) == n) {
     // Nothing in range anywhere: the whole field of view is one swept gap.
     gaps.push_back(make_gap(make_point(scan, 0, !full), make_point(scan, n - 1, !full), GapKind::Swept));
-    return gaps;
+    return;
   }
 
   const std::size_t anchor = ordering_anchor(scan);
@@ -130,10 +137,9 @@ std::vector<Gap> detect_gaps(const PolarScan& scan, const DetectionConfig& confi
     }
     k = last + 1;
   }
-  std::stable_sort(gaps.begin(), gaps.end(), [&](const Gap& a, const Gap& b) {
+  stable_small_sort(gaps.begin(), gaps.end(), [&](const Gap& a, const Gap& b) {
     return unrolled(scan, anchor, a.right().beam) < unrolled(scan, anchor, b.right().beam);
   });
-  return gaps;
 }
 
 bool segment_is_free(const PolarScan& scan, const GapPoint& a, const GapPoint& b) {
@@ -152,9 +158,15 @@ bool segment_is_free(const PolarScan& scan, const GapPoint& a, const GapPoint& b
 
 std::vector<Gap> simplify_gaps(const PolarScan& scan, const std::vector<Gap>& raw,
                                const DetectionConfig& config) {
-  config.validate();
   std::vector<Gap> out;
-  out.reserve(raw.size());
+  simplify_gaps(scan, raw, config, out);
+  return out;
+}
+
+void simplify_gaps(const PolarScan& scan, const std::vector<Gap>& raw, const DetectionConfig& config,
+                   std::vector<Gap>& out) {
+  config.validate();
+  out.clear();
   Gap m;
   for (const Gap& g : raw) {
     bool merged = false;
@@ -166,7 +178,7 @@ std::vector<Gap> simplify_gaps(const PolarScan& scan, const std::vector<Gap>& ra
     }
     if (!merged) out.push_back(g);
   }
-  if (!scan.full_circle()) return out;
+  if (!scan.full_circle()) return;
   // Wrap pass. The pass above merges a gap only with gaps before it in the list, so on a
   // full circle an opening across the start of the list (the ordering anchor, or beam 0
   // when nothing is free) was never merged, and the result depended on where the scan
@@ -185,7 +197,6 @@ std::vector<Gap> simplify_gaps(const PolarScan& scan, const std::vector<Gap>& ra
     }
     k = merged ? 0 : k + 1;  // after a merge the next unvisited gap is first
   }
-  return out;
 }
 
 }  // namespace dynamic_gap

@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
-#include <sstream>
+#include <cstdio>
 #include <utility>
 
 #include "dynamic_gap/errors.hpp"
@@ -102,8 +101,9 @@ bool convert_radial_gap(Gap& gap, const ManipulationConfig& config, const PolarS
 
 GapPoint inflate_point(const GapPoint& point, Side side, double inflated_radius) {
   const double r = point.position.norm();
-  require_input(std::isfinite(r) && r > inflated_radius, "gap point range",
-                "> r_infl = " + std::to_string(inflated_radius), r);
+  if (!(std::isfinite(r) && r > inflated_radius)) {  // the rule's text is built only to throw
+    require_input(false, "gap point range", "> r_infl = " + std::to_string(inflated_radius), r);
+  }
   const double alpha = std::asin(inflated_radius / r);
   const double beta = kPi / 2.0 - alpha;
   const double h = inflated_radius / std::sin(beta);
@@ -177,40 +177,67 @@ ManipulationResult manipulate_gaps(const std::vector<Gap>& gaps,
                                    const std::vector<Ungap>& ungaps,
                                    const ManipulationConfig& config, const PolarScan* scan,
                                    std::optional<Vec2> waypoint) {
+  ManipulationResult result;
+  manipulate_gaps(gaps, ungaps, config, scan, waypoint, result.gaps, result.dropped);
+  return result;
+}
+
+namespace {
+/// "gap i: reason (r_infl ..., ranges ... / ... m, span ... rad)" into `detail`, whose capacity
+/// is reused (dropped gaps are routine: a cycle must not allocate for their text).
+void describe_drop(std::string& detail, std::size_t i, DropReason why, double inflated_radius,
+                   const Gap& g) {
+  char text[192];
+  const int n = std::snprintf(text, sizeof text, "gap %zu: %s (r_infl %g m, ranges %g / %g m, span %g rad)", i,
+                              to_string(why), inflated_radius, g.right().position.norm(),
+                              g.left().position.norm(), g.angular_span());
+  detail.assign(text, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof text) - 1)));
+}
+
+bool on_an_ungap(const std::vector<Ungap>& ungaps, std::size_t gap, Side side) {
+  return std::any_of(ungaps.begin(), ungaps.end(), [&](const Ungap& u) {
+    return std::any_of(kSides.begin(), kSides.end(), [&](Side s) {
+      return u.point(s).gap == gap && u.point(s).side == side;
+    });
+  });
+}
+}  // namespace
+
+void manipulate_gaps(const std::vector<Gap>& gaps, const std::vector<Ungap>& ungaps,
+                     const ManipulationConfig& config, const PolarScan* scan,
+                     std::optional<Vec2> waypoint, std::vector<ManipulatedGap>& manipulated,
+                     std::vector<DroppedGap>& dropped) {
   config.validate();
-  std::set<std::pair<std::size_t, int>> on_ungap;
-  for (const Ungap& u : ungaps) {
-    for (Side s : kSides) on_ungap.insert({u.point(s).gap, static_cast<int>(u.point(s).side)});
-  }
   std::optional<double> preferred;
   if (waypoint && waypoint->allFinite() && waypoint->norm() > 0.0) preferred = bearing_of(*waypoint);
 
-  ManipulationResult result;
+  manipulated.clear();
+  std::size_t drops = 0;  // dropped keeps its elements (and their detail strings) for reuse
   for (std::size_t i = 0; i < gaps.size(); ++i) {
     Gap g = gaps[i];
     bool converted = false;
     if (g.kind == GapKind::Radial) {
       // Only points not attached to ungaps are moved, so that no dynamics are neglected.
       const Side far = opposite(g.near_side());
-      if (on_ungap.count({i, static_cast<int>(far)}) == 0 && g.point(far).ungap_id < 0) {
+      if (!on_an_ungap(ungaps, i, far) && g.point(far).ungap_id < 0) {
         converted = convert_radial_gap(g, config, scan);
       }
     }
     ManipulatedGap m;
     const std::optional<DropReason> why = inflate_gap(g, config, m, preferred);
     if (why) {
-      std::ostringstream os;
-      os << "gap " << i << ": " << to_string(*why) << " (r_infl " << config.inflated_radius()
-         << " m, ranges " << g.right().position.norm() << " / " << g.left().position.norm()
-         << " m, span " << g.angular_span() << " rad)";
-      result.dropped.push_back({i, *why, os.str()});
+      if (drops == dropped.size()) dropped.emplace_back();
+      DroppedGap& d = dropped[drops++];
+      d.source = i;
+      d.reason = *why;
+      describe_drop(d.detail, i, *why, config.inflated_radius(), g);
       continue;
     }
     m.source = i;
     m.converted = converted;
-    result.gaps.push_back(std::move(m));
+    manipulated.push_back(std::move(m));
   }
-  return result;
+  dropped.resize(drops);
 }
 
 }  // namespace dynamic_gap

@@ -31,27 +31,51 @@ void GapPerception::reset() {
 
 PerceptionOutput GapPerception::update(const PerceptionInput& in) {
   PerceptionOutput out;
+  update(in.scan, in.ego, in.time, out);
+  return out;
+}
+
+namespace {
+/// `out` as a default PerceptionOutput, keeping its buffers' capacity (and its scan's).
+void clear_output(PerceptionOutput& out) {
+  out.status = Status::Ok;
+  out.reason.clear();
+  out.raw_gaps.clear();
+  out.gaps.clear();
+  out.ungaps.clear();
+  out.ego_acceleration = Vec2::Zero();
+  out.tracks_reset = false;
+  out.full_circle = false;
+}
+}  // namespace
+
+void GapPerception::update(const LaserScan& scan, const EgoMotion& ego, double time, PerceptionOutput& out) {
+  clear_output(out);
   auto fail = [&](Status s, const std::string& why) {
+    clear_output(out);
+    out.scan.reset();
     out.status = s;
     out.reason = why;
-    return out;
   };
-  if (!std::isfinite(in.time)) return fail(Status::InvalidTime, detail::describe("time", "finite", in.time));
-  const double dt = in.time - previous_time_;
+  if (!std::isfinite(time)) return fail(Status::InvalidTime, detail::describe("time", "finite", time));
+  const double dt = time - previous_time_;
   if (has_previous_ && !(dt > 0.0)) {
     std::ostringstream os;
-    os << "time must increase between scans (got " << in.time << " after " << previous_time_
+    os << "time must increase between scans (got " << time << " after " << previous_time_
        << ", dt = " << dt << " s)";
     return fail(Status::InvalidTime, os.str());
   }
   try {
-    in.ego.validate();
+    ego.validate();
   } catch (const InvalidInput& e) {
     return fail(Status::InvalidEgoMotion, e.what());
   }
-  std::optional<PolarScan> scan;
   try {
-    scan.emplace(in.scan, config_.scan);
+    if (out.scan) {
+      out.scan->assign(scan, config_.scan);
+    } else {
+      out.scan.emplace(scan, config_.scan);
+    }
   } catch (const InvalidInput& e) {
     return fail(Status::InvalidScan, e.what());
   }
@@ -60,24 +84,24 @@ PerceptionOutput GapPerception::update(const PerceptionInput& in) {
   // downstream (the fuzz tests found both), and a stage refusing it must leave the tracks
   // and the acceleration estimate as they were, not half-updated or infinite for good.
   try {
-    return commit(in, dt, std::move(*scan), out);
+    commit(ego, time, dt, out);
   } catch (const InvalidInput& e) {
-    out = PerceptionOutput{};
     std::ostringstream os;
     os << "ego motion over dt = " << dt << " s gives non-finite values: " << e.what();
     return fail(Status::InvalidEgoMotion, os.str());
   }
 }
 
-PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, PolarScan polar,
-                                       PerceptionOutput& out) {
-  std::optional<PolarScan> scan(std::move(polar));
+void GapPerception::commit(const EgoMotion& ego, double time, double dt, PerceptionOutput& out) {
+  const PolarScan& scan = *out.scan;
   EgoAccelerationEstimator acceleration = acceleration_;
-  std::vector<Track> tracks = tracks_;
+  Scratch& w = scratch_;
+  std::vector<Track>& tracks = w.tracks;
+  tracks = tracks_;
   long next_id = next_id_;
-  out.full_circle = scan->full_circle();
-  out.raw_gaps = detect_gaps(*scan, config_.detection);
-  out.gaps = simplify_gaps(*scan, out.raw_gaps, config_.detection);
+  out.full_circle = scan.full_circle();
+  detect_gaps(scan, config_.detection, out.raw_gaps);
+  simplify_gaps(scan, out.raw_gaps, config_.detection, out.gaps);
 
   // Tracks survive only across a short enough interval.
   const bool carry = has_previous_ && dt <= config_.max_scan_interval;
@@ -90,9 +114,9 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
     acceleration.reset();
   }
   // The estimator is fed every scan, so it is ready if an external source stops.
-  const Vec2 derived = carry ? acceleration.update(dt, in.ego.linear_velocity, in.ego.angular_velocity)
-                             : acceleration.start(in.ego.linear_velocity, in.ego.angular_velocity);
-  const Vec2 acc = in.ego.linear_acceleration ? *in.ego.linear_acceleration : derived;
+  const Vec2 derived = carry ? acceleration.update(dt, ego.linear_velocity, ego.angular_velocity)
+                             : acceleration.start(ego.linear_velocity, ego.angular_velocity);
+  const Vec2 acc = ego.linear_acceleration ? *ego.linear_acceleration : derived;
   require_input(acc.allFinite(), "ego acceleration", "finite", acc.transpose());
   out.ego_acceleration = acc;
 
@@ -103,12 +127,14 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
   // gap list and started the other at rest; the list order is not mirror-symmetric, so a
   // scene and its mirror image tracked the same point as moving in one and static in the
   // other (test_perception_mirror_replay.py).
-  std::vector<Vec2> current;
-  std::vector<std::size_t> measurement_of;  // per gap point, in gap order (right, left)
-  std::vector<long> measurement_at_beam(scan->size(), -1);
+  std::vector<Vec2>& current = w.current;
+  std::vector<std::size_t>& measurement_of = w.measurement_of;  // per gap point, in gap order (right, left)
+  current.clear();
+  measurement_of.clear();
+  w.measurement_at_beam.assign(scan.size(), -1);
   for (const Gap& g : out.gaps) {
     for (Side s : kSides) {
-      long& m = measurement_at_beam[g.point(s).beam];
+      long& m = w.measurement_at_beam[g.point(s).beam];
       if (m < 0) {
         m = static_cast<long>(current.size());
         current.push_back(g.point(s).position);
@@ -116,23 +142,24 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
       measurement_of.push_back(static_cast<std::size_t>(m));
     }
   }
-  PointAssociation assoc;
+  PointAssociation& assoc = w.association;
   if (carry) {
     // Held inputs over the step: midpoint of the previous and current twist.
-    const Vec2 v_mid = 0.5 * (previous_ego_.linear_velocity + in.ego.linear_velocity);
-    const double w_mid = 0.5 * (previous_ego_.angular_velocity + in.ego.angular_velocity);
-    std::vector<Vec2> previous;
-    for (const Track& t : tracks) previous.push_back(t.filter.position());
+    const Vec2 v_mid = 0.5 * (previous_ego_.linear_velocity + ego.linear_velocity);
+    const double w_mid = 0.5 * (previous_ego_.angular_velocity + ego.angular_velocity);
+    w.previous.clear();
+    for (const Track& t : tracks) w.previous.push_back(t.filter.position());
     AssociationConfig gated = config_.association;
     gated.max_distance = gate_distance(config_.association, dt);
-    assoc = associate_points(compensate_ego_motion(previous, v_mid, w_mid, dt), current, gated);
+    compensate_ego_motion(w.previous, v_mid, w_mid, dt, w.compensated);
+    associate_points(w.compensated, current, gated, assoc);
     for (Track& t : tracks) t.filter.predict(dt, w_mid, acc);
   } else {
     assoc.previous_of_current.assign(current.size(), -1);
   }
 
-  std::vector<Track> next;
-  next.reserve(current.size());
+  std::vector<Track>& next = w.next;
+  next.clear();
   for (std::size_t j = 0; j < current.size(); ++j) {
     const long i = assoc.previous_of_current[j];
     if (i >= 0) {
@@ -140,19 +167,18 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
       t.filter.update(current[j]);
       next.push_back(t);
     } else {
-      next.push_back({next_id++, GapPointFilter(current[j], in.ego.linear_velocity, config_.estimation)});
+      next.push_back({next_id++, GapPointFilter(current[j], ego.linear_velocity, config_.estimation)});
     }
   }
-  tracks = std::move(next);
 
   std::size_t k = 0;
   for (Gap& g : out.gaps) {
     for (Side s : kSides) {
       GapPoint& p = g.point(s);
-      const Track& t = tracks[measurement_of[k++]];
+      const Track& t = next[measurement_of[k++]];
       p.track_id = t.id;
       p.relative_velocity = t.filter.relative_velocity();
-      p.velocity = t.filter.world_velocity(in.ego.linear_velocity);
+      p.velocity = t.filter.world_velocity(ego.linear_velocity);
       const Vec4 sd = t.filter.covariance().diagonal().cwiseSqrt();
       p.position_std = sd.head<2>();
       p.velocity_std = sd.tail<2>();
@@ -160,7 +186,7 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
                     p.velocity.transpose());
     }
   }
-  out.ungaps = detect_ungaps(out.gaps, out.full_circle, config_.ungap);
+  detect_ungaps(out.gaps, out.full_circle, config_.ungap, out.ungaps);
   for (std::size_t u = 0; u < out.ungaps.size(); ++u) {
     for (Side s : kSides) {
       const GapPointRef& ref = out.ungaps[u].point(s);
@@ -168,14 +194,12 @@ PerceptionOutput GapPerception::commit(const PerceptionInput& in, double dt, Pol
     }
   }
 
-  out.scan = std::move(scan);
   acceleration_ = acceleration;
-  tracks_ = std::move(tracks);
+  tracks_.swap(next);  // the successors become the tracks; the old buffer is reused next scan
   next_id_ = next_id;
   has_previous_ = true;
-  previous_time_ = in.time;
-  previous_ego_ = in.ego;
-  return out;
+  previous_time_ = time;
+  previous_ego_ = ego;
 }
 
 }  // namespace dynamic_gap

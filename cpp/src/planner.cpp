@@ -56,13 +56,11 @@ Vec2 local_waypoint(const std::vector<Vec2>& path, double distance) {
 }
 
 /// Points of every beam that sees something (robot frame): what the safety filter avoids.
-std::vector<Vec2> obstacle_points(const PolarScan& scan) {
-  std::vector<Vec2> pts;
-  pts.reserve(scan.size());
+void obstacle_points(const PolarScan& scan, std::vector<Vec2>& pts) {
+  pts.clear();
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.is_obstacle(i)) pts.push_back(scan.point(i));
   }
-  return pts;
 }
 
 /// True when every return of the scan is more than `clearance` from the segment between the
@@ -94,21 +92,21 @@ double free_run(const PolarScan& scan, const Vec2& u, double clearance, double l
 }
 
 /// The gaps with every velocity set to zero: the static-world planner's view.
-std::vector<Gap> frozen(std::vector<Gap> gaps) {
-  for (Gap& g : gaps) {
+/// `gaps` with every velocity zero (the static-gap mode), into `out`.
+void freeze(const std::vector<Gap>& gaps, std::vector<Gap>& out) {
+  out = gaps;
+  for (Gap& g : out) {
     for (Side s : kSides) {
       g.point(s).velocity.setZero();
       g.point(s).relative_velocity.setZero();
     }
   }
-  return gaps;
 }
 
-PlannerOutput stopped(PlannerOutput out, Status status, std::string reason) {
+void stop(PlannerOutput& out, Status status, const std::string& reason) {
   out.status = status;
-  out.reason = std::move(reason);
+  out.reason = reason;
   out.command = Command{};
-  return out;
 }
 
 }  // namespace
@@ -221,23 +219,21 @@ void Planner::reset() {
   odometry_.reset();
 }
 
-std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceived,
-                                                 PlannerOutput& out, const Vec2& waypoint,
-                                                 bool waypoint_is_goal, const StartMotion& start,
-                                                 std::vector<std::array<long, 2>>& ids) {
+void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& out,
+                              const Vec2& waypoint, bool waypoint_is_goal, const StartMotion& start) {
   Stopwatch watch;
   const bool dynamic = config_.mode != PlannerMode::StaticGap;
   const bool with_ungaps = config_.mode == PlannerMode::DynamicGapPlus;
-  const std::vector<Gap> gaps = dynamic ? perceived.gaps : frozen(perceived.gaps);
-  const std::vector<Ungap> no_ungaps;
+  if (!dynamic) freeze(perceived.gaps, scratch_.frozen);
+  const std::vector<Gap>& gaps = dynamic ? perceived.gaps : scratch_.frozen;
+  static const std::vector<Ungap> no_ungaps;
   const std::vector<Ungap>& ungaps = with_ungaps ? perceived.ungaps : no_ungaps;
 
-  const ManipulationResult manip =
-      manipulate_gaps(gaps, ungaps, config_.manipulation, &*perceived.scan, waypoint);
-  out.manipulated = manip.gaps;
-  out.dropped = manip.dropped;
-  std::vector<Gap> manipulated;
-  for (const ManipulatedGap& m : manip.gaps) manipulated.push_back(m.gap);
+  manipulate_gaps(gaps, ungaps, config_.manipulation, &*perceived.scan, waypoint, out.manipulated,
+                  out.dropped);
+  std::vector<Gap>& manipulated = scratch_.manipulated;
+  manipulated.clear();
+  for (const ManipulatedGap& m : out.manipulated) manipulated.push_back(m.gap);
   out.timings.manipulation = watch.lap();
 
   out.tubes = propagate_gaps(manipulated, perceived.full_circle, config_.propagation);
@@ -246,20 +242,20 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   out.feasibility = evaluate_tubes(out.tubes, config_.rollout, start, waypoint, config_.feasibility);
   out.timings.feasibility = watch.lap();
 
-  std::vector<Trajectory> candidates;
+  std::vector<std::array<long, 2>>& ids = scratch_.ids;
   for (std::size_t i = 0; i < out.tubes.size(); ++i) {
     if (!out.feasibility[i].feasible) continue;
-    Trajectory t;
+    Trajectory& t = trajectories_.append(out.candidates);
     try {
       t = rollout_tube(out.tubes[i], config_.rollout, waypoint);
     } catch (const InvalidInput&) {
       // A later segment of the tube is not convex (span >= pi), so it has no goal on its
       // chord: the tube cannot be rolled out and is no candidate.
+      out.candidates.pop_back();
       continue;
     }
     t.source = TrajectorySource::GapTube;
     t.index = static_cast<long>(i);
-    candidates.push_back(std::move(t));
     const Gap& g = out.tubes[i].segments.front().gap;
     ids.push_back({g.right().track_id, g.left().track_id});
   }
@@ -275,10 +271,10 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
     if (!goal) continue;
     // The same kinematic check as for tubes: reached from the present motion in the horizon.
     if (!arrives_by(rollout_ungap(*goal, config_.rollout, start), config_.horizon.horizon)) continue;
-    Trajectory t = rollout_ungap(*goal, config_.rollout);
+    Trajectory& t = trajectories_.append(out.candidates);
+    t = rollout_ungap(*goal, config_.rollout);
     t.source = TrajectorySource::Ungap;
     t.index = static_cast<long>(u);
-    candidates.push_back(std::move(t));
     ids.push_back({right_end.track_id, left_end.track_id});
   }
   // The waypoint itself when nothing stands between it and the robot. A gap exists only at
@@ -290,16 +286,14 @@ std::vector<Trajectory> Planner::make_candidates(const PerceptionOutput& perceiv
   // trajectory passes its gap, ran a goal 0.7 m before a dead end's wall into the wall, so
   // the candidate was never safe (test_trajectory_to_a_goal_near_a_wall_stops_at_the_goal).
   if (corridor_clear(*perceived.scan, waypoint, config_.manipulation.inflated_radius())) {
-    Trajectory t = waypoint_is_goal
-                       ? rollout_to_rest(waypoint, config_.rollout)
-                       : rollout_goal(GapGoal{waypoint, Vec2::Zero(), 0.5}, config_.rollout);
+    Trajectory& t = trajectories_.append(out.candidates);
+    t = waypoint_is_goal ? rollout_to_rest(waypoint, config_.rollout)
+                         : rollout_goal(GapGoal{waypoint, Vec2::Zero(), 0.5}, config_.rollout);
     t.source = TrajectorySource::Waypoint;
     t.index = -1;
-    candidates.push_back(std::move(t));
     ids.push_back({kWaypointTrack, kWaypointTrack});
   }
   out.timings.rollout = watch.lap();
-  return candidates;
 }
 
 long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
@@ -387,7 +381,7 @@ double progress_along(const Trajectory& plan, const Vec2& p, double until) {
 
 }  // namespace
 
-Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double time) const {
+void Planner::in_current_frame(const Tracked& t, const Pose2& now, double time, Trajectory& out) const {
   // Current robot pose in the planning frame of the tracked trajectory; the reference is the
   // plan at its own time since planning, so an offset from it is fed back by the controller.
   const Mat2 to_planning = rotation(-t.origin.yaw);
@@ -401,8 +395,7 @@ Trajectory Planner::in_current_frame(const Tracked& t, const Pose2& now, double 
   // corridor_approaching collided; lateral and heading errors are fed back either way.
   const double progress = t.trajectory.empty() ? elapsed : progress_along(t.trajectory, position, elapsed);
   const double reference_time = std::min(elapsed, progress + kMaxReferenceLead);
-  return remaining_in_robot_frame(t.trajectory, reference_time, position,
-                                  wrap_angle(now.yaw - t.origin.yaw));
+  remaining_in_robot_frame(t.trajectory, reference_time, position, wrap_angle(now.yaw - t.origin.yaw), out);
 }
 
 Planner::CyclePeriod Planner::command_period(double time) {
@@ -457,13 +450,14 @@ PlannerOutput Planner::update(const PlannerInput& in) {
 
 void Planner::update(const PlannerInput& in, PlannerOutput& out) {
   perceive(in.scan, in.ego, in.time);
-  out = plan(in.odom_pose, in.path, in.time);
+  plan(in.odom_pose, in.path, in.time, out);
 }
 
 const PerceptionOutput& Planner::perceive(const LaserScan& scan, const EgoMotion& ego, double time) {
   Stopwatch watch;
+  if (!perceived_) perceived_.emplace();
   try {
-    perceived_ = perception_.update({scan, ego, time});
+    perception_.update(scan, ego, time, *perceived_);  // into the previous result's buffers
   } catch (const InvalidInput& e) {
     perceived_ = PerceptionOutput{};
     perceived_->status = Status::NoSafeTrajectory;
@@ -477,51 +471,80 @@ const PerceptionOutput& Planner::perceive(const LaserScan& scan, const EgoMotion
 }
 
 PlannerOutput Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time) {
-  Stopwatch total;
   PlannerOutput out;
+  plan(odom_pose, path, time, out);
+  return out;
+}
+
+void Planner::begin_cycle(PlannerOutput& out) {
+  out.status = Status::Ok;
+  out.reason.clear();
+  out.command = Command{};
+  out.chosen.points.clear();
+  out.chosen.source = TrajectorySource::GapTube;
+  out.chosen.index = -1;
+  out.chosen.arrival_time.reset();
+  out.switched = false;
+  out.switch_decision.switch_trajectory = false;
+  out.switch_decision.detail.clear();
+  trajectories_.reclaim(out.candidates);
+  out.costs.clear();
+  out.raw_gaps.clear();
+  out.gaps.clear();
+  out.ungaps.clear();
+  out.manipulated.clear();
+  out.dropped.clear();
+  out.tubes.clear();
+  out.feasibility.clear();
+  out.waypoint = Vec2::Zero();
+  out.projection_active = false;
+  out.odometry_jump = false;
+  out.timings = StageTimings{};
+  scratch_.ids.clear();
+}
+
+void Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time, PlannerOutput& out) {
+  Stopwatch total;
+  begin_cycle(out);
   if (!perceived_) {
     motion_.reset();  // a zero command outside the measured cycles: start again from the twist
-    return stopped(std::move(out), Status::InvalidScan, "no scan perceived yet (perceive() before plan())");
+    return stop(out, Status::InvalidScan, "no scan perceived yet (perceive() before plan())");
   }
   if (perceived_->status == Status::Ok && !(std::isfinite(time) && time >= perceived_time_)) {
     std::ostringstream rule;
     rule << "finite and >= the latest scan's time " << perceived_time_;
     motion_.reset();
-    return stopped(std::move(out), Status::InvalidTime, detail::describe("plan time", rule.str(), time));
+    return stop(out, Status::InvalidTime, detail::describe("plan time", rule.str(), time));
   }
   const CyclePeriod period = command_period(time);
   const EgoMotion motion = motion_.estimate(perceived_ego_, period.seconds, period.measured, config_.control);
   try {
-    out = plan_on(*perceived_, motion, odom_pose, path, time, period.seconds);
+    plan_on(*perceived_, motion, odom_pose, path, time, period.seconds, out);
   } catch (const InvalidInput& e) {
     // A stage refused data that passed the checks above (degenerate geometry): stop rather
     // than act on it, and say which check fired.
     current_.reset();
-    out = stopped(PlannerOutput{}, Status::NoSafeTrajectory,
-                  std::string("a planning stage rejected its input: ") + e.what());
+    begin_cycle(out);
+    stop(out, Status::NoSafeTrajectory, std::string("a planning stage rejected its input: ") + e.what());
   }
   motion_.commanded(out.command);
   out.timings.perception = perception_ms_;
   out.timings.total = perception_ms_ + total.lap();
-  return out;
 }
 
-PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion,
-                               const Pose2& odom_pose, const std::vector<Vec2>& path, double time,
-                               double period) {
+void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion, const Pose2& odom_pose,
+                      const std::vector<Vec2>& path, double time, double period, PlannerOutput& out) {
   Stopwatch watch;
-  PlannerOutput out;
   if (perceived.status != Status::Ok) {
     current_.reset();
-    return stopped(std::move(out), perceived.status, perceived.reason);
+    return stop(out, perceived.status, perceived.reason);
   }
   out.raw_gaps = perceived.raw_gaps;
   out.gaps = perceived.gaps;
   out.ungaps = perceived.ungaps;
   if (!odom_pose.position.allFinite() || !std::isfinite(odom_pose.yaw)) {
     current_.reset();
-    return stopped(std::move(out), Status::InvalidEgoMotion,
-                   detail::describe("odom_pose", "finite", odom_pose.position.transpose()));
+    return stop(out, Status::InvalidEgoMotion, detail::describe("odom_pose", "finite", odom_pose.position.transpose()));
   }
   // A jump of the odometry pose is not a tracking error: re-anchor the tracked plan so the
   // robot keeps to where it was on it (see OdometryJumps).
@@ -533,11 +556,10 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
       current_->goal = compose(*jump, {current_->goal, 0.0}).position;
     }
   }
-  if (path.empty()) return stopped(std::move(out), Status::NoPath, "no global path or goal");
+  if (path.empty()) return stop(out, Status::NoPath, "no global path or goal");
   for (const Vec2& p : path) {
     if (!p.allFinite() || !(p.norm() <= kMaxPathDistance)) {
-      return stopped(std::move(out), Status::NoPath,
-                     detail::describe("path point", "finite and within 1e6 m", p.transpose()));
+      return stop(out, Status::NoPath, detail::describe("path point", "finite and within 1e6 m", p.transpose()));
     }
   }
   if (path.back().norm() <= config_.goal.xy_tolerance) {
@@ -545,19 +567,21 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     std::ostringstream os;
     os << "goal " << path.back().norm() << " m away, within goal.xy_tolerance = "
        << config_.goal.xy_tolerance << " m";
-    return stopped(std::move(out), Status::GoalReached, os.str());
+    return stop(out, Status::GoalReached, os.str());
   }
   out.waypoint = local_waypoint(path, config_.goal.waypoint_distance);
   const Vec2 goal_in_odom = odom_pose.position + rotation(odom_pose.yaw) * path.back();
 
-  std::vector<std::array<long, 2>> ids;
   const StartMotion start{motion.linear_velocity, motion.angular_velocity};
   const bool waypoint_is_goal = out.waypoint == path.back();
-  out.candidates = make_candidates(perceived, out, out.waypoint, waypoint_is_goal, start, ids);
+  make_candidates(perceived, out, out.waypoint, waypoint_is_goal, start);
+  std::vector<std::array<long, 2>>& ids = scratch_.ids;
   watch.lap();
 
-  std::vector<GapPoint> points;
-  for (const Gap& g : config_.mode == PlannerMode::StaticGap ? frozen(out.gaps) : out.gaps) {
+  std::vector<GapPoint>& points = scratch_.points;
+  points.clear();
+  if (config_.mode == PlannerMode::StaticGap) freeze(out.gaps, scratch_.frozen);
+  for (const Gap& g : config_.mode == PlannerMode::StaticGap ? scratch_.frozen : out.gaps) {
     for (Side s : kSides) points.push_back(g.point(s));
   }
   const PropagatedScans scans = propagate_scan(*perceived.scan, points, config_.scan_propagation);
@@ -575,11 +599,15 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
 
   // Event-based switching [paper: Gap Trajectory Comparison]: the tracked trajectory is
   // re-scored against this cycle's propagated scans and re-checked for feasibility.
-  std::optional<CurrentTrajectory> current;
-  Trajectory current_now;
+  Trajectory& current_now = scratch_.current_now;
+  current_now.points.clear();
+  // Kept engaged across cycles (its trajectory's buffer reused); `none` when nothing is tracked.
+  static const std::optional<CurrentTrajectory> none;
+  std::optional<CurrentTrajectory>& current = scratch_.current;
   if (current_) {
-    current_now = in_current_frame(*current_, odom_pose, time);
-    CurrentTrajectory c;
+    in_current_frame(*current_, odom_pose, time, current_now);
+    if (!current) current.emplace();
+    CurrentTrajectory& c = *current;
     c.trajectory = current_->trajectory;
     c.elapsed = time - current_->planned_at;
     const Mat2 to_planning = rotation(-current_->origin.yaw);
@@ -599,9 +627,8 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
     c.feasible = current_->track_ids[0] == kEvasiveTrack
                      ? !best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total
                      : still_feasible(*current_, out);
-    current = c;
   }
-  out.switch_decision = decide_switch(current, config_.switching);
+  decide_switch(current_ ? current : none, config_.switching, out.switch_decision);
   out.timings.scoring = watch.lap();
 
   long chosen = best_safe ? best : -1;
@@ -620,11 +647,16 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
       os << out.candidates.size() << " candidate trajectories, none without collision ("
          << out.tubes.size() << " gap tubes, " << out.ungaps.size() << " ungaps); "
          << out.switch_decision.detail;
-      return stopped(std::move(out), Status::NoSafeTrajectory, os.str());
+      return stop(out, Status::NoSafeTrajectory, os.str());
     }
     const std::size_t b = static_cast<std::size_t>(chosen);
-    current_ = Tracked{out.candidates[b], odom_pose, time, ids[b], goal_in_odom};
-    current_now = in_current_frame(*current_, odom_pose, time);
+    if (!current_) current_.emplace();
+    current_->trajectory = out.candidates[b];  // into the tracked trajectory's own buffer
+    current_->origin = odom_pose;
+    current_->planned_at = time;
+    current_->track_ids = ids[b];
+    current_->goal = goal_in_odom;
+    in_current_frame(*current_, odom_pose, time, current_now);
     out.switched = true;
   }
   out.chosen = current_now;
@@ -635,12 +667,11 @@ PlannerOutput Planner::plan_on(const PerceptionOutput& perceived, const EgoMotio
   ControlConfig control = config_.control;
   control.control_period = period;
   const Command raw = track(out.chosen, 0.0, state, control);
-  const ProjectionResult safe =
-      project_command(raw, obstacle_points(*perceived.scan), config_.robot.model, config_.projection);
+  obstacle_points(*perceived.scan, scratch_.obstacles);
+  const ProjectionResult safe = project_command(raw, scratch_.obstacles, config_.robot.model, config_.projection);
   out.command = safe.command;
   out.projection_active = safe.active;
   out.timings.control = watch.lap();
-  return out;
 }
 
 }  // namespace dynamic_gap

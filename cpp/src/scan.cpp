@@ -21,11 +21,13 @@ void ScanConfig::validate() const {
                  "finite and > 0", smoothing_jump);
 }
 
-PolarScan::PolarScan(const LaserScan& scan, const ScanConfig& config)
-    : angle_min_(scan.angle_min),
-      angle_increment_(scan.angle_increment),
-      range_min_(scan.range_min),
-      range_max_(scan.range_max) {
+PolarScan::PolarScan(const LaserScan& scan, const ScanConfig& config) { assign(scan, config); }
+
+void PolarScan::assign(const LaserScan& scan, const ScanConfig& config) {
+  angle_min_ = scan.angle_min;
+  angle_increment_ = scan.angle_increment;
+  range_min_ = scan.range_min;
+  range_max_ = scan.range_max;
   config.validate();
   const std::size_t n = scan.ranges.size();
   require_input(n >= 2, "scan.ranges.size()", ">= 2", n);
@@ -111,9 +113,12 @@ void PolarScan::replace_isolated_returns(const ScanConfig& config, const std::ve
   if (config.isolated_jump <= 0.0) return;
   const std::size_t n = ranges_.size();
   // Decided on the classification as it came from the driver, so that removing one return
-  // does not make its neighbour look isolated.
-  const std::vector<BeamKind> kinds = kinds_;
-  const std::vector<double> ranges = ranges_;
+  // does not make its neighbour look isolated. Scratch copies, kept per thread so that a
+  // cycle allocates nothing once they have held a scan of this size.
+  thread_local std::vector<BeamKind> kinds;
+  thread_local std::vector<double> ranges;
+  kinds = kinds_;
+  ranges = ranges_;
   // +1: the neighbour is no return or a return more than the jump farther; -1: more than the
   // jump nearer; 0: close, or invalid (which says nothing about what is there). A spike has
   // both neighbours on the same side; a return between a nearer and a farther one (a wall
@@ -167,7 +172,7 @@ void PolarScan::resolve_long_run(std::size_t i, const ScanConfig& config, double
 
 void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
   const std::size_t n = scan.ranges.size();
-  std::vector<bool> invalid;
+  thread_local std::vector<bool> invalid;  // scratch, reused (see replace_isolated_returns)
   classify(scan, config, invalid);
   replace_isolated_returns(config, invalid);
   smooth_surfaces(config);

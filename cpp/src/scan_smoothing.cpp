@@ -19,7 +19,8 @@ void PolarScan::smooth_surfaces(const ScanConfig& config) {
   if (config.smoothing_beams <= 0) return;
   const long n = static_cast<long>(ranges_.size());
   const long k = std::min<long>(config.smoothing_beams, n / 2);
-  const std::vector<double> raw = ranges_;
+  thread_local std::vector<double> raw;  // scratch, reused (no allocation once warm)
+  raw = ranges_;
   auto averaged = [&](long j) {
     if (!full_circle_ && (j < 0 || j >= n)) return false;
     const BeamKind kind = kinds_[static_cast<std::size_t>((j % n + n) % n)];

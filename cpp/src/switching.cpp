@@ -1,7 +1,8 @@
 #include "dynamic_gap/switching.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 
 #include "dynamic_gap/errors.hpp"
 
@@ -17,7 +18,8 @@ void SwitchingConfig::validate() const {
   require_config(new_goal_distance > 0.0, "switching.new_goal_distance", "> 0", new_goal_distance);
 }
 
-std::string switch_reason_name(SwitchReason r) {
+namespace {
+const char* reason_text(SwitchReason r) {
   switch (r) {
     case SwitchReason::NoCurrent: return "no_current";
     case SwitchReason::NewGoal: return "new_goal";
@@ -29,39 +31,56 @@ std::string switch_reason_name(SwitchReason r) {
   }
   return "unknown";
 }
+}  // namespace
+
+std::string switch_reason_name(SwitchReason r) { return reason_text(r); }
 
 SwitchDecision decide_switch(const std::optional<CurrentTrajectory>& current,
                              const SwitchingConfig& config) {
-  config.validate();
-  auto decide = [](bool sw, SwitchReason r, const std::string& detail) {
-    return SwitchDecision{sw, r, switch_reason_name(r) + (detail.empty() ? "" : ": " + detail)};
-  };
-  if (!current || current->trajectory.empty()) {
-    return decide(true, SwitchReason::NoCurrent, "");
+  SwitchDecision out;
+  decide_switch(current, config, out);
+  return out;
+}
+
+namespace {
+/// out = {sw, r, "<reason name>[: <detail>]"}, the detail printf-formatted into out.detail's
+/// own buffer: a switch happens every few cycles and must not allocate.
+template <typename... Args>
+void decide(SwitchDecision& out, bool sw, SwitchReason r, const char* format = nullptr, Args... args) {
+  out.switch_trajectory = sw;
+  out.reason = r;
+  char text[224];
+  int n = std::snprintf(text, sizeof text, "%s", reason_text(r));
+  if (format != nullptr) {
+    n += std::snprintf(text + n, sizeof text - static_cast<std::size_t>(n), ": ");
+    n += std::snprintf(text + n, sizeof text - static_cast<std::size_t>(n), format, args...);
   }
+  out.detail.assign(text, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof text) - 1)));
+}
+}  // namespace
+
+void decide_switch(const std::optional<CurrentTrajectory>& current, const SwitchingConfig& config,
+                   SwitchDecision& out) {
+  config.validate();
+  if (!current || current->trajectory.empty()) return decide(out, true, SwitchReason::NoCurrent);
   const CurrentTrajectory& c = *current;
-  std::ostringstream os;
   if (c.goal_moved > config.new_goal_distance) {
-    os << "the goal moved " << c.goal_moved << " m > " << config.new_goal_distance << " m";
-    return decide(true, SwitchReason::NewGoal, os.str());
+    return decide(out, true, SwitchReason::NewGoal, "the goal moved %g m > %g m", c.goal_moved,
+                  config.new_goal_distance);
   }
   const double duration = c.trajectory.duration();
   if (c.elapsed >= duration - config.finish_time_margin) {
-    os << "elapsed " << c.elapsed << " s >= duration " << duration << " s - margin "
-       << config.finish_time_margin << " s";
-    return decide(true, SwitchReason::FinishedTime, os.str());
+    return decide(out, true, SwitchReason::FinishedTime, "elapsed %g s >= duration %g s - margin %g s",
+                  c.elapsed, duration, config.finish_time_margin);
   }
   const double to_end = (c.trajectory.points.back().position - c.robot_position).norm();
   if (to_end <= config.finish_distance) {
-    os << to_end << " m from its end <= " << config.finish_distance << " m";
-    return decide(true, SwitchReason::FinishedDistance, os.str());
+    return decide(out, true, SwitchReason::FinishedDistance, "%g m from its end <= %g m", to_end,
+                  config.finish_distance);
   }
-  if (!std::isfinite(c.cost)) {
-    os << "re-scored cost " << c.cost;
-    return decide(true, SwitchReason::CollisionCourse, os.str());
-  }
-  if (!c.feasible) return decide(true, SwitchReason::Infeasible, "its gap is no longer feasible");
-  return decide(false, SwitchReason::Keep, "");
+  if (!std::isfinite(c.cost)) return decide(out, true, SwitchReason::CollisionCourse, "re-scored cost %g", c.cost);
+  if (!c.feasible) return decide(out, true, SwitchReason::Infeasible, "%s", "its gap is no longer feasible");
+  return decide(out, false, SwitchReason::Keep);
 }
 
 }  // namespace dynamic_gap

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/small_sort.hpp"
 
 namespace dynamic_gap {
 
@@ -14,9 +15,17 @@ void UngapConfig::validate() const {
 
 std::vector<Ungap> detect_ungaps(const std::vector<Gap>& gaps, bool full_circle,
                                  const UngapConfig& config) {
+  std::vector<Ungap> ungaps;
+  detect_ungaps(gaps, full_circle, config, ungaps);
+  return ungaps;
+}
+
+void detect_ungaps(const std::vector<Gap>& gaps, bool full_circle, const UngapConfig& config,
+                   std::vector<Ungap>& ungaps) {
   config.validate();
-  std::vector<GapPointRef> order;
-  order.reserve(2 * gaps.size());
+  ungaps.clear();
+  thread_local std::vector<GapPointRef> order;  // scratch, reused (no allocation once warm)
+  order.clear();
   for (std::size_t g = 0; g < gaps.size(); ++g) {
     for (Side s : kSides) order.push_back({g, s});
   }
@@ -25,15 +34,14 @@ std::vector<Ungap> detect_ungaps(const std::vector<Gap>& gaps, bool full_circle,
   // At equal bearings the left point of the earlier gap must come first, whatever the list
   // order (on a full circle the gap at the ordering anchor is listed last): sorting by bearing
   // alone left them in list order and made "ungaps" across the free space of both gaps.
-  std::stable_sort(order.begin(), order.end(), [&](const GapPointRef& a, const GapPointRef& b) {
+  stable_small_sort(order.begin(), order.end(), [&](const GapPointRef& a, const GapPointRef& b) {
     const double ba = point(a).bearing, bb = point(b).bearing;
     if (ba != bb) return ba < bb;
     return a.side == Side::Left && b.side == Side::Right;
   });
 
-  std::vector<Ungap> ungaps;
   const std::size_t m = order.size();
-  if (m < 2) return ungaps;
+  if (m < 2) return;
   const std::size_t pairs = full_circle ? m : m - 1;
   for (std::size_t k = 0; k < pairs; ++k) {
     const GapPointRef& a = order[k];
@@ -57,7 +65,6 @@ std::vector<Ungap> detect_ungaps(const std::vector<Gap>& gaps, bool full_circle,
     u.receding = pa.position.dot(pa.velocity) > 0.0 && pb.position.dot(pb.velocity) > 0.0;
     ungaps.push_back(u);
   }
-  return ungaps;
 }
 
 }  // namespace dynamic_gap

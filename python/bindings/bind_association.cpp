@@ -20,9 +20,9 @@ void bind_association(py::module_& m) {
       .def_readonly("previous_of_current", &PointAssociation::previous_of_current)
       .def_readonly("distance", &PointAssociation::distance);
   m.def("gate_distance", &gate_distance, py::arg("config"), py::arg("dt"));
-  m.def("associate_points", &associate_points, py::arg("previous"), py::arg("current"),
+  m.def("associate_points", py::overload_cast<const std::vector<Vec2>&, const std::vector<Vec2>&, const AssociationConfig&>(&associate_points), py::arg("previous"), py::arg("current"),
         py::arg("config") = AssociationConfig{});
-  m.def("compensate_ego_motion", &compensate_ego_motion, py::arg("previous"),
+  m.def("compensate_ego_motion", py::overload_cast<const std::vector<Vec2>&, const Vec2&, double, double>(&compensate_ego_motion), py::arg("previous"),
         py::arg("velocity"), py::arg("omega"), py::arg("dt"));
 }
 

@@ -61,7 +61,7 @@ void bind_control(py::module_& m) {
       .def_readonly("yaw_rate", &Reference::yaw_rate);
 
   m.def("reference_at", &reference_at, py::arg("trajectory"), py::arg("time"));
-  m.def("remaining_in_robot_frame", &remaining_in_robot_frame, py::arg("planned"), py::arg("elapsed"),
+  m.def("remaining_in_robot_frame", py::overload_cast<const Trajectory&, double, const Vec2&, double>(&remaining_in_robot_frame), py::arg("planned"), py::arg("elapsed"),
         py::arg("position"), py::arg("yaw"));
   m.def("track", &track, py::arg("trajectory"), py::arg("time"), py::arg("state"),
         py::arg("config") = ControlConfig{});

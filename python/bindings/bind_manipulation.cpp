@@ -62,7 +62,7 @@ void bind_manipulation(py::module_& m) {
       py::arg("gap"), py::arg("config") = ManipulationConfig{},
       py::arg("preferred_bearing") = py::none(),
       "Returns a ManipulatedGap, or the DropReason when the gap cannot be inflated.");
-  m.def("manipulate_gaps", &manipulate_gaps, py::arg("gaps"), py::arg("ungaps") = std::vector<Ungap>{},
+  m.def("manipulate_gaps", py::overload_cast<const std::vector<Gap>&, const std::vector<Ungap>&, const ManipulationConfig&, const PolarScan*, std::optional<Vec2>>(&manipulate_gaps), py::arg("gaps"), py::arg("ungaps") = std::vector<Ungap>{},
         py::arg("config") = ManipulationConfig{}, py::arg("scan") = nullptr,
         py::arg("waypoint") = py::none());
 }

@@ -39,7 +39,7 @@ void bind_perception(py::module_& m) {
       .def_readonly("full_circle", &PerceptionOutput::full_circle);
   py::class_<GapPerception>(m, "GapPerception", "The scan half: gaps, tracking, ungaps.")
       .def(py::init<const PerceptionConfig&>(), py::arg("config") = PerceptionConfig{})
-      .def("update", &GapPerception::update, py::arg("input"))
+      .def("update", py::overload_cast<const PerceptionInput&>(&GapPerception::update), py::arg("input"))
       .def("reset", &GapPerception::reset)
       .def_property_readonly("config", &GapPerception::config)
       .def_property_readonly("track_count", &GapPerception::track_count);

@@ -107,11 +107,11 @@ void bind_planner(py::module_& m) {
 
   py::class_<Planner>(m, "Planner", "The Dynamic Gap planner: scan, odometry and path in, command out.")
       .def(py::init<const PlannerConfig&>(), py::arg("config") = PlannerConfig{})
-      .def("update", &Planner::update, py::arg("input"))
+      .def("update", py::overload_cast<const PlannerInput&>(&Planner::update), py::arg("input"))
       .def("perceive", &Planner::perceive, py::arg("scan"), py::arg("ego") = EgoMotion{},
            py::arg("time") = 0.0, py::return_value_policy::copy,
            "The scan stage alone; its result is kept for plan().")
-      .def("plan", &Planner::plan, py::arg("odom_pose"), py::arg("path"), py::arg("time"),
+      .def("plan", py::overload_cast<const Pose2&, const std::vector<Vec2>&, double>(&Planner::plan), py::arg("odom_pose"), py::arg("path"), py::arg("time"),
            "Planning on the latest perceive() result (the robot at `time`).")
       .def_property_readonly("perceived", &Planner::perceived)
       .def("reset", &Planner::reset)

@@ -43,7 +43,7 @@ void bind_switching(py::module_& m) {
       .def_readonly("detail", &SwitchDecision::detail)
       .def("__repr__", [](const SwitchDecision& d) { return "<SwitchDecision " + d.detail + ">"; });
 
-  m.def("decide_switch", &decide_switch, py::arg("current"),
+  m.def("decide_switch", py::overload_cast<const std::optional<CurrentTrajectory>&, const SwitchingConfig&>(&decide_switch), py::arg("current"),
         py::arg("config") = SwitchingConfig{}, "current may be None (nothing tracked).");
 }
 

@@ -24,7 +24,7 @@ void bind_ungap(py::module_& m) {
       .def_readonly("receding", &Ungap::receding)
       .def_property_readonly("right", [](const Ungap& u) { return u.point(Side::Right); })
       .def_property_readonly("left", [](const Ungap& u) { return u.point(Side::Left); });
-  m.def("detect_ungaps", &detect_ungaps, py::arg("gaps"), py::arg("full_circle"),
+  m.def("detect_ungaps", py::overload_cast<const std::vector<Gap>&, bool, const UngapConfig&>(&detect_ungaps), py::arg("gaps"), py::arg("full_circle"),
         py::arg("config") = UngapConfig{});
 }
 

@@ -22,3 +22,9 @@ foreach(src ${DYNAMIC_GAP_GTESTS})
   # Recorded scenes (recorded_cycles.hpp reads them from the source tree).
   target_compile_definitions(${name} PRIVATE DYNAMIC_GAP_TEST_DATA="${CMAKE_CURRENT_LIST_DIR}/../data")
 endforeach()
+
+# Not a test: the recorded scene replayed for profilers (perf, heaptrack).
+add_executable(replay_recorded_cycles ${CMAKE_CURRENT_LIST_DIR}/replay_recorded_cycles.cpp)
+target_link_libraries(replay_recorded_cycles dynamic_gap_core)
+target_include_directories(replay_recorded_cycles PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+target_compile_definitions(replay_recorded_cycles PRIVATE DYNAMIC_GAP_TEST_DATA="${CMAKE_CURRENT_LIST_DIR}/../data")

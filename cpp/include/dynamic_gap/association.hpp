@@ -48,10 +48,16 @@ struct PointAssociation {
 PointAssociation associate_points(const std::vector<Vec2>& previous,
                                   const std::vector<Vec2>& current,
                                   const AssociationConfig& config);
+/// @brief associate_points() into `out` (its capacity reused).
+void associate_points(const std::vector<Vec2>& previous, const std::vector<Vec2>& current,
+                      const AssociationConfig& config, PointAssociation& out);
 
 /// @brief Moves points seen in the previous robot frame into the current one, given the
 ///        ego twist held over dt: removes the robot's own translation and rotation.
 std::vector<Vec2> compensate_ego_motion(const std::vector<Vec2>& previous, const Vec2& velocity,
                                         double omega, double dt);
+/// @brief compensate_ego_motion() into `out` (its capacity reused).
+void compensate_ego_motion(const std::vector<Vec2>& previous, const Vec2& velocity, double omega,
+                           double dt, std::vector<Vec2>& out);
 
 }  // namespace dynamic_gap

@@ -108,6 +108,9 @@ Reference reference_at(const Trajectory& trajectory, double time);
 /// After the plan's end: its last point alone, at rest. An empty plan gives an empty result.
 Trajectory remaining_in_robot_frame(const Trajectory& planned, double elapsed, const Vec2& position,
                                     double yaw);
+/// @brief remaining_in_robot_frame() into `out` (its points' capacity reused).
+void remaining_in_robot_frame(const Trajectory& planned, double elapsed, const Vec2& position, double yaw,
+                              Trajectory& out);
 
 /// @brief The command that tracks `trajectory` `time` seconds after it was planned.
 ///

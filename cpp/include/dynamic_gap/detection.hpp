@@ -32,6 +32,8 @@ struct DetectionConfig {
 /// field of view). On a full-circle scan the beam pair (last, first) and runs across the
 /// seam are handled like any other.
 std::vector<Gap> detect_gaps(const PolarScan& scan, const DetectionConfig& config);
+/// @brief detect_gaps() into `gaps` (its capacity reused: no allocation once warm).
+void detect_gaps(const PolarScan& scan, const DetectionConfig& config, std::vector<Gap>& gaps);
 
 /// @brief Removes redundant gaps by merging.
 ///
@@ -44,6 +46,9 @@ std::vector<Gap> detect_gaps(const PolarScan& scan, const DetectionConfig& confi
 /// case, about linear in practice (merges shrink the list, the check exits early).
 std::vector<Gap> simplify_gaps(const PolarScan& scan, const std::vector<Gap>& raw,
                                const DetectionConfig& config);
+/// @brief simplify_gaps() into `out` (not `raw`; its capacity reused).
+void simplify_gaps(const PolarScan& scan, const std::vector<Gap>& raw, const DetectionConfig& config,
+                   std::vector<Gap>& out);
 
 /// @brief True when every beam strictly between beams a and b (counter-clockwise) ends
 ///        beyond the segment between their points.

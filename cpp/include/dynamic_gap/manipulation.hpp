@@ -131,5 +131,11 @@ ManipulationResult manipulate_gaps(const std::vector<Gap>& gaps,
                                    const ManipulationConfig& config,
                                    const PolarScan* scan = nullptr,
                                    std::optional<Vec2> waypoint = std::nullopt);
+/// @brief manipulate_gaps() into `manipulated` and `dropped`, their capacity reused (no heap
+///        allocation once warm, but for a drop detail longer than any before it).
+void manipulate_gaps(const std::vector<Gap>& gaps, const std::vector<Ungap>& ungaps,
+                     const ManipulationConfig& config, const PolarScan* scan,
+                     std::optional<Vec2> waypoint, std::vector<ManipulatedGap>& manipulated,
+                     std::vector<DroppedGap>& dropped);
 
 }  // namespace dynamic_gap

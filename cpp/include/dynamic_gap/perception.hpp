@@ -61,6 +61,9 @@ class GapPerception {
   explicit GapPerception(const PerceptionConfig& config = {});
   /// @brief Processes one scan. On a non-Ok status nothing is changed.
   PerceptionOutput update(const PerceptionInput& input);
+  /// @brief update() into `out`, whose buffers (and the filters' own) are reused: no heap
+  ///        allocation once they have held a scene's largest scan.
+  void update(const LaserScan& scan, const EgoMotion& ego, double time, PerceptionOutput& out);
   /// @brief Forgets every track (e.g. after a relocalisation).
   void reset();
   const PerceptionConfig& config() const { return config_; }
@@ -74,7 +77,8 @@ class GapPerception {
   };
   /// The part of update() after the input checks: works on copies of the state and commits
   /// them only when every stage accepted its input (throws InvalidInput otherwise).
-  PerceptionOutput commit(const PerceptionInput& in, double dt, PolarScan scan, PerceptionOutput& out);
+  /// `out.scan` holds the cleaned scan.
+  void commit(const EgoMotion& ego, double time, double dt, PerceptionOutput& out);
   PerceptionConfig config_;
   EgoAccelerationEstimator acceleration_;
   bool has_previous_ = false;
@@ -82,6 +86,15 @@ class GapPerception {
   EgoMotion previous_ego_;
   std::vector<Track> tracks_;  ///< one per distinct return of the previous scan's gap points
   long next_id_ = 0;
+  /// Per-scan buffers of commit(), kept so that a scan allocates nothing once warm.
+  struct Scratch {
+    std::vector<Track> tracks, next;                  ///< the tracks being updated, and their successors
+    std::vector<Vec2> current, previous, compensated;  ///< measurements; predicted previous points
+    std::vector<std::size_t> measurement_of;           ///< per gap point, its measurement
+    std::vector<long> measurement_at_beam;             ///< per beam, its measurement or -1
+    PointAssociation association;
+  };
+  Scratch scratch_;
 };
 
 }  // namespace dynamic_gap

@@ -22,6 +22,7 @@
 #include "dynamic_gap/rollout.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
 #include "dynamic_gap/scoring.hpp"
+#include "dynamic_gap/spare_pool.hpp"
 #include "dynamic_gap/switching.hpp"
 
 namespace dynamic_gap {
@@ -167,6 +168,8 @@ class Planner {
   ///        the previous plan(), at most control.control_period (that value on the first
   ///        cycle and after reset()). Never throws.
   PlannerOutput plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time);
+  /// @brief plan() written into `out`, whose buffers are reused (see update(input, out)).
+  void plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time, PlannerOutput& out);
   /// @brief The latest perceive() result, if any.
   const std::optional<PerceptionOutput>& perceived() const { return perceived_; }
 
@@ -191,22 +194,24 @@ class Planner {
   };
 
   /// `motion`: the robot's velocity (CommandedMotion), where rollouts and control start.
-  PlannerOutput plan_on(const PerceptionOutput& perceived, const EgoMotion& motion,
-                        const Pose2& odom_pose, const std::vector<Vec2>& path, double time,
-                        double period);
+  void plan_on(const PerceptionOutput& perceived, const EgoMotion& motion, const Pose2& odom_pose,
+               const std::vector<Vec2>& path, double time, double period, PlannerOutput& out);
+  /// `out` as a fresh PlannerOutput, keeping the capacity of its buffers (its candidates'
+  /// trajectories go to the spare pool).
+  void begin_cycle(PlannerOutput& out);
   /// `start`: the robot's present motion, for the kinematic feasibility checks;
   /// `waypoint_is_goal`: p* is the path's last point, where the robot is to stop.
-  std::vector<Trajectory> make_candidates(const PerceptionOutput& perceived,
-                                          PlannerOutput& out, const Vec2& waypoint,
-                                          bool waypoint_is_goal, const StartMotion& start,
-                                          std::vector<std::array<long, 2>>& ids);
+  /// Fills out.manipulated, dropped, tubes, feasibility and candidates, and scratch_.ids
+  /// (the tracks each candidate was built for).
+  void make_candidates(const PerceptionOutput& perceived, PlannerOutput& out, const Vec2& waypoint,
+                       bool waypoint_is_goal, const StartMotion& start);
   /// When standing still would collide, scores straight escapes that stop short of the
   /// returns of `scan` in every direction, appends
   /// the safe ones to the candidates and returns the index of the best; -1 otherwise.
   /// Escapes the robot cannot reach from `start` within the horizon are not candidates.
   long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out, const StartMotion& start,
                               std::vector<std::array<long, 2>>& ids);
-  Trajectory in_current_frame(const Tracked& t, const Pose2& now, double time) const;
+  void in_current_frame(const Tracked& t, const Pose2& now, double time, Trajectory& out) const;
   bool still_feasible(const Tracked& t, const PlannerOutput& out) const;
   struct CyclePeriod {
     double seconds;  ///< hold time the acceleration limits assume for this cycle's command
@@ -227,6 +232,17 @@ class Planner {
   std::optional<double> last_plan_time_;  ///< time of the latest plan() (s)
   CommandedMotion motion_;                 ///< the robot's velocity from the commands issued
   OdometryJumps odometry_;                 ///< tells odometry jumps from motion
+  /// Per-cycle buffers, kept so that a cycle allocates nothing once warm.
+  struct Scratch {
+    std::vector<Gap> frozen, manipulated;       ///< static-mode gaps; manipulated gaps alone
+    std::vector<GapPoint> points;               ///< the gap points scan propagation moves
+    std::vector<Vec2> obstacles;                ///< the scan's obstacle points (projection)
+    std::vector<std::array<long, 2>> ids;       ///< per candidate, the point tracks it was built for
+    Trajectory current_now;                     ///< the tracked trajectory in the current frame
+    std::optional<CurrentTrajectory> current;   ///< its re-evaluation for the switching rules
+  };
+  Scratch scratch_;
+  SparePool<Trajectory> trajectories_;  ///< spare candidate trajectories, with their buffers
 };
 
 }  // namespace dynamic_gap

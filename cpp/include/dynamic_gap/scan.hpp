@@ -95,6 +95,9 @@ class PolarScan {
  public:
   /// @brief Validates geometry (throws InvalidInput naming the field) and cleans ranges.
   PolarScan(const LaserScan& scan, const ScanConfig& config = {});
+  /// @brief The same as constructing from `scan`, into this object's buffers (no heap
+  ///        allocation once they have held a scan of this size). Throws as the constructor.
+  void assign(const LaserScan& scan, const ScanConfig& config = {});
 
   std::size_t size() const { return ranges_.size(); }
   double range(std::size_t i) const { return ranges_[i]; }
@@ -136,7 +139,7 @@ class PolarScan {
   /// `neighbour`: the nearer range of the run's neighbouring returns (0 if there are none).
   void resolve_long_run(std::size_t i, const ScanConfig& config, double neighbour);
 
-  double angle_min_, angle_increment_, range_min_, range_max_;
+  double angle_min_ = 0.0, angle_increment_ = 0.0, range_min_ = 0.0, range_max_ = 0.0;
   bool full_circle_ = false;
   std::vector<double> ranges_;
   std::vector<BeamKind> kinds_;

@@ -74,5 +74,8 @@ struct SwitchDecision {
 /// between near-equal candidates. Whether the incoming one is safe is the planner's call.
 SwitchDecision decide_switch(const std::optional<CurrentTrajectory>& current,
                              const SwitchingConfig& config);
+/// @brief decide_switch() into `out` (its detail's buffer reused: no allocation once warm).
+void decide_switch(const std::optional<CurrentTrajectory>& current, const SwitchingConfig& config,
+                   SwitchDecision& out);
 
 }  // namespace dynamic_gap

@@ -40,5 +40,8 @@ struct Ungap {
 /// @param full_circle whether the pair (last, first) across +/-pi is adjacent too.
 std::vector<Ungap> detect_ungaps(const std::vector<Gap>& gaps, bool full_circle,
                                  const UngapConfig& config);
+/// @brief detect_ungaps() into `ungaps` (its capacity reused: no allocation once warm).
+void detect_ungaps(const std::vector<Gap>& gaps, bool full_circle, const UngapConfig& config,
+                   std::vector<Ungap>& ungaps);
 
 }  // namespace dynamic_gap
