@@ -2,6 +2,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "array_input.hpp"
 #include "bindings.hpp"
 #include "dynamic_gap/planner.hpp"
 
@@ -62,11 +63,11 @@ void bind_planner(py::module_& m) {
 
   py::class_<PlannerInput>(m, "PlannerInput")
       .def(py::init([](const LaserScan& scan, const EgoMotion& ego, const Pose2& pose,
-                       std::vector<Vec2> path, double time) {
-             return PlannerInput{scan, ego, pose, std::move(path), time};
+                       const DoubleArray& path, double time) {
+             return PlannerInput{scan, ego, pose, points_from(path, "path"), time};
            }),
            py::arg("scan"), py::arg("ego") = EgoMotion{}, py::arg("odom_pose") = Pose2{},
-           py::arg("path") = std::vector<Vec2>{}, py::arg("time") = 0.0)
+           py::arg("path") = py::list(), py::arg("time") = 0.0)
       .def_readwrite("scan", &PlannerInput::scan)
       .def_readwrite("ego", &PlannerInput::ego)
       .def_readwrite("odom_pose", &PlannerInput::odom_pose)
@@ -111,7 +112,11 @@ void bind_planner(py::module_& m) {
       .def("perceive", &Planner::perceive, py::arg("scan"), py::arg("ego") = EgoMotion{},
            py::arg("time") = 0.0, py::return_value_policy::copy,
            "The scan stage alone; its result is kept for plan().")
-      .def("plan", py::overload_cast<const Pose2&, const std::vector<Vec2>&, double>(&Planner::plan), py::arg("odom_pose"), py::arg("path"), py::arg("time"),
+      .def("plan",
+           [](Planner& p, const Pose2& pose, const DoubleArray& path, double time) {
+             return p.plan(pose, points_from(path, "path"), time);
+           },
+           py::arg("odom_pose"), py::arg("path"), py::arg("time"),
            "Planning on the latest perceive() result (the robot at `time`).")
       .def_property_readonly("perceived", &Planner::perceived)
       .def("reset", &Planner::reset)

@@ -3,6 +3,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "array_input.hpp"
 #include "bindings.hpp"
 #include "dynamic_gap/scan.hpp"
 
@@ -13,8 +14,9 @@ namespace dynamic_gap::python {
 void bind_scan(py::module_& m) {
   py::class_<LaserScan>(m, "LaserScan", "A laser scan as a driver delivers it (no header).")
       .def(py::init([](double angle_min, double angle_increment, double range_min,
-                       double range_max, std::vector<double> ranges) {
-             return LaserScan{angle_min, angle_increment, range_min, range_max, std::move(ranges)};
+                       double range_max, const DoubleArray& ranges) {
+             return LaserScan{angle_min, angle_increment, range_min, range_max,
+                              vector_from(ranges, "ranges")};
            }),
            py::arg("angle_min"), py::arg("angle_increment"), py::arg("range_min"),
            py::arg("range_max"), py::arg("ranges"))

@@ -44,6 +44,7 @@ import pickle
 import subprocess
 import sys
 import tempfile
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -222,6 +223,30 @@ def replay(rec: Recording, repeats: int) -> dict:
             "beams": len(rec.cycles[0]["scan"][4]), "horizon_s": config.horizon.horizon}
 
 
+def python_overhead(rec: Recording, repeats: int) -> dict:
+    """What scripting the core from Python costs over the core's own cycle timer: per cycle the
+    wall time of building the PlannerInput from numpy arrays (as the simulator hands them
+    over), update() and reading the command and status, against out.timings.total (medians
+    over cycles, min over repeats; issue 14 asks for at most 1.5x)."""
+    from dynamic_gap._core import EgoMotion, LaserScan, Planner, PlannerInput, Pose2
+
+    config = make_config(rec.recipe)
+    arrays = [(c["scan"][:4], np.asarray(c["scan"][4], float), c["ego"], c["pose"],
+               np.asarray(c["path"], float).reshape(-1, 2), c["time"]) for c in rec.cycles]
+    wall = np.full(len(arrays), np.inf)
+    core = np.full(len(arrays), np.inf)
+    for _ in range(repeats):
+        plan = Planner(config)
+        for i, (geometry, ranges, (v, w, a), pose, path, t) in enumerate(arrays):
+            t0 = time.perf_counter()
+            out = plan.update(PlannerInput(LaserScan(*geometry, ranges), EgoMotion(v, w, a), Pose2(*pose), path, t))
+            _ = (out.command.linear_velocity, out.command.angular_velocity, out.status)
+            wall[i] = min(wall[i], (time.perf_counter() - t0) * 1e6)
+            core[i] = min(core[i], out.timings.total * 1e3)
+    return {"python_us": float(np.median(wall)), "core_us": float(np.median(core)),
+            "ratio": float(np.median(wall) / np.median(core))}
+
+
 def _stats(values) -> dict:
     v = np.asarray(values, float)
     return {"median": float(np.median(v)), "p95": float(np.percentile(v, 95))}
@@ -353,6 +378,11 @@ def run(args: argparse.Namespace) -> int:
         rec = record_scenario(f"factory_{a}", "factory", a, plan.sweep_cycles, args.seed)
         sweeps["agents"].append({"x": a} | summarize(replay(rec, plan.repeats)))
     result["sweeps"] = sweeps
+    ring_3 = next(r for r in scenes if r.name == "ring_3")
+    result["python_overhead"] = {r.name: python_overhead(r, plan.repeats) for r in (factory, ring_3)}
+    print("Python scripting (PlannerInput from numpy arrays + update() + reading the command):")
+    for name, o in result["python_overhead"].items():
+        print(f"  {name:26s} {o['python_us']:8.1f} us vs the core's {o['core_us']:8.1f} us (x{o['ratio']:.2f})")
     for name, rows in sweeps.items():
         print(f"sweep over {name}:")
         for r in rows:

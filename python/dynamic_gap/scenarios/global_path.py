@@ -230,12 +230,12 @@ class PathFollower:
         steps = np.linalg.norm(np.diff(self.path, axis=0), axis=1)
         self._window = max(2, int(window / max(float(np.mean(steps)) if len(steps) else 1.0, 1e-3)))
 
-    def remaining(self, x: float, y: float, yaw: float) -> list[np.ndarray]:
-        """Path from the nearest point on, in the frame of the robot at world (x, y, yaw)."""
+    def remaining(self, x: float, y: float, yaw: float) -> np.ndarray:
+        """Path from the nearest point on, in the frame of the robot at world (x, y, yaw): an
+        (N, 2) array, which PlannerInput takes in one copy."""
         hi = min(len(self.path), self.index + self._window)
         seg = self.path[self.index:hi]
         self.index += int(np.argmin(np.linalg.norm(seg - [x, y], axis=1)))
         rest = self.path[self.index:] - [x, y]
         c, s = math.cos(yaw), math.sin(yaw)
-        body = rest @ np.array([[c, -s], [s, c]])
-        return [p for p in body]
+        return rest @ np.array([[c, -s], [s, c]])

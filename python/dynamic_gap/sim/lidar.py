@@ -204,7 +204,7 @@ class Lidar:
         return self.to_laser_scan(r)
 
     def to_laser_scan(self, ranges: np.ndarray) -> LaserScan:
-        return LaserScan(self.angle_min, self.angle_increment, self.range_min, self.range_max, ranges.tolist())
+        return LaserScan(self.angle_min, self.angle_increment, self.range_min, self.range_max, ranges)
 
 
 __all__ = ["Lidar"]
