@@ -20,6 +20,15 @@ target_compile_features(dynamic_gap_core PUBLIC cxx_std_17)
 set_target_properties(dynamic_gap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(dynamic_gap_core PRIVATE -Wall -Wextra -Wpedantic)
 
+# -march=native: the core compiled for the building machine's CPU (AVX2, FMA, ...). Off by
+# default, as packagers expect: such a binary may not run on another CPU. PUBLIC, because Eigen's
+# alignment of fixed-size types follows the instruction set: everything that links the core
+# (the bindings, the ROS node, the plugin, the tests) must be compiled with the same flags.
+option(DYNAMIC_GAP_NATIVE "Compile the core and its users for this machine's CPU (-march=native)" OFF)
+if(DYNAMIC_GAP_NATIVE)
+  target_compile_options(dynamic_gap_core PUBLIC -march=native)
+endif()
+
 # AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh). PUBLIC, so everything
 # linking the core (the Python bindings, the gtests) is instrumented and linked alike. UBSan
 # halts on the first error, so a run with undefined behaviour fails instead of printing.

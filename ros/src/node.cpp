@@ -57,10 +57,14 @@ void DynamicGapNode::planning_loop() {
   // second of ROS time, and also when a whole period passes without any scan, so that a
   // silent laser still yields a zero command and a reason. Starting on a fixed timer instead
   // would add up to a whole period between a scan and its command. A scan up to kEarlyMargin
-  // of a period ahead of schedule (jitter) starts the cycle; the schedule then advances by a
-  // period, so on average there are never more than plan_rate cycles per second.
+  // of a period ahead of schedule starts the cycle at once; the schedule then advances by a
+  // period, so on average there are never more than plan_rate cycles per second. Half a
+  // period: any laser at least as fast as plan_rate then has a scan inside the window, so
+  // a cycle never waits with a scan in hand. A fifth of a period, as before, made every other
+  // cycle of a 25 Hz laser at 10 Hz planning hold its scan 20 ms for the schedule
+  // (benchmarks/node_latency.py: docs/benchmarks.md, End-to-end latency).
   const double period = 1.0 / params_.ros.plan_rate;
-  constexpr double kEarlyMargin = 0.2;  // fraction of a period
+  constexpr double kEarlyMargin = 0.5;  // fraction of a period
   // The first cycle runs at once: under use_sim_time the clock may wait for our first
   // command (a simulator that starts when the planner is up).
   std::optional<double> next;  // nominal start of the next cycle (s, ROS time)

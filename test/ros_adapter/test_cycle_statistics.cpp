@@ -85,3 +85,38 @@ TEST(CycleStatistics, RefusesANonPositivePeriod) {
   EXPECT_THROW(CycleStatistics(0.0), std::invalid_argument);
   EXPECT_THROW(CycleStatistics(-1.0), std::invalid_argument);
 }
+
+// A long window (diagnostics_period of an hour at 25 Hz) keeps at most kMaxSamplesPerStage
+// samples per stage: the count and the max stay exact, the median is that of an unbiased
+// sample (here within 3 % of the range of a uniform ramp's true median).
+TEST(CycleStatistics, MemoryStaysBoundedOverALongWindow) {
+  CycleStatistics stats(3600.0);
+  const std::size_t cycles = 90000;
+  std::optional<WindowSummary> w;
+  for (std::size_t k = 0; k < cycles; ++k) {
+    // A ramp 0 .. cycles-1 visited in a scrambled order (the multiplier is coprime to cycles).
+    const double v = static_cast<double>((k * 7919) % cycles);
+    w = stats.record(0.04 * static_cast<double>(k), {{"cycle", v}, {"total", 2.0 * v}}, "ok");
+    ASSERT_LE(stats.stored_samples(), 2 * CycleStatistics::kMaxSamplesPerStage);
+  }
+  w = stats.record(3600.0, {{"cycle", 0.0}, {"total", 0.0}}, "ok");
+  ASSERT_TRUE(w);
+  const StageSummary* cycle = find(*w, "cycle");
+  EXPECT_EQ(cycle->count, cycles + 1);
+  EXPECT_EQ(cycle->max, static_cast<double>(cycles - 1));
+  EXPECT_NEAR(cycle->median, 0.5 * cycles, 0.03 * cycles);
+  EXPECT_EQ(find(*w, "total")->max, 2.0 * static_cast<double>(cycles - 1));
+}
+
+// Within kMaxSamplesPerStage samples the median is exact, as in the hand-derived test above.
+TEST(CycleStatistics, ShortWindowsKeepEverySample) {
+  CycleStatistics stats(100.0);
+  for (std::size_t k = 0; k < CycleStatistics::kMaxSamplesPerStage - 1; ++k) {
+    stats.record(0.01 * static_cast<double>(k), {{"cycle", static_cast<double>(k)}}, "ok");
+  }
+  const std::optional<WindowSummary> w = stats.record(100.0, {{"cycle", 1e6}}, "ok");
+  ASSERT_TRUE(w);
+  // 0 .. n-2 and 1e6: n values, the middle ones (n/2 - 1) and n/2 (n even).
+  const double n = static_cast<double>(CycleStatistics::kMaxSamplesPerStage);
+  EXPECT_EQ(find(*w, "cycle")->median, 0.5 * ((n / 2 - 1) + n / 2));
+}

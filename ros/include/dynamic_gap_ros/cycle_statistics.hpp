@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -38,6 +39,12 @@ using StageSample = std::pair<std::string, double>;
 
 class CycleStatistics {
  public:
+  /// Samples kept per stage and window. Up to this many cycles (102 s at 10 Hz) the median is
+  /// exact; beyond, it is the median of a uniform random sample of the window's samples
+  /// (reservoir sampling), so memory does not grow with diagnostics_period x the cycle rate.
+  /// Counts and maxima are always exact.
+  static constexpr std::size_t kMaxSamplesPerStage = 1024;
+
   /// @param period  s between two summaries; must be > 0 (0 = off is the caller's switch)
   explicit CycleStatistics(double period);
 
@@ -49,6 +56,8 @@ class CycleStatistics {
   std::optional<WindowSummary> record(double now, const std::vector<StageSample>& samples,
                                       const std::string& status);
   double period() const { return period_; }
+  /// Samples held now, over every stage.
+  std::size_t stored_samples() const;
 
  private:
   WindowSummary summarise(double now);
@@ -57,7 +66,14 @@ class CycleStatistics {
   std::optional<double> start_;  ///< of the current window (s); none before the first cycle
   std::size_t cycles_ = 0;
   std::string last_status_;
-  std::vector<std::pair<std::string, std::vector<double>>> samples_;  ///< per name, first-seen order
+  struct Stage {
+    std::string name;
+    std::vector<double> kept;  ///< every sample, or a uniform sample of kMaxSamplesPerStage
+    std::size_t seen = 0;      ///< samples in the window
+    double max = 0.0;
+  };
+  std::vector<Stage> stages_;  ///< per name, first-seen order
+  std::uint64_t random_ = 0x9E3779B97F4A7C15ull;  ///< xorshift state of the reservoir (deterministic)
 };
 
 /// @brief Median of `values` (reordered); of an even count the mean of the two middle ones.
