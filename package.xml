@@ -16,6 +16,8 @@
   <build_depend>python3-dev</build_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- python/dynamic_gap/animation.py writes GIFs through PIL -->
+  <exec_depend>python3-pil</exec_depend>
   <!-- build too: the C++ parameter rows are generated from python/dynamic_gap/parameters.yaml -->
   <depend>python3-yaml</depend>
   <!-- sim_node and the launch files (the message packages are the ROS layer's depends below) -->

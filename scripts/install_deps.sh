@@ -26,7 +26,7 @@ PACKAGES=(
   # sim_node, launch files, rostest end-to-end (rospy message classes, RViz)
   python3-std-msgs python3-visualization-msgs python3-tf2-msgs python3-rostopic rviz
   # Python side: tests, tooling, plots
-  python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib python3-yaml
+  python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib python3-pil python3-yaml
   # reliability: property-based fuzz tests (test/python/test_fuzz_*.py)
   python3-hypothesis
   # benchmark campaigns on a Dask cluster (`bench ... --backend dask`, docs/benchmark_campaigns.md)

@@ -120,3 +120,30 @@ def test_ros_free_ros_modules_import_without_ros():
     result = run_python(HIDE_ROS + "import dynamic_gap.ros.sim_loop, dynamic_gap.ros.planner_params, "
                         "dynamic_gap.ros.launch_files; print('ok')")
     assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
+
+
+# Debian package of each third-party module python/dynamic_gap imports outside its ROS layer
+# (None: optional, installed by scripts/install_deps.sh only).
+DEBIAN_PACKAGE = {"numpy": "python3-numpy", "matplotlib": "python3-matplotlib", "PIL": "python3-pil",
+                  "yaml": "python3-yaml", "distributed": None}
+
+
+def test_every_third_party_import_is_a_declared_dependency_and_installed():
+    import ast
+
+    imported = set()
+    for path in (ROOT / "python" / "dynamic_gap").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                imported |= {alias.name.split(".")[0] for alias in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                imported.add(node.module.split(".")[0])
+    local = {p.stem for p in (ROOT / "python" / "dynamic_gap").rglob("*.py")} | {"dynamic_gap"}
+    third_party = {m for m in imported - local if m not in sys.stdlib_module_names and not ROS_MODULE.match(m)}
+    assert third_party <= DEBIAN_PACKAGE.keys(), sorted(third_party - DEBIAN_PACKAGE.keys())
+    run_depends = {e.text for e in PACKAGE_XML if e.tag in ("exec_depend", "depend")}
+    install_deps = (ROOT / "scripts" / "install_deps.sh").read_text().split()
+    for module in sorted(third_party):
+        if DEBIAN_PACKAGE[module]:
+            assert DEBIAN_PACKAGE[module] in run_depends, (module, "package.xml")
+        assert DEBIAN_PACKAGE[module] is None or DEBIAN_PACKAGE[module] in install_deps, (module, "install_deps.sh")
