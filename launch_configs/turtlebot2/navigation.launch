@@ -5,6 +5,7 @@
 
     roslaunch dynamic_gap navigation.launch map_file:=/path/to/map.yaml
     roslaunch dynamic_gap navigation.launch map_file:=$HOME/map.yaml initial_pose_x:=1.0 initial_pose_a:=1.57
+    roslaunch dynamic_gap navigation.launch map_file:=$HOME/map.yaml sensor:=depth_camera
 
   Frames: map (map_server, amcl, the global costmap) -> odom (the base's odometry) ->
   base_footprint (the robot). Every frame and topic is an argument, passed to all the nodes
@@ -21,6 +22,7 @@
   <arg name="global_frame" default="map"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_footprint"/>
+  <arg name="sensor" default="laser" doc="laser, or depth_camera: the Kinect/Astra scan of depthimage_to_laserscan (docs/deploying_turtlebot2.md)"/>
   <arg name="rviz" default="false" doc="true: RViz with navigation.rviz"/>
 
   <node name="map_server" pkg="map_server" type="map_server" args="$(arg map_file)">
@@ -45,6 +47,7 @@
     <arg name="global_frame" value="$(arg global_frame)"/>
     <arg name="odom_frame" value="$(arg odom_frame)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="sensor" value="$(arg sensor)"/>
   </include>
 
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(dirname)/navigation.rviz"/>

@@ -16,6 +16,7 @@
   <arg name="cmd_vel_topic" default="navigation_velocity_smoother/raw_cmd_vel"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_footprint"/>
+  <arg name="sensor" default="laser" doc="laser, or depth_camera: the Kinect/Astra scan of depthimage_to_laserscan (docs/deploying_turtlebot2.md)"/>
   <arg name="rviz" default="false" doc="true: RViz with navigation_odom_only.rviz"/>
 
   <include file="$(dirname)/move_base.launch">
@@ -25,6 +26,7 @@
     <arg name="global_frame" value="$(arg odom_frame)"/>
     <arg name="odom_frame" value="$(arg odom_frame)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="sensor" value="$(arg sensor)"/>
     <arg name="global_costmap_params" value="$(dirname)/global_costmap_odom_only_params.yaml"/>
   </include>
 

@@ -272,3 +272,34 @@ def test_turtlebot2_bring_up_passes_its_frames_to_every_consumer(name, global_fr
         keys = set(_keys(yaml.safe_load(path.read_text()) or {}))
         leaf = {k.split(".")[-1] for k in keys}
         assert not leaf & {"global_frame", "robot_base_frame", "base_frame", "odom_frame"}, path.name
+
+
+@pytest.mark.parametrize("name", ["navigation.launch", "navigation_odom_only.launch"])
+def test_turtlebot2_bring_up_forwards_the_sensor_argument(name):
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(LAUNCH_DIR / "turtlebot2" / name).getroot()
+    include = next(i for i in root.iter("include") if i.get("file").endswith("move_base.launch"))
+    passed = {a.get("name"): a.get("value") for a in include.iter("arg")}
+    defaults = {a.get("name"): a.get("default") for a in root.findall("arg")}
+    move_base_args = {a.get("name") for a in ET.parse(LAUNCH_DIR / "turtlebot2" / "move_base.launch").getroot()
+                      .findall("arg")}
+    assert set(passed) <= move_base_args  # roslaunch ignores a misspelt one
+    assert defaults["sensor"] == "laser" and passed["sensor"] == "$(arg sensor)"
+
+
+@pytest.mark.parametrize("name, argv", [("navigation.launch", ["map_file:=/tmp/map.yaml"]),
+                                        ("navigation_odom_only.launch", [])])
+def test_sensor_depth_camera_reaches_the_plugin_through_roslaunch(name, argv):
+    loader = pytest.importorskip("roslaunch.xmlloader")
+    import roslaunch.config
+
+    def nan_means(sensor):
+        config = roslaunch.config.ROSLaunchConfig()
+        loader.XmlLoader().load(str(LAUNCH_DIR / "turtlebot2" / name), config, argv=argv + [f"sensor:={sensor}"],
+                                verbose=False)
+        param = config.params.get(f"/move_base/{PLUGIN_NAMESPACE}/perception/scan/nan_means")
+        return param.value if param else None
+
+    assert nan_means("depth_camera") == "unknown"
+    assert nan_means("laser") is None  # the core default (an obstacle at range_min)
