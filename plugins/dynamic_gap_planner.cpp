@@ -65,7 +65,9 @@ void DynamicGapPlanner::initialize(std::string name, tf2_ros::Buffer* tf, costma
   status_pub_ = private_nh.advertise<std_msgs::String>("status", 10);
   goal_reached_pub_ = private_nh.advertise<std_msgs::Bool>("goal_reached", 1, /*latch=*/true);
   local_plan_pub_ = private_nh.advertise<nav_msgs::Path>("local_plan", 1);
-  global_plan_pub_ = private_nh.advertise<nav_msgs::Path>("global_plan", 1);
+  // Latched, as move_base's planners publish their plans: a subscriber that comes later (RViz
+  // opened during a goal) still gets the plan in use, which changes only on setPlan.
+  global_plan_pub_ = private_nh.advertise<nav_msgs::Path>("global_plan", 1, /*latch=*/true);
   ROS_INFO("dynamic_gap: %s initialized (mode %s, frames %s / %s)", name.c_str(),
            dynamic_gap::mode_name(params_->planner.mode).c_str(), params_->ros.base_frame.c_str(),
            params_->ros.odom_frame.c_str());
@@ -124,12 +126,10 @@ bool DynamicGapPlanner::setPlan(const std::vector<geometry_msgs::PoseStamped>& p
   const std::string& frame = end.header.frame_id.empty() ? plan.front().header.frame_id : end.header.frame_id;
   const dynamic_gap::Pose2 goal = planar(to_isometry(end.pose));
   goal_->new_plan(PlanGoal{frame, goal.position.x(), goal.position.y(), goal.yaw});
-  if (global_plan_pub_.getNumSubscribers() > 0) {
-    nav_msgs::Path path;
-    path.header = plan.front().header;
-    path.poses = plan;
-    global_plan_pub_.publish(path);
-  }
+  nav_msgs::Path path;
+  path.header = plan.front().header;
+  path.poses = plan;
+  global_plan_pub_.publish(path);
   return true;
 }
 

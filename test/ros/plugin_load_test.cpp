@@ -3,7 +3,8 @@
 // plan, and asked for velocity commands: forward toward the goal 3 m ahead, true; then with
 // the goal reached and the yaw off, a turn in place until isGoalReached, kept through a
 // re-plan to the same goal. Then what move_base relies on: a plan whose frame tf cannot place
-// fails the cycle, not setPlan; a refusal is held for refusal_patience, then handed over.
+// fails the cycle, not setPlan; a refusal is held for refusal_patience, then handed over;
+// ~global_plan is latched.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <costmap_2d/cost_values.h>
@@ -187,6 +189,35 @@ TEST(PluginLoad, LoadsPlansAndReachesTheGoal) {
   ASSERT_TRUE(planner->setPlan({pose(2.0, 0.0), pose(4.0, M_PI / 2)}));
   EXPECT_FALSE(planner->isGoalReached());
   EXPECT_FALSE(planner->setPlan({}));  // an empty plan is the only one refused
+}
+
+// ~global_plan is latched and published on every accepted setPlan: a subscriber that comes
+// after setPlan (RViz opened during a goal) gets the plan in use, and a new plan replaces it.
+TEST(PluginLoad, GlobalPlanIsLatchedForALateSubscriber) {
+  Fixture f;
+  ASSERT_TRUE(f.planner->setPlan({pose(0.0, 0.0), pose(1.0, 0.0), pose(3.0, 0.0)}));  // nobody subscribed
+  std::mutex m;
+  std::vector<nav_msgs::Path> received;
+  ros::Subscriber sub = f.pnh.subscribe<nav_msgs::Path>("DynamicGapPlanner/global_plan", 10,
+                                                        [&m, &received](const nav_msgs::Path::ConstPtr& path) {
+                                                          std::lock_guard<std::mutex> lock(m);
+                                                          received.push_back(*path);
+                                                        });
+  const auto count = [&m, &received] {
+    std::lock_guard<std::mutex> lock(m);
+    return received.size();
+  };
+  for (int k = 0; k < 40 && count() < 1; ++k) ros::Duration(0.05).sleep();
+  ASSERT_EQ(count(), 1u) << "the plan given before the subscription was not latched";
+  ASSERT_TRUE(f.planner->setPlan({pose(0.0, 0.0), pose(2.0, 0.0)}));
+  for (int k = 0; k < 40 && count() < 2; ++k) ros::Duration(0.05).sleep();
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_EQ(received.size(), 2u);
+  EXPECT_EQ(received[0].poses.size(), 3u);
+  EXPECT_EQ(received[0].header.frame_id, "odom");
+  EXPECT_DOUBLE_EQ(received[0].poses.back().pose.position.x, 3.0);
+  EXPECT_EQ(received[1].poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(received[1].poses.back().pose.position.x, 2.0);
 }
 
 // The global plan's frame has no transform yet: setPlan still accepts the plan (move_base
