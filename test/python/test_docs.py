@@ -50,3 +50,19 @@ def test_the_ros_layer_and_core_sections_are_in_the_reference():
     text = (ROOT / "docs/parameters.md").read_text()
     for p in table().parameters.values():
         assert f"| `{p.name}` |" in text, p.name
+
+
+def test_every_documented_roslaunch_passes_only_arguments_its_launch_file_declares():
+    import xml.etree.ElementTree as ET
+
+    launch_files = {p.name: p for p in (ROOT / "launch_configs").rglob("*.launch")}
+    commands = []
+    for page in [README, *sorted((ROOT / "docs").glob("*.md"))]:
+        text = re.sub(r"\\\n\s*", " ", page.read_text())  # join continued shell lines
+        commands += [(page.name, name, re.findall(r"(\w+):=", rest))
+                     for name, rest in re.findall(r"roslaunch dynamic_gap (\S+\.launch)([^\n`]*)", text)]
+    assert any(args for _, _, args in commands)
+    for page, name, args in commands:
+        assert name in launch_files, (page, name)
+        declared = {a.get("name") for a in ET.parse(launch_files[name]).getroot().findall("arg")}
+        assert set(args) <= declared, (page, name, sorted(set(args) - declared))
