@@ -6,7 +6,10 @@ must not, and says why in ~status and in its log (/rosout):
 1. scans and a goal but no odometry: zero cmd_vel, reason "no odometry received yet";
 2. NaN-only scans (odometry now present): zero cmd_vel, status no_safe_trajectory;
 3. a goal behind a wall across the robot's path (0.6 m ahead, 6 m wide): every command
-   finite and within the robot's limits, and the node still publishing.
+   finite and within the robot's limits, and the node still publishing;
+4. scans from a frame tf does not know (a laser whose mounting is missing): each is dropped;
+   once the last accepted scan is older than scan_timeout, zero cmd_vel, and ~status says
+   that scans are dropped and names the missing transform.
 The laser is mounted 0.1 m ahead of the base and turned by 90 degrees (static tf), so the
 node's scan transform is exercised too.
 """
@@ -38,6 +41,7 @@ BEAMS = 360
 LASER_X, LASER_YAW = 0.1, math.pi / 2
 MAX_V, MAX_W = 0.4, 0.8  # the node's defaults (robot.max_linear_velocity, max_angular_velocity)
 WALL_X = 0.6  # phase 3: a wall x = 0.6 m ahead of the base, from y = -3 to 3
+UNMOUNTED = "laser_without_tf"  # phase 4: a scan frame with no transform to base_link
 
 
 def wall_range(theta_laser):
@@ -82,8 +86,8 @@ class BadInputTest(unittest.TestCase):
             self.cmds.clear()
             self.statuses.clear()
 
-    def scan(self, ranges):
-        self.scan_pub.publish(full_circle_scan(ranges, "laser", 5.0))
+    def scan(self, ranges, frame="laser"):
+        self.scan_pub.publish(full_circle_scan(ranges, frame, 5.0))
 
     def odom(self):
         self.odom_pub.publish(standing_odometry())
@@ -91,12 +95,12 @@ class BadInputTest(unittest.TestCase):
     def goal(self, x, y):
         self.goal_pub.publish(goal_in_odom(x, y))
 
-    def run_phase(self, seconds, ranges, with_odom):
+    def run_phase(self, seconds, ranges, with_odom, frame="laser"):
         end = time.time() + seconds
         while time.time() < end and not rospy.is_shutdown():
             if with_odom:
                 self.odom()
-            self.scan(ranges)
+            self.scan(ranges, frame)
             time.sleep(0.05)
 
     def wait_for_node(self):
@@ -152,6 +156,24 @@ class BadInputTest(unittest.TestCase):
             self.assertLessEqual(v, MAX_V + 1e-6, c)
             self.assertLessEqual(abs(c.angular.z), MAX_W + 1e-6, c)
         rospy.loginfo("goal behind a wall: %d commands, last status: %s", len(cmds), statuses[-1].data)
+
+        # 4. The laser's transform missing: scans in a frame tf has never heard of. The
+        # first scan_timeout (0.5 s) still plans on the last accepted scan; after it, the
+        # node stops and says why.
+        self.run_phase(1.0, free, with_odom=True, frame=UNMOUNTED)
+        self.clear()
+        self.run_phase(2.0, free, with_odom=True, frame=UNMOUNTED)
+        with self.lock:
+            cmds, statuses = list(self.cmds), [s.data for s in self.statuses]
+        self.assertGreater(len(cmds), 5, "the node stopped publishing cmd_vel while dropping scans")
+        self.assertTrue(all(c.linear.x == c.linear.y == c.angular.z == 0.0 for c in cmds),
+                        "moved while every scan was dropped")
+        dropped = [s for s in statuses if s.startswith("refused: newest scan ")
+                   and " scan(s) dropped since the last accepted one, the last because no transform "
+                       f"base_link <- {UNMOUNTED}" in s]
+        self.assertTrue(dropped, statuses[-3:])
+        self.assertTrue(any(f"scan dropped: no transform base_link <- {UNMOUNTED}" in w for w in self.node_warnings()),
+                        "no warning naming the missing laser transform in the node's log")
 
 
 class BadParameterTest(unittest.TestCase):
