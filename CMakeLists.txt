@@ -55,4 +55,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/sim_scripted.test DEPENDENCIES _core)
   add_rostest(test/ros/sim_crossing.test DEPENDENCIES _core dynamic_gap_node)
   add_rostest(test/ros/sim_intersection.test DEPENDENCIES _core dynamic_gap_node)
+  # The topics sim.rviz shows are published while sim.launch runs.
+  add_rostest(test/ros/sim_rviz_topics.test DEPENDENCIES _core dynamic_gap_node)
 endif()
