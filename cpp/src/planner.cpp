@@ -319,7 +319,7 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
         return d.reason == DropReason::InflationDegenerate || d.reason == DropReason::PointTooClose;
       });
   const bool boxed_in = every_candidate_starts_in_collision || too_near_to_inflate;
-  if (!boxed_in && scorer_.score(idle_trajectory(config_.rollout)).safe()) return -1;
+  if (!boxed_in && scored(idle_trajectory(config_.rollout)).safe()) return -1;
   // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
   // ended in a wall in a corridor, so none was safe and the robot stood in front of a
   // person walking down the corridor (corridor_approaching, holonomic: an agent contact);
@@ -340,7 +340,8 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       evasive.push_back(std::move(t));
     }
   }
-  const std::vector<TrajectoryCost> costs = scorer_.score(evasive);
+  std::vector<TrajectoryCost> costs;
+  scored(evasive, costs);
   long best = -1;
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (!costs[k].safe()) continue;
@@ -450,7 +451,29 @@ PlannerOutput Planner::update(const PlannerInput& in) {
 
 void Planner::update(const PlannerInput& in, PlannerOutput& out) {
   perceive(in.scan, in.ego, in.time);
-  plan(in.odom_pose, in.path, in.time, out);
+  plan(in.odom_pose, in.path, in.time, out, in.remembered);
+}
+
+TrajectoryCost Planner::scored(const Trajectory& t) const {
+  TrajectoryCost cost = scorer_.score(t);
+  const double r = config_.scoring.inflated_radius;
+  for (std::size_t k = 1; k < t.points.size(); ++k) {
+    const Vec2& p = t.points[k].position;
+    const bool hit = std::any_of(remembered_->begin(), remembered_->end(),
+                                 [&](const Vec2& q) { return (q - p).norm() <= r; });
+    if (!hit) continue;
+    if (cost.first_collision < 0 || static_cast<long>(k) < cost.first_collision) {
+      cost.first_collision = static_cast<long>(k);
+    }
+    cost.obstacle = cost.total = std::numeric_limits<double>::infinity();
+    break;
+  }
+  return cost;
+}
+
+void Planner::scored(const std::vector<Trajectory>& ts, std::vector<TrajectoryCost>& costs) const {
+  costs.clear();
+  for (const Trajectory& t : ts) costs.push_back(scored(t));
 }
 
 const PerceptionOutput& Planner::perceive(const LaserScan& scan, const EgoMotion& ego, double time) {
@@ -503,9 +526,16 @@ void Planner::begin_cycle(PlannerOutput& out) {
   scratch_.ids.clear();
 }
 
-void Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time, PlannerOutput& out) {
+void Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time, PlannerOutput& out,
+                   const std::vector<Vec2>& remembered) {
   Stopwatch total;
   begin_cycle(out);
+  for (const Vec2& q : remembered) {
+    if (!q.allFinite()) {
+      return stop(out, Status::InvalidScan, detail::describe("remembered obstacle", "finite", q.transpose()));
+    }
+  }
+  remembered_ = &remembered;
   if (!perceived_) {
     motion_.reset();  // a zero command outside the measured cycles: start again from the twist
     return stop(out, Status::InvalidScan, "no scan perceived yet (perceive() before plan())");
@@ -527,6 +557,7 @@ void Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double
     begin_cycle(out);
     stop(out, Status::NoSafeTrajectory, std::string("a planning stage rejected its input: ") + e.what());
   }
+  remembered_ = nullptr;  // this cycle's: not kept past it
   motion_.commanded(out.command);
   out.timings.perception = perception_ms_;
   out.timings.total = perception_ms_ + total.lap();
@@ -588,7 +619,7 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   out.timings.scan_propagation = watch.lap();
 
   scorer_.prepare(scans, out.waypoint);
-  out.costs = scorer_.score(out.candidates);
+  scored(out.candidates, out.costs);
   // Gap, waypoint and ungap trajectories compete on cost alike. Taking ungap trajectories
   // only when no gap one is safe (one reading of the paper's "ungaps are planned within
   // where no gaps exist") was measured and dropped: 15 agents, dgap+, bench envs seed 0,
@@ -614,7 +645,7 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
     c.robot_position = to_planning * (odom_pose.position - current_->origin.position);
     // Over at least switching.rescore_lookahead: see SwitchingConfig.
     c.cost = current_now.points.size() > 1
-                 ? scorer_.score(continued_to(current_now, config_.switching.rescore_lookahead,
+                 ? scored(continued_to(current_now, config_.switching.rescore_lookahead,
                                               config_.horizon.step))
                        .total
                  : std::numeric_limits<double>::infinity();
@@ -668,6 +699,7 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   control.control_period = period;
   const Command raw = track(out.chosen, 0.0, state, control);
   obstacle_points(*perceived.scan, scratch_.obstacles);
+  scratch_.obstacles.insert(scratch_.obstacles.end(), remembered_->begin(), remembered_->end());
   const ProjectionResult safe = project_command(raw, scratch_.obstacles, config_.robot.model, config_.projection);
   out.command = safe.command;
   out.projection_active = safe.active;

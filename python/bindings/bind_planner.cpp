@@ -63,16 +63,18 @@ void bind_planner(py::module_& m) {
 
   py::class_<PlannerInput>(m, "PlannerInput")
       .def(py::init([](const LaserScan& scan, const EgoMotion& ego, const Pose2& pose,
-                       const DoubleArray& path, double time) {
-             return PlannerInput{scan, ego, pose, points_from(path, "path"), time};
+                       const DoubleArray& path, double time, const DoubleArray& remembered) {
+             return PlannerInput{scan, ego, pose, points_from(path, "path"), time,
+                                 points_from(remembered, "remembered")};
            }),
            py::arg("scan"), py::arg("ego") = EgoMotion{}, py::arg("odom_pose") = Pose2{},
-           py::arg("path") = py::list(), py::arg("time") = 0.0)
+           py::arg("path") = py::list(), py::arg("time") = 0.0, py::arg("remembered") = py::list())
       .def_readwrite("scan", &PlannerInput::scan)
       .def_readwrite("ego", &PlannerInput::ego)
       .def_readwrite("odom_pose", &PlannerInput::odom_pose)
       .def_readwrite("path", &PlannerInput::path)
-      .def_readwrite("time", &PlannerInput::time);
+      .def_readwrite("time", &PlannerInput::time)
+      .def_readwrite("remembered", &PlannerInput::remembered);
 
   py::class_<StageTimings>(m, "StageTimings")
       .def_readonly("perception", &StageTimings::perception)

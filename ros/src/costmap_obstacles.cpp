@@ -23,26 +23,50 @@ std::vector<dynamic_gap::Vec2> lethal_points(const CostmapCells& cells, const dy
   return out;
 }
 
+namespace {
+/// The beam of `scan` a point at bearing `bearing` falls on, or -1 outside the field of view.
+long beam_of(const dynamic_gap::LaserScan& scan, double bearing) {
+  const long beams = static_cast<long>(scan.ranges.size());
+  if (beams == 0 || !(scan.angle_increment > 0.0)) return -1;
+  const bool full_circle = beams * scan.angle_increment >= dynamic_gap::kTwoPi - 0.5 * scan.angle_increment;
+  double rel = dynamic_gap::wrap_angle(bearing - scan.angle_min);
+  if (rel < -0.5 * scan.angle_increment) rel += dynamic_gap::kTwoPi;
+  long j = std::lround(rel / scan.angle_increment);
+  if (full_circle) j %= beams;
+  return (j < 0 || j >= beams) ? -1 : j;
+}
+
+/// A point merge_points writes into the scan (or that the beam's own reading hides): within
+/// [range_min, range_max], on a beam of the field of view whose reading is not NaN.
+bool scan_can_hold(const dynamic_gap::LaserScan& scan, const dynamic_gap::Vec2& p) {
+  const double r = p.norm();
+  if (!(r >= scan.range_min && r <= scan.range_max)) return false;
+  const long j = beam_of(scan, std::atan2(p.y(), p.x()));
+  return j >= 0 && !std::isnan(scan.ranges[static_cast<std::size_t>(j)]);
+}
+}  // namespace
+
 dynamic_gap::LaserScan merge_points(const dynamic_gap::LaserScan& scan, const std::vector<dynamic_gap::Vec2>& points,
                                     double margin) {
   dynamic_gap::LaserScan out = scan;
-  const long beams = static_cast<long>(out.ranges.size());
-  if (beams == 0 || !(out.angle_increment > 0.0)) return out;
-  const bool full_circle = beams * out.angle_increment >= dynamic_gap::kTwoPi - 0.5 * out.angle_increment;
   for (const dynamic_gap::Vec2& p : points) {
-    const double r = p.norm();
-    if (!(r >= out.range_min && r <= out.range_max)) continue;
-    double rel = dynamic_gap::wrap_angle(std::atan2(p.y(), p.x()) - out.angle_min);
-    if (rel < -0.5 * out.angle_increment) rel += dynamic_gap::kTwoPi;
-    long j = std::lround(rel / out.angle_increment);
-    if (full_circle) j %= beams;
-    if (j < 0 || j >= beams) continue;  // outside the laser's field of view
+    if (!scan_can_hold(out, p)) continue;  // outside the field of view, or a NaN beam: unmerged_points
+    const long j = beam_of(out, std::atan2(p.y(), p.x()));
     double& reading = out.ranges[static_cast<std::size_t>(j)];
-    // -inf (too close) is nearer than any point; NaN (invalid) keeps the core's rule for
-    // unknown readings: the costmap, fed by the same sensor, knows no more there.
-    if (reading == -std::numeric_limits<double>::infinity() || std::isnan(reading)) continue;
+    // -inf (too close) is nearer than any point.
+    if (reading == -std::numeric_limits<double>::infinity()) continue;
     const bool valid = std::isfinite(reading) && reading >= out.range_min && reading < out.range_max;
+    const double r = p.norm();
     if (!valid || r < reading - margin) reading = r;
+  }
+  return out;
+}
+
+std::vector<dynamic_gap::Vec2> unmerged_points(const dynamic_gap::LaserScan& scan,
+                                               const std::vector<dynamic_gap::Vec2>& points) {
+  std::vector<dynamic_gap::Vec2> out;
+  for (const dynamic_gap::Vec2& p : points) {
+    if (p.norm() <= scan.range_max && !scan_can_hold(scan, p)) out.push_back(p);
   }
   return out;
 }

@@ -53,7 +53,13 @@ CycleResult PlanningCycle::plan(double now) {
   result.scan_stamp = perceived_scan_->stamp;
   result.pose = perceived_odom_.pose;
   const std::vector<dynamic_gap::Vec2> robot_path = path_in_robot_frame(path.value->points, result.pose);
-  result.output = planner_.plan(result.pose, robot_path, result.scan_stamp);
+  // The costmap's points the scan could not hold (behind a partial field of view, on NaN
+  // beams, too near) are the planner's only memory of them: remembered obstacles.
+  std::vector<dynamic_gap::Vec2> in_robot;
+  in_robot.reserve(obstacle_points_.size());
+  for (const dynamic_gap::Vec2& p : obstacle_points_) in_robot.push_back(to_robot_frame(result.pose, p));
+  remembered_ = unmerged_points(perceived_scan_->scan, in_robot);
+  planner_.plan(result.pose, robot_path, result.scan_stamp, result.output, remembered_);
   result.planned = true;
   result.reason = result.output.reason;
   result.command = result.output.command;

@@ -104,3 +104,59 @@ TEST(CostmapObstacles, PlanningCycleMergesAtTheScansPose) {
   EXPECT_EQ(r[1], kInf);
   EXPECT_EQ(r[3], kInf);
 }
+
+// What merge_points leaves out within range_max becomes the planner's remembered obstacles:
+// a point behind a partial field of view, one on a NaN beam, one nearer than range_min.
+TEST(CostmapObstacles, UnmergedPointsAreThoseTheScanCannotHold) {
+  dynamic_gap::LaserScan s;  // five beams from -0.5 to 0.5 rad; beam 1 (-0.25 rad) is NaN
+  s.angle_min = -0.5;
+  s.angle_increment = 0.25;
+  s.range_min = 0.1;
+  s.range_max = 5.0;
+  s.ranges.assign(5, kInf);
+  s.ranges[1] = std::nan("");
+  const Vec2 behind(-1.0, 0.0), on_nan(2.0 * std::cos(-0.25), 2.0 * std::sin(-0.25)), too_near(0.05, 0.0);
+  const Vec2 seen(1.0, 0.0), beyond(-6.0, 0.0);
+  const std::vector<Vec2> u = unmerged_points(s, {behind, on_nan, too_near, seen, beyond});
+  ASSERT_EQ(u.size(), 3u);
+  EXPECT_EQ(u[0], behind);
+  EXPECT_EQ(u[1], on_nan);
+  EXPECT_EQ(u[2], too_near);
+  const dynamic_gap::LaserScan m = merge_points(s, {behind, on_nan, too_near, seen, beyond}, 0.0);
+  EXPECT_DOUBLE_EQ(m.ranges[2], 1.0);  // only `seen` is merged
+  EXPECT_TRUE(std::isnan(m.ranges[1]));
+}
+
+// Behind a 58 degree camera the costmap is the only memory: a lethal wall between the robot
+// and a goal behind it stops the cycle's plan back to the goal (without the wall it backs up).
+TEST(CostmapObstacles, PlanningCycleAvoidsRememberedPointsBehindTheCamera) {
+  dynamic_gap::LaserScan camera;
+  const double fov = 58.0 * M_PI / 180.0;
+  camera.angle_min = -0.5 * fov;
+  camera.angle_increment = fov / 63.0;
+  camera.range_min = 0.45;
+  camera.range_max = 5.0;
+  camera.ranges.assign(64, kInf);
+  auto plan_back = [&](bool wall) {
+    SnapshotBuffer buffer(0.5, 0.5);
+    PlanningCycle cycle(dynamic_gap::PlannerConfig{}, buffer);
+    std::vector<Vec2> cells;
+    if (wall) {
+      for (int k = -20; k <= 20; ++k) cells.emplace_back(-1.0, 0.05 * k);
+    }
+    cycle.set_obstacle_points(cells, 0.05);
+    StampedOdometry o;
+    o.stamp = 1.0;
+    buffer.offer_odometry(o);
+    buffer.offer_scan({camera, 1.0});
+    buffer.set_path({{Vec2(-0.5, 0.0), Vec2(-1.0, 0.0), Vec2(-2.0, 0.0)}, 1.0});
+    EXPECT_EQ(cycle.perceive_pending(), 1u);
+    return cycle.plan(1.0);
+  };
+  const CycleResult open = plan_back(false);
+  ASSERT_TRUE(open.planned) << open.reason;
+  EXPECT_LT(open.command.linear_velocity.x(), 0.0) << open.reason;
+  const CycleResult walled = plan_back(true);
+  ASSERT_TRUE(walled.planned) << walled.reason;
+  EXPECT_GE(walled.command.linear_velocity.x(), -1e-9) << walled.reason;
+}

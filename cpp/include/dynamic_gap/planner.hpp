@@ -111,6 +111,10 @@ struct PlannerInput {
   Pose2 odom_pose;         ///< robot pose in the odometry frame: carries trajectories across cycles
   std::vector<Vec2> path;  ///< global path in the robot frame at `time`; its last point is the goal
   double time = 0.0;       ///< s, strictly increasing
+  /// Remembered obstacles the scan does not show (robot frame at `time`; e.g. a costmap's
+  /// lethal cells outside a depth camera's field of view): static points that a candidate
+  /// must keep r_infl from, as from a scan return, and that the safety filter avoids.
+  std::vector<Vec2> remembered;
 };
 
 /// @brief Wall-clock duration of each stage of the cycle (ms, diagnostics only).
@@ -169,7 +173,8 @@ class Planner {
   ///        cycle and after reset()). Never throws.
   PlannerOutput plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time);
   /// @brief plan() written into `out`, whose buffers are reused (see update(input, out)).
-  void plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time, PlannerOutput& out);
+  void plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double time, PlannerOutput& out,
+            const std::vector<Vec2>& remembered = {});
   /// @brief The latest perceive() result, if any.
   const std::optional<PerceptionOutput>& perceived() const { return perceived_; }
 
@@ -212,6 +217,10 @@ class Planner {
   long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out, const StartMotion& start,
                               std::vector<std::array<long, 2>>& ids);
   void in_current_frame(const Tracked& t, const Pose2& now, double time, Trajectory& out) const;
+  /// The propagated scans' cost (scorer_), with a pose within r_infl of a remembered obstacle
+  /// (this cycle's PlannerInput::remembered) a collision there, as with a scan return.
+  TrajectoryCost scored(const Trajectory& t) const;
+  void scored(const std::vector<Trajectory>& ts, std::vector<TrajectoryCost>& costs) const;
   bool still_feasible(const Tracked& t, const PlannerOutput& out) const;
   struct CyclePeriod {
     double seconds;  ///< hold time the acceleration limits assume for this cycle's command
@@ -242,6 +251,7 @@ class Planner {
     std::optional<CurrentTrajectory> current;   ///< its re-evaluation for the switching rules
   };
   Scratch scratch_;
+  const std::vector<Vec2>* remembered_ = nullptr;  ///< during plan(): its remembered obstacles
   SparePool<Trajectory> trajectories_;  ///< spare candidate trajectories, with their buffers
 };
 

@@ -8,8 +8,10 @@
 /// the propagated scans that scoring uses, and the projection operator - so one merged scan
 /// reaches all of them without a second code path in the core; and the costmap's own
 /// footprint and inflation stay the costmap's (only lethal cells are used, as points).
-/// Limits: a point outside the laser's field of view has no beam and is dropped (a 360
-/// degree laser, the TurtleBot2 configuration, covers all); a costmap point replaces the
+/// A point the scan cannot hold - outside the sensor's field of view (most of the costmap
+/// behind a 58 degree depth camera), on a NaN beam, or nearer than range_min - goes to the
+/// planner as a remembered obstacle instead (unmerged_points, PlannerInput::remembered):
+/// scoring and the safety filter avoid it, gap detection does not see it. A costmap point replaces the
 /// laser's reading only when nearer by more than `margin` (the cell's own quantisation), so
 /// the laser's fresh returns of a moving obstacle are not overwritten by the costmap's copy
 /// of the same return.
@@ -43,8 +45,14 @@ std::vector<dynamic_gap::Vec2> lethal_points(const CostmapCells& cells, const dy
 ///        nearest its bearing and becomes that beam's range when it lies within
 ///        [range_min, range_max] and is nearer than the beam's reading by more than `margin`
 ///        (a no-return or too-far reading counts as infinitely far; a -inf "too close"
-///        reading and a NaN, which the core treats as unknown, are kept).
+///        reading is kept, and a NaN beam takes no point: see unmerged_points).
 dynamic_gap::LaserScan merge_points(const dynamic_gap::LaserScan& scan, const std::vector<dynamic_gap::Vec2>& points,
                                     double margin);
+
+/// @brief The points of `points` (base frame) within range_max that merge_points leaves out
+///        of `scan`: outside its field of view, on a NaN beam, or nearer than range_min. The
+///        planner's remembered obstacles.
+std::vector<dynamic_gap::Vec2> unmerged_points(const dynamic_gap::LaserScan& scan,
+                                               const std::vector<dynamic_gap::Vec2>& points);
 
 }  // namespace dynamic_gap_ros

@@ -49,7 +49,8 @@ class PlanningCycle {
   void reconfigure(const dynamic_gap::PlannerConfig& config, bool restart_tracks = true);
   /// @brief Obstacle points in the odometry frame (m; the local costmap's lethal cells) that
   ///        every scan perceived from now on is merged with (merge_points, `margin` m), each
-  ///        expressed in the robot frame at that scan's odometry pose. Empty: scans as received.
+  ///        expressed in the robot frame at that scan's odometry pose; those a scan cannot hold
+  ///        (unmerged_points) are the planner's remembered obstacles. Empty: scans as received.
   void set_obstacle_points(std::vector<dynamic_gap::Vec2> odom_points, double margin);
   const dynamic_gap::PlannerConfig& config() const { return planner_.config(); }
   /// @brief The latest perceived scan (base frame), for markers.
@@ -62,6 +63,7 @@ class PlanningCycle {
   OdometrySample perceived_odom_;
   std::string skipped_;  ///< why the last skipped scan was not perceived
   std::vector<dynamic_gap::Vec2> obstacle_points_;  ///< odometry frame
+  std::vector<dynamic_gap::Vec2> remembered_;       ///< of the latest plan(): robot frame
   double obstacle_margin_ = 0.0;
 };
 
