@@ -39,8 +39,11 @@ std::size_t unrolled(const PolarScan& scan, std::size_t anchor, std::size_t i) {
 std::size_t ordering_anchor(const PolarScan& scan) {
   const std::size_t n = scan.size();
   if (!scan.full_circle()) return 0;
+  bool previous_free = scan.is_free(n - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!scan.is_free((i + n - 1) % n) && scan.is_free(i)) return i;
+    const bool free = scan.is_free(i);
+    if (!previous_free && free) return i;
+    previous_free = free;
   }
   return 0;
 }
@@ -101,14 +104,20 @@ void detect_gaps(const PolarScan& scan, const DetectionConfig& config, std::vect
   const bool full = scan.full_circle();
   gaps.clear();
 
-  if (scan.count(BeamKind::NoReturn) + scan.count(BeamKind::Unknown) == n) {
+  bool all_free = true;
+  for (std::size_t i = 0; i < n && all_free; ++i) all_free = scan.is_free(i);
+  if (all_free) {
     // Nothing in range anywhere: the whole field of view is one swept gap.
     gaps.push_back(make_gap(make_point(scan, 0, !full), make_point(scan, n - 1, !full), GapKind::Swept));
     return;
   }
 
   const std::size_t anchor = ordering_anchor(scan);
-  auto beam = [&](std::size_t k) { return (anchor + k) % n; };
+  auto beam = [&](std::size_t k) {  // k < 2 n: no division per beam
+    std::size_t i = anchor + k;
+    if (i >= n) i -= n;
+    return i >= n ? i - n : i;
+  };
   // Radial gaps: consecutive returns far enough apart.
   const std::size_t pairs = full ? n : n - 1;
   for (std::size_t k = 0; k < pairs; ++k) {

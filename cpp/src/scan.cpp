@@ -113,36 +113,43 @@ void PolarScan::replace_isolated_returns(const ScanConfig& config, const std::ve
   if (config.isolated_jump <= 0.0) return;
   const std::size_t n = ranges_.size();
   // Decided on the classification as it came from the driver, so that removing one return
-  // does not make its neighbour look isolated. Scratch copies, kept per thread so that a
-  // cycle allocates nothing once they have held a scan of this size.
-  thread_local std::vector<BeamKind> kinds;
-  thread_local std::vector<double> ranges;
-  kinds = kinds_;
-  ranges = ranges_;
+  // does not make its neighbour look isolated. Only beam i is rewritten at step i, so the
+  // original of beam i - 1 is carried along and that of beam 0 (the last beam's neighbour on
+  // a full circle) kept: no copy of the scan.
+  struct Beam {
+    BeamKind kind;
+    double range;
+  };
+  const Beam first{kinds_[0], ranges_[0]};
+  Beam previous{kinds_[n - 1], ranges_[n - 1]};  // beam 0's neighbour, not rewritten yet
   // +1: the neighbour is no return or a return more than the jump farther; -1: more than the
   // jump nearer; 0: close, or invalid (which says nothing about what is there). A spike has
   // both neighbours on the same side; a return between a nearer and a farther one (a wall
   // seen at a grazing angle, beam after beam) is not isolated.
-  auto side = [&](std::size_t i, std::size_t j) {
-    if (invalid[j]) return 0;
-    if (kinds[j] == BeamKind::NoReturn || ranges[j] - ranges[i] > config.isolated_jump) return 1;
-    return ranges[i] - ranges[j] > config.isolated_jump ? -1 : 0;
+  auto side = [&](const Beam& here, const Beam& other, bool other_invalid) {
+    if (other_invalid) return 0;
+    if (other.kind == BeamKind::NoReturn || other.range - here.range > config.isolated_jump) return 1;
+    return here.range - other.range > config.isolated_jump ? -1 : 0;
   };
   for (std::size_t i = 0; i < n; ++i) {
-    if (kinds[i] != BeamKind::Hit || invalid[i]) continue;
+    const Beam here{kinds_[i], ranges_[i]};
+    const std::size_t before = i == 0 ? n - 1 : i - 1, after = i + 1 == n ? 0 : i + 1;
+    const Beam next = after == 0 ? first : Beam{kinds_[after], ranges_[after]};
+    const Beam last = previous;
+    previous = here;
+    if (here.kind != BeamKind::Hit || invalid[i]) continue;
     // The first and last beam of a partial scan have one neighbour: not enough evidence.
     if (!full_circle_ && (i == 0 || i + 1 == n)) continue;
-    const std::size_t before = (i + n - 1) % n, after = (i + 1) % n;
-    const int s = side(i, before);
-    if (s == 0 || side(i, after) != s) continue;
-    if (kinds[before] == BeamKind::NoReturn && kinds[after] == BeamKind::NoReturn) {
+    const int s = side(here, last, invalid[before]);
+    if (s == 0 || side(here, next, invalid[after]) != s) continue;
+    if (last.kind == BeamKind::NoReturn && next.kind == BeamKind::NoReturn) {
       kinds_[i] = BeamKind::NoReturn;
       ranges_[i] = range_max_;
       continue;
     }
     double fill = range_max_;
-    for (std::size_t j : {before, after}) {
-      if (kinds[j] != BeamKind::NoReturn) fill = std::min(fill, ranges[j]);
+    for (const Beam& b : {last, next}) {
+      if (b.kind != BeamKind::NoReturn) fill = std::min(fill, b.range);
     }
     kinds_[i] = BeamKind::Filled;
     ranges_[i] = fill;
