@@ -1,5 +1,7 @@
 #include "dynamic_gap_ros/node.hpp"
 
+#include "dynamic_gap_ros/cycle_schedule.hpp"
+
 #include <chrono>
 
 #include <geometry_msgs/Twist.h>
@@ -8,6 +10,7 @@
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "dynamic_gap_ros/cycle_schedule.hpp"
 #include "dynamic_gap_ros/markers.hpp"
 #include "dynamic_gap_ros/path_messages.hpp"
 
@@ -54,30 +57,27 @@ void DynamicGapNode::stop() {
 
 void DynamicGapNode::planning_loop() {
   // A cycle starts right after a scan arrives, on a nominal schedule of plan_rate cycles per
-  // second of ROS time, and also when a whole period passes without any scan, so that a
-  // silent laser still yields a zero command and a reason. Starting on a fixed timer instead
-  // would add up to a whole period between a scan and its command. A scan up to kEarlyMargin
-  // of a period ahead of schedule starts the cycle at once; the schedule then advances by a
-  // period, so on average there are never more than plan_rate cycles per second. Half a
-  // period: any laser at least as fast as plan_rate then has a scan inside the window, so
-  // a cycle never waits with a scan in hand. A fifth of a period, as before, made every other
-  // cycle of a 25 Hz laser at 10 Hz planning hold its scan 20 ms for the schedule
-  // (benchmarks/node_latency.py: docs/benchmarks.md, End-to-end latency).
-  const double period = 1.0 / params_.ros.plan_rate;
-  constexpr double kEarlyMargin = 0.5;  // fraction of a period
-  // The first cycle runs at once: under use_sim_time the clock may wait for our first
-  // command (a simulator that starts when the planner is up).
-  std::optional<double> next;  // nominal start of the next cycle (s, ROS time)
+  // second of ROS time (CycleSchedule: a scan within half a period of the nominal start starts
+  // it at once; without one, half a period late, so that a silent laser still yields a zero
+  // command and a reason). Starting on a fixed timer instead would add up to a whole period
+  // between a scan and its command. The first cycle runs at once: under use_sim_time the
+  // clock may wait for our first command (a simulator that starts when the planner is up).
+  constexpr double kWindow = 0.5;  // periods around each nominal start
+  CycleSchedule schedule(1.0 / params_.ros.plan_rate, kWindow);
+  std::size_t scans_seen = buffer_.scans_accepted();
   while (running_ && ros::ok()) {
     const bool scan_waiting = buffer_.wait_for_scan(std::chrono::milliseconds(5));
     const double now = ros::Time::now().toSec();
-    if (next && now < *next - 2.0 * period) next.reset();  // the clock jumped back (a restarted bag)
-    const bool due = !next || (scan_waiting ? now >= *next - kEarlyMargin * period : now >= *next);
-    if (!due) {
+    const std::size_t accepted = buffer_.scans_accepted();
+    if (accepted != scans_seen) {
+      scans_seen = accepted;
+      schedule.scan_arrived(now);
+    }
+    if (!schedule.start(now)) {
+      // A scan held for its window: poll at 1 ms for a fresher one (wait_for_scan returns at once).
       if (scan_waiting) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       continue;
     }
-    next = (next && now < *next + period) ? *next + period : now + period;
     if (std::optional<PendingConfig> changed = reconfigure_->take_pending()) {
       cycle_.reconfigure(changed->config, changed->restart_tracks);
     }

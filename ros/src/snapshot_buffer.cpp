@@ -44,6 +44,7 @@ bool SnapshotBuffer::offer_scan(StampedScan scan) {
     }
     last_scan_stamp_ = scan.stamp;
     dropped_since_accepted_ = 0;
+    ++accepted_;
     pending_.push_back(std::move(scan));
     while (pending_.size() > kMaxPendingScans) {
       pending_.pop_front();
@@ -52,6 +53,11 @@ bool SnapshotBuffer::offer_scan(StampedScan scan) {
   }
   scan_arrived_.notify_all();
   return true;
+}
+
+std::size_t SnapshotBuffer::scans_accepted() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return accepted_;
 }
 
 bool SnapshotBuffer::wait_for_scan(std::chrono::milliseconds timeout) {

@@ -79,6 +79,9 @@ class SnapshotBuffer {
   ///        true when one is waiting. Lets the planning thread start a cycle right after a
   ///        scan instead of on a fixed timer, which would add up to one period of latency.
   bool wait_for_scan(std::chrono::milliseconds timeout);
+  /// @brief Scans accepted by offer_scan so far: a change tells the planning thread a scan
+  ///        arrived (CycleSchedule::scan_arrived), whether or not older ones still wait.
+  std::size_t scans_accepted() const;
   /// @brief Odometry at `stamp`: interpolated between the samples around it, or the newest
   ///        (oldest) sample when the stamp is newer (older), refused when that sample is
   ///        farther from the stamp than the pairing tolerance or none was received.
@@ -105,6 +108,7 @@ class SnapshotBuffer {
   std::optional<StampedPath> path_;
   std::uint64_t out_of_order_ = 0, overflow_ = 0;
   std::uint64_t dropped_since_accepted_ = 0;
+  std::size_t accepted_ = 0;  ///< scans accepted by offer_scan
   std::string last_drop_reason_;
 };
 
