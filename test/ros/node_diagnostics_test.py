@@ -26,7 +26,7 @@ from sensor_msgs.msg import LaserScan
 # robot_messages.py lies beside this script (in the source tree, and installed beside it);
 # catkin's devel-space relay runs the script from another folder, so its own folder is added.
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from robot_messages import full_circle_scan, goal_in_odom, standing_odometry  # noqa: E402
+from robot_messages import full_circle_scan, goal_in_odom, square_room_ranges, standing_odometry  # noqa: E402
 
 NAME = "dynamic_gap: planning cycle"
 NODE = "/dynamic_gap_node"
@@ -40,15 +40,7 @@ ROOM = 4.0  # m, half the room's side
 OPENING = math.radians(20.0)  # half-width of the doorway straight ahead
 
 
-def room_range(theta):
-    """Range to the walls of a square room around the robot, with a doorway ahead (no return)."""
-    if abs(theta) < OPENING:
-        return math.inf
-    c, s = abs(math.cos(theta)), abs(math.sin(theta))
-    return min(ROOM / c if c > 1e-9 else math.inf, ROOM / s if s > 1e-9 else math.inf)
-
-
-RANGES = [room_range(-math.pi + i * 2 * math.pi / BEAMS) for i in range(BEAMS)]
+RANGES = square_room_ranges(BEAMS, ROOM, OPENING)  # a doorway straight ahead
 
 
 class DiagnosticsTest(unittest.TestCase):

@@ -30,7 +30,7 @@ from std_msgs.msg import String
 # robot_messages.py lies beside this script (in the source tree, and installed beside it);
 # catkin's devel-space relay runs the script from another folder, so its own folder is added.
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from robot_messages import full_circle_scan, goal_in_odom, standing_odometry  # noqa: E402
+from robot_messages import full_circle_scan, goal_in_odom, square_room_ranges, standing_odometry  # noqa: E402
 
 BEAMS = 360
 MAX_V, MAX_W = 0.4, 0.8  # the node's defaults (robot.max_linear_velocity, max_angular_velocity)
@@ -38,13 +38,7 @@ PLAN_RATE = 10.0
 ROOM = 4.0  # the robot in the middle of an 8 m x 8 m room
 
 
-def room_range(theta):
-    """Range from the room's centre to its walls at bearing theta."""
-    c, s = abs(math.cos(theta)), abs(math.sin(theta))
-    return min(ROOM / c if c > 1e-9 else math.inf, ROOM / s if s > 1e-9 else math.inf)
-
-
-RANGES = [room_range(-math.pi + i * 2 * math.pi / BEAMS) for i in range(BEAMS)]
+RANGES = square_room_ranges(BEAMS, ROOM)
 
 
 class UnderLoadTest(unittest.TestCase):

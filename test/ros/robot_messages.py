@@ -35,3 +35,15 @@ def goal_in_odom(x, y):
     g.pose.position.x, g.pose.position.y = x, y
     g.pose.orientation.w = 1.0
     return g
+
+
+def square_room_ranges(beams, half_side, opening=0.0):
+    """Ranges from the centre of a square room (walls `half_side` m away) at `beams` bearings
+    from -pi, with a doorway (no return) of half-width `opening` rad straight ahead."""
+    def one(theta):
+        if abs(theta) < opening:
+            return math.inf
+        c, s = abs(math.cos(theta)), abs(math.sin(theta))
+        return min(half_side / c if c > 1e-9 else math.inf, half_side / s if s > 1e-9 else math.inf)
+
+    return [one(-math.pi + i * 2 * math.pi / beams) for i in range(beams)]
