@@ -359,3 +359,11 @@ std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circ
 }
 
 }  // namespace dynamic_gap
+
+namespace dynamic_gap {
+void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const PropagationConfig& config,
+                    PropagationWorkspace& workspace, std::vector<GapTube>& tubes) {
+  (void)workspace;
+  tubes = propagate_gaps(gaps, full_circle, config);
+}
+}  // namespace dynamic_gap

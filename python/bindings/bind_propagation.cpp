@@ -28,7 +28,9 @@ void bind_propagation(py::module_& m) {
   m.def("propagate_point", &propagate_point, py::arg("point"), py::arg("t"));
   m.def("extract_propagated_gaps", &extract_propagated_gaps, py::arg("gaps"), py::arg("t"),
         py::arg("full_circle"));
-  m.def("propagate_gaps", &propagate_gaps, py::arg("gaps"), py::arg("full_circle"),
+  m.def("propagate_gaps",
+        py::overload_cast<const std::vector<Gap>&, bool, const PropagationConfig&>(&propagate_gaps),
+        py::arg("gaps"), py::arg("full_circle"),
         py::arg("config") = PropagationConfig{});
 }
 

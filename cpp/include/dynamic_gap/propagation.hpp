@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "dynamic_gap/assignment.hpp"
 #include "dynamic_gap/gap.hpp"
 #include "dynamic_gap/gap_tube.hpp"
 
@@ -89,5 +90,61 @@ std::vector<PropagatedGap> extract_propagated_gaps(const std::vector<Gap>& gaps,
 /// @throws InvalidInput for non-finite positions or velocities.
 std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circle,
                                     const PropagationConfig& config = {});
+
+namespace propagation_detail {
+/// An obstacle arc of t = 0: from a Left point counter-clockwise to the Right point after it.
+struct ObstacleArc {
+  std::size_t left = 0, right = 0;
+  double extent0 = 0.0;  ///< its angle at t = 0 (rad)
+};
+/// What one tube follows from step to step.
+struct TubeState {
+  PropagatedGap gap;
+  bool ghost = false;  ///< its gap was left unassigned: carried as a closed gap of its points
+  long row = -1;       ///< its row in the next association
+  bool done = false;   ///< truncated at its first change
+};
+/// The gaps extracted at one time of the current step (the step's end or a bisection time).
+struct Extraction {
+  double time = 0.0;
+  std::vector<PropagatedGap> gaps;
+};
+}  // namespace propagation_detail
+
+/// @brief Every buffer propagate_gaps needs, owned by a caller that plans every cycle: once
+///        it has served as many gaps (and as many events in one step) as a new call needs,
+///        that call allocates nothing. The members are the stage's scratch, not results.
+struct PropagationWorkspace {
+  // Per point, id = 2 g + side.
+  std::vector<Vec2> position;        ///< at the time being extracted
+  std::vector<Vec2> position_step;   ///< at the current step's end
+  std::vector<Vec2> position_prev;   ///< at the previous step's end
+  std::vector<double> bearing;       ///< at the time being extracted
+  std::vector<double> bearing_step;  ///< at the current step's end (read again by the commit)
+  std::vector<Vec2> atan2_input;     ///< the position whose bearing is atan2_output
+  std::vector<double> atan2_output;
+  std::vector<std::size_t> order;  ///< ids counter-clockwise, kept between times (nearly sorted)
+  std::vector<char> in_available;
+  // The obstacle arcs of t = 0, followed continuously.
+  std::vector<propagation_detail::ObstacleArc> arcs;
+  std::vector<double> theta0, theta_prev, unwrapped_prev, extents;
+  // One step of Algorithm 1.
+  std::vector<propagation_detail::Extraction> extractions;  ///< the first `extracted` are valid
+  std::size_t extracted = 0;
+  std::vector<PropagatedGap> prev, cur, rows;
+  std::vector<propagation_detail::TubeState> state;
+  std::vector<double> cost;  ///< rows x cols, column-major
+  AssignmentWorkspace assignment_workspace;
+  Assignment assignment;
+  std::vector<GapTube> spare_tubes;  ///< tubes beyond the last call's count, kept for their capacity
+};
+
+/// @brief propagate_gaps into caller-owned tubes (resized to gaps.size(); their segment
+///        buffers are reused), with a caller-owned workspace: the same tubes, bit for bit, as
+///        the function above, which wraps this one. After a throw, tubes and workspace hold
+///        unspecified (valid) contents.
+/// @throws InvalidInput for non-finite positions or velocities.
+void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const PropagationConfig& config,
+                    PropagationWorkspace& workspace, std::vector<GapTube>& tubes);
 
 }  // namespace dynamic_gap
