@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -32,6 +32,10 @@ GapPoint propagate_point(const GapPoint& point, double t) {
 
 namespace {
 
+using propagation_detail::Extraction;
+using propagation_detail::ObstacleArc;
+using propagation_detail::TubeState;
+
 /// Counter-clockwise angle from a to b, in [0, 2pi).
 double ccw(double a, double b) {
   const double d = wrap_angle(b - a);
@@ -39,6 +43,10 @@ double ccw(double a, double b) {
 }
 
 Side side_of(std::size_t id) { return id % 2 == 0 ? Side::Right : Side::Left; }
+
+bool same_bits(const Vec2& a, const Vec2& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 2) == 0;
+}
 
 /// The flattened points of the input gaps, id = 2 g + side.
 class Points {
@@ -49,27 +57,24 @@ class Points {
   Vec2 at(std::size_t id, double t) const {
     return initial(id).position + initial(id).velocity * t;
   }
-  double bearing(std::size_t id, double t) const { return bearing_of(at(id, t)); }
-  /// Bearing of every point at t, by id. Extraction, the arc test and the unwrapping all
-  /// read bearings at one t; computing them once per t instead of per use removed most of
-  /// the atan2 calls of the stage (the same function of the same input: same values).
-  std::vector<double> bearings(double t) const {
-    std::vector<double> b(size());
-    for (std::size_t id = 0; id < size(); ++id) b[id] = bearing(id, t);
-    return b;
-  }
 
-  /// Ids sorted counter-clockwise by bearing in [-pi, pi) (b: bearings()); Left first at
-  /// equal bearings.
-  std::vector<std::size_t> sorted(const std::vector<double>& b) const {
-    std::vector<std::size_t> order(size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-      if (b[x] != b[y]) return b[x] < b[y];
-      if (side_of(x) != side_of(y)) return side_of(x) == Side::Left;
-      return x < y;
-    });
-    return order;
+  /// Position and bearing of every point at t, by id. Extraction, the arc test and the
+  /// unwrapping all read bearings at one t, so they are computed once per t; and atan2, most
+  /// of the stage's time, runs only for a point whose position differs bit for bit from
+  /// that of its last call (w.atan2_input, kept across calls): a static point's bearing is
+  /// computed once. The same function of the same input: the same values as before.
+  void evaluate(double t, PropagationWorkspace& w, std::vector<Vec2>& position,
+                std::vector<double>& bearing) const {
+    position.resize(size());
+    bearing.resize(size());
+    for (std::size_t id = 0; id < size(); ++id) {
+      position[id] = at(id, t);
+      if (!same_bits(position[id], w.atan2_input[id])) {
+        w.atan2_input[id] = position[id];
+        w.atan2_output[id] = bearing_of(position[id]);
+      }
+      bearing[id] = w.atan2_output[id];
+    }
   }
 
   Gap gap(const PropagatedGap& g, double t) const {
@@ -83,6 +88,24 @@ class Points {
  private:
   const std::vector<Gap>& gaps_;
 };
+
+/// Sorts `order` (a permutation of the ids) counter-clockwise by bearing in [-pi, pi)
+/// (b: by id), Left first at equal bearings, then by id. That is a total order, so every
+/// sort gives the same permutation; insertion sort from the order of the previous time, from
+/// which it differs by a few neighbour swaps when at all, takes one comparison per point.
+void sort_by_bearing(const std::vector<double>& b, std::vector<std::size_t>& order) {
+  auto before = [&](std::size_t x, std::size_t y) {
+    if (b[x] != b[y]) return b[x] < b[y];
+    if (side_of(x) != side_of(y)) return side_of(x) == Side::Left;
+    return x < y;
+  };
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const std::size_t id = order[i];
+    std::size_t k = i;
+    for (; k > 0 && before(id, order[k - 1]); --k) order[k] = order[k - 1];
+    order[k] = id;
+  }
+}
 
 bool same_ungap(const GapPoint& a, const GapPoint& b) {
   return a.ungap_id >= 0 && a.ungap_id == b.ungap_id;
@@ -103,21 +126,20 @@ bool same_ungap(const GapPoint& a, const GapPoint& b) {
 /// the mirrored scan gave the two open gaps R0 L3 and R4 L5 only; the closed-loop mirror test
 /// caught the difference (see the propagation tests). Where nothing has crossed, and where
 /// one gap's ends have crossed, both readings give the same gaps.
-std::vector<PropagatedGap> extract(const Points& pts, const std::vector<double>& bearings,
-                                   bool full_circle) {
-  const std::vector<std::size_t> order = pts.sorted(bearings);
+void extract(const Points& pts, const std::vector<std::size_t>& order, bool full_circle,
+             std::vector<char>& in_available, std::vector<PropagatedGap>& out) {
   const std::size_t n = order.size();
-  std::vector<PropagatedGap> out;
-  if (n < 2) return out;
+  out.clear();
+  if (n < 2) return;
   const std::size_t pairs = full_circle ? n : n - 1;  // neighbours (k, k + 1), circularly
   auto pairable = [&](std::size_t k, Side first) {
     const std::size_t a = order[k], b = order[(k + 1) % n];
     return side_of(a) == first && side_of(b) != first && !same_ungap(pts.initial(a), pts.initial(b));
   };
-  std::vector<bool> in_available(n, false);
+  in_available.assign(n, 0);
   for (std::size_t k = 0; k < pairs; ++k) {
     if (!pairable(k, Side::Right)) continue;
-    in_available[k] = in_available[(k + 1) % n] = true;
+    in_available[k] = in_available[(k + 1) % n] = 1;
     out.push_back({order[k], order[(k + 1) % n], true});
   }
   for (std::size_t k = 0; k < pairs; ++k) {
@@ -125,7 +147,6 @@ std::vector<PropagatedGap> extract(const Points& pts, const std::vector<double>&
     if (in_available[k] || in_available[next] || !pairable(k, Side::Left)) continue;
     out.push_back({order[next], order[k], false});
   }
-  return out;
 }
 
 /// Obstacle arcs of t = 0 (from the Left point of a gap counter-clockwise to the Right point
@@ -141,80 +162,81 @@ std::vector<PropagatedGap> extract(const Points& pts, const std::vector<double>&
 /// inside an obstacle arc is therefore reported closed. The test is on bearings only, like
 /// Algorithm 2 itself: a gap that moves entirely into the bearing range of an obstacle
 /// arc is read closed even when it passes in front of that obstacle (conservative).
+///
+/// Its state lives in the workspace (arcs, theta0, theta_prev, unwrapped_prev, extents).
 class ObstacleArcs {
  public:
-  ObstacleArcs(const Points& pts, bool full_circle) : pts_(pts) {
-    const std::vector<double> b0 = pts.bearings(0.0);
-    const std::vector<std::size_t> order = pts.sorted(b0);
+  /// w.bearing and w.order: the bearings at t = 0 and their sorted order.
+  ObstacleArcs(PropagationWorkspace& w, bool full_circle) : w_(w) {
+    const std::vector<double>& b0 = w.bearing;
+    const std::vector<std::size_t>& order = w.order;
     const std::size_t n = order.size();
     const std::size_t pairs = n < 2 ? 0 : (full_circle ? n : n - 1);
+    w.arcs.clear();
     for (std::size_t k = 0; k < pairs; ++k) {
       const std::size_t l = order[k], r = order[(k + 1) % n];
       if (side_of(l) == Side::Left && side_of(r) == Side::Right) {
-        arcs_.push_back({l, r, ccw(b0[l], b0[r])});
+        w.arcs.push_back({l, r, ccw(b0[l], b0[r])});
       }
     }
-    theta_prev_ = b0;
-    theta0_ = theta_prev_;
-    unwrapped_prev_ = theta_prev_;
+    w.theta_prev.assign(b0.begin(), b0.end());
+    w.theta0.assign(b0.begin(), b0.end());
+    w.unwrapped_prev.assign(b0.begin(), b0.end());
   }
 
   /// Bearing of the point at t, unwrapped from the last committed step (|change| < pi);
-  /// b: the bearings at t (Points::bearings).
+  /// b: the bearings at t (Points::evaluate).
   double unwrapped(std::size_t id, const std::vector<double>& b) const {
-    return unwrapped_prev_[id] + wrap_angle(b[id] - theta_prev_[id]);
+    return w_.unwrapped_prev[id] + wrap_angle(b[id] - w_.theta_prev[id]);
   }
 
-  /// Extent of every arc at the time of the bearings b (the argument of covers).
-  std::vector<double> extents(const std::vector<double>& b) const {
-    std::vector<double> e(arcs_.size());
-    for (std::size_t i = 0; i < arcs_.size(); ++i) {
-      const Arc& a = arcs_[i];
-      e[i] = a.extent0 + (unwrapped(a.right, b) - theta0_[a.right]) -
-             (unwrapped(a.left, b) - theta0_[a.left]);
+  /// Extent of every arc at the time of the bearings b, for covers.
+  void update_extents(const std::vector<double>& b) {
+    w_.extents.resize(w_.arcs.size());
+    for (std::size_t i = 0; i < w_.arcs.size(); ++i) {
+      const ObstacleArc& a = w_.arcs[i];
+      w_.extents[i] = a.extent0 + (unwrapped(a.right, b) - w_.theta0[a.right]) -
+                      (unwrapped(a.left, b) - w_.theta0[a.left]);
     }
-    return e;
   }
 
-  /// True when an arc covers the bearing; b: bearings, e: extents(b), of one time.
-  bool covers(double bearing, const std::vector<double>& b, const std::vector<double>& e) const {
-    for (std::size_t i = 0; i < arcs_.size(); ++i) {
+  /// True when an arc covers the bearing; b: the bearings of update_extents' time.
+  bool covers(double bearing, const std::vector<double>& b) const {
+    const std::vector<double>& e = w_.extents;
+    for (std::size_t i = 0; i < w_.arcs.size(); ++i) {
       if (e[i] >= kTwoPi) return true;
-      if (e[i] > 0.0 && ccw(b[arcs_[i].left], bearing) < e[i]) return true;
+      if (e[i] > 0.0 && ccw(b[w_.arcs[i].left], bearing) < e[i]) return true;
     }
     return false;
   }
 
-  /// Moves the unwrapping reference to time t (call once per step, in order).
-  void commit(double t) {
-    const std::vector<double> b = pts_.bearings(t);
-    for (std::size_t id = 0; id < pts_.size(); ++id) {
-      unwrapped_prev_[id] = unwrapped(id, b);
-      theta_prev_[id] = b[id];
+  /// Moves the unwrapping reference to the time of the bearings b (call once per step, in
+  /// order).
+  void commit(const std::vector<double>& b) {
+    for (std::size_t id = 0; id < b.size(); ++id) {
+      w_.unwrapped_prev[id] = unwrapped(id, b);
+      w_.theta_prev[id] = b[id];
     }
   }
 
  private:
-  struct Arc {
-    std::size_t left, right;
-    double extent0;
-  };
-  const Points& pts_;
-  std::vector<Arc> arcs_;
-  std::vector<double> theta0_, theta_prev_, unwrapped_prev_;
+  PropagationWorkspace& w_;
 };
 
-std::vector<PropagatedGap> extract_checked(const Points& pts, double t, bool full_circle,
-                                           const ObstacleArcs& arcs) {
-  const std::vector<double> b = pts.bearings(t);
-  std::vector<PropagatedGap> gaps = extract(pts, b, full_circle);
-  const std::vector<double> e = arcs.extents(b);  // once per time, not per gap
-  for (PropagatedGap& g : gaps) {
+/// The gaps at t (Algorithm 2 with the arc test) into `out`; the positions and bearings at
+/// t are left in `position` and `bearing`.
+void extract_checked(const Points& pts, double t, bool full_circle, ObstacleArcs& arcs,
+                     PropagationWorkspace& w, std::vector<Vec2>& position,
+                     std::vector<double>& bearing, std::vector<PropagatedGap>& out) {
+  pts.evaluate(t, w, position, bearing);
+  sort_by_bearing(bearing, w.order);
+  extract(pts, w.order, full_circle, w.in_available, out);
+  arcs.update_extents(bearing);  // once per time, not per gap
+  for (PropagatedGap& g : out) {
     if (!g.available) continue;
-    const double br = b[g.right], bl = b[g.left];
-    if (arcs.covers(br + 0.5 * ccw(br, bl), b, e)) g.available = false;
+    const double br = bearing[g.right], bl = bearing[g.left];
+    if (arcs.covers(br + 0.5 * ccw(br, bl), bearing)) g.available = false;
   }
-  return gaps;
 }
 
 bool same(const PropagatedGap& a, const PropagatedGap& b) {
@@ -225,18 +247,28 @@ bool contains(const std::vector<PropagatedGap>& gaps, const PropagatedGap& g) {
   return std::any_of(gaps.begin(), gaps.end(), [&](const PropagatedGap& x) { return same(x, g); });
 }
 
-double association_cost(const Points& pts, const PropagatedGap& prev, double t_prev,
-                        const PropagatedGap& cur, double t_cur) {
-  return (pts.at(prev.left, t_prev) - pts.at(cur.left, t_cur)).squaredNorm() +
-         (pts.at(prev.right, t_prev) - pts.at(cur.right, t_cur)).squaredNorm();
+/// n tubes, each with no segment, buffers kept: tubes beyond n are parked in `spare`, and
+/// new ones taken from it, so that a call with fewer gaps does not cost the next one its
+/// segment buffers.
+void reset_tubes(std::size_t n, std::vector<GapTube>& tubes, std::vector<GapTube>& spare) {
+  while (tubes.size() > n) {
+    spare.push_back(std::move(tubes.back()));
+    tubes.pop_back();
+  }
+  while (tubes.size() < n) {
+    if (spare.empty()) {
+      tubes.emplace_back();
+    } else {
+      tubes.push_back(std::move(spare.back()));
+      spare.pop_back();
+    }
+  }
+  for (std::size_t g = 0; g < n; ++g) {
+    tubes[g].segments.clear();
+    tubes[g].source = g;
+    tubes[g].truncated = false;
+  }
 }
-
-struct TubeState {
-  PropagatedGap gap;
-  bool ghost = false;  // its gap was left unassigned: carried as a closed gap of its points
-  long row = -1;       // its row in the next association
-  bool done = false;   // truncated at its first change
-};
 
 }  // namespace
 
@@ -244,11 +276,28 @@ std::vector<PropagatedGap> extract_propagated_gaps(const std::vector<Gap>& gaps,
                                                    bool full_circle) {
   require_input(std::isfinite(t), "t", "finite", t);
   const Points pts(gaps);
-  return extract(pts, pts.bearings(t), full_circle);
+  PropagationWorkspace w;
+  w.atan2_input.assign(pts.size(), Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+  w.atan2_output.assign(pts.size(), 0.0);
+  pts.evaluate(t, w, w.position, w.bearing);
+  w.order.resize(pts.size());
+  std::iota(w.order.begin(), w.order.end(), std::size_t{0});
+  sort_by_bearing(w.bearing, w.order);
+  std::vector<PropagatedGap> out;
+  extract(pts, w.order, full_circle, w.in_available, out);
+  return out;
 }
 
 std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circle,
                                     const PropagationConfig& config) {
+  PropagationWorkspace workspace;
+  std::vector<GapTube> tubes;
+  propagate_gaps(gaps, full_circle, config, workspace, tubes);
+  return tubes;
+}
+
+void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const PropagationConfig& config,
+                    PropagationWorkspace& w, std::vector<GapTube>& tubes) {
   config.validate();
   for (std::size_t g = 0; g < gaps.size(); ++g) {
     for (Side s : kSides) {
@@ -259,64 +308,87 @@ std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circ
   }
   const Points pts(gaps);
   const std::size_t n = gaps.size();
-  std::vector<GapTube> tubes(n);
-  std::vector<TubeState> state(n);
-  std::vector<PropagatedGap> prev(n);  // G_{k-1}; at t = 0 the manipulated gaps themselves
+  reset_tubes(n, tubes, w.spare_tubes);
+  w.state.assign(n, TubeState{});
+  w.prev.resize(n);  // G_{k-1}; at t = 0 the manipulated gaps themselves
   for (std::size_t g = 0; g < n; ++g) {
-    tubes[g].source = g;
     tubes[g].segments.push_back({gaps[g], 0.0, 0.0, true});
-    prev[g] = {2 * g, 2 * g + 1, true};
-    state[g].gap = prev[g];
-    state[g].row = static_cast<long>(g);
+    w.prev[g] = {2 * g, 2 * g + 1, true};
+    w.state[g].gap = w.prev[g];
+    w.state[g].row = static_cast<long>(g);
   }
-  if (n == 0) return tubes;
+  if (n == 0) return;
 
-  ObstacleArcs arcs(pts, full_circle);
+  // Entries of earlier calls stay valid: atan2 of the same position is the same bearing.
+  w.atan2_input.resize(pts.size(), Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+  w.atan2_output.resize(pts.size(), 0.0);
+  pts.evaluate(0.0, w, w.position_prev, w.bearing);
+  w.order.resize(pts.size());
+  std::iota(w.order.begin(), w.order.end(), std::size_t{0});
+  sort_by_bearing(w.bearing, w.order);
+  ObstacleArcs arcs(w, full_circle);
+
   const auto steps = static_cast<std::size_t>(std::ceil(config.horizon / config.step - 1e-9));
   double t_prev = 0.0;
   for (std::size_t k = 1; k <= steps; ++k) {
     const double t = std::min(static_cast<double>(k) * config.step, config.horizon);
     // Extractions of this step by time: the bisections of tubes that change in the same step
     // start from the same interval and share their first midpoints (and all of them end at
-    // t), so each time is extracted once. Valid until arcs.commit below.
-    std::deque<std::pair<double, std::vector<PropagatedGap>>> extracted;
+    // t), so each time is extracted once. The first is at t, whose positions and bearings
+    // are kept (position_step, bearing_step) for the association and the commit. Valid
+    // until arcs.commit below.
+    w.extracted = 0;
     auto extracted_at = [&](double tm) -> const std::vector<PropagatedGap>& {
-      for (const auto& [time, gaps_at] : extracted) {
-        if (time == tm) return gaps_at;
+      for (std::size_t i = 0; i < w.extracted; ++i) {
+        if (w.extractions[i].time == tm) return w.extractions[i].gaps;
       }
-      extracted.emplace_back(tm, extract_checked(pts, tm, full_circle, arcs));
-      return extracted.back().second;
+      if (w.extracted == w.extractions.size()) w.extractions.emplace_back();
+      Extraction& e = w.extractions[w.extracted];
+      e.time = tm;
+      const bool at_step = w.extracted == 0;
+      extract_checked(pts, tm, full_circle, arcs, w, at_step ? w.position_step : w.position,
+                      at_step ? w.bearing_step : w.bearing, e.gaps);
+      ++w.extracted;
+      return e.gaps;
     };
-    const std::vector<PropagatedGap> cur = extracted_at(t);
+    w.cur = extracted_at(t);
 
     // Rows: every gap of the previous step, plus the closed stand-ins of tubes whose gap
     // was left unassigned.
-    std::vector<PropagatedGap> rows = prev;
-    for (TubeState& s : state) {
+    w.rows.assign(w.prev.begin(), w.prev.end());
+    for (TubeState& s : w.state) {
       if (!s.done && s.ghost) {
-        s.row = static_cast<long>(rows.size());
-        rows.push_back(s.gap);
+        s.row = static_cast<long>(w.rows.size());
+        w.rows.push_back(s.gap);
       }
     }
-    std::vector<long> row_to_col(rows.size(), -1);
-    if (!cur.empty()) {
-      Eigen::MatrixXd cost(rows.size(), cur.size());
-      for (std::size_t i = 0; i < rows.size(); ++i) {
-        for (std::size_t j = 0; j < cur.size(); ++j) {
-          cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-              association_cost(pts, rows[i], t_prev, cur[j], t);
+    // d_ij = ||p_l,i - p_l,j||^2 + ||p_r,i - p_r,j||^2, previous positions against current.
+    const std::size_t rows = w.rows.size(), cols = w.cur.size();
+    std::vector<long>& row_to_col = w.assignment.row_to_col;
+    if (cols == 0) {
+      row_to_col.assign(rows, -1);
+    } else {
+      w.cost.resize(rows * cols);
+      for (std::size_t j = 0; j < cols; ++j) {
+        const PropagatedGap& c = w.cur[j];
+        for (std::size_t i = 0; i < rows; ++i) {
+          const PropagatedGap& r = w.rows[i];
+          w.cost[i + j * rows] = (w.position_prev[r.left] - w.position_step[c.left]).squaredNorm() +
+                                 (w.position_prev[r.right] - w.position_step[c.right]).squaredNorm();
         }
       }
-      row_to_col = solve_assignment(cost).row_to_col;
+      const Eigen::Map<const Eigen::MatrixXd> cost(w.cost.data(), static_cast<Eigen::Index>(rows),
+                                                   static_cast<Eigen::Index>(cols));
+      solve_assignment(cost, w.assignment_workspace, w.assignment);
     }
 
     for (std::size_t g = 0; g < n; ++g) {
-      TubeState& s = state[g];
+      TubeState& s = w.state[g];
       if (s.done) continue;
       const long col = row_to_col[static_cast<std::size_t>(s.row)];
       const bool ghost = col < 0;
       const PropagatedGap next =
-          ghost ? PropagatedGap{s.gap.right, s.gap.left, false} : cur[static_cast<std::size_t>(col)];
+          ghost ? PropagatedGap{s.gap.right, s.gap.left, false} : w.cur[static_cast<std::size_t>(col)];
       if (!same(next, s.gap)) {
         // The state changed within (t_prev, t]: bisect for the first time it holds. Before the
         // change the old gap is extracted (or, for a stand-in, the new one is not yet).
@@ -346,24 +418,16 @@ std::vector<GapTube> propagate_gaps(const std::vector<Gap>& gaps, bool full_circ
       s.ghost = ghost;
       s.row = col;
     }
-    prev = cur;
-    arcs.commit(t);
+    std::swap(w.prev, w.cur);
+    std::swap(w.position_prev, w.position_step);
+    arcs.commit(w.bearing_step);
     t_prev = t;
   }
   for (std::size_t g = 0; g < n; ++g) {
-    if (state[g].done) continue;
+    if (w.state[g].done) continue;
     TubeSegment& last = tubes[g].segments.back();
     last.lifespan = config.horizon - last.start;
   }
-  return tubes;
 }
 
-}  // namespace dynamic_gap
-
-namespace dynamic_gap {
-void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const PropagationConfig& config,
-                    PropagationWorkspace& workspace, std::vector<GapTube>& tubes) {
-  (void)workspace;
-  tubes = propagate_gaps(gaps, full_circle, config);
-}
 }  // namespace dynamic_gap
