@@ -34,6 +34,7 @@ namespace {
 
 using propagation_detail::Extraction;
 using propagation_detail::ObstacleArc;
+using propagation_detail::StaticCover;
 using propagation_detail::TubeState;
 
 /// Counter-clockwise angle from a to b, in [0, 2pi).
@@ -61,20 +62,29 @@ class Points {
   /// Position and bearing of every point at t, by id. Extraction, the arc test and the
   /// unwrapping all read bearings at one t, so they are computed once per t; and atan2, most
   /// of the stage's time, runs only for a point whose position differs bit for bit from
-  /// that of its last call (w.atan2_input, kept across calls): a static point's bearing is
-  /// computed once. The same function of the same input: the same values as before.
+  /// that of its last call (w.atan2_input, kept across calls). The same function of the same
+  /// input: the same values as before.
   void evaluate(double t, PropagationWorkspace& w, std::vector<Vec2>& position,
                 std::vector<double>& bearing) const {
     position.resize(size());
     bearing.resize(size());
-    for (std::size_t id = 0; id < size(); ++id) {
-      position[id] = at(id, t);
-      if (!same_bits(position[id], w.atan2_input[id])) {
-        w.atan2_input[id] = position[id];
-        w.atan2_output[id] = bearing_of(position[id]);
-      }
-      bearing[id] = w.atan2_output[id];
+    for (std::size_t id = 0; id < size(); ++id) evaluate(id, t, w, position, bearing);
+  }
+  /// The same for the moving points only: a point without velocity is at p + 0 t, one
+  /// position bit for bit at every t >= 0, so the buffers keep its entries of t = 0.
+  void evaluate_moving(double t, PropagationWorkspace& w, std::vector<Vec2>& position,
+                       std::vector<double>& bearing) const {
+    for (std::size_t id : w.moving) evaluate(id, t, w, position, bearing);
+  }
+
+  void evaluate(std::size_t id, double t, PropagationWorkspace& w, std::vector<Vec2>& position,
+                std::vector<double>& bearing) const {
+    position[id] = at(id, t);
+    if (!same_bits(position[id], w.atan2_input[id])) {
+      w.atan2_input[id] = position[id];
+      w.atan2_output[id] = bearing_of(position[id]);
     }
+    bearing[id] = w.atan2_output[id];
   }
 
   Gap gap(const PropagatedGap& g, double t) const {
@@ -93,18 +103,22 @@ class Points {
 /// (b: by id), Left first at equal bearings, then by id. That is a total order, so every
 /// sort gives the same permutation; insertion sort from the order of the previous time, from
 /// which it differs by a few neighbour swaps when at all, takes one comparison per point.
-void sort_by_bearing(const std::vector<double>& b, std::vector<std::size_t>& order) {
+/// Returns whether the order changed.
+bool sort_by_bearing(const std::vector<double>& b, std::vector<std::size_t>& order) {
   auto before = [&](std::size_t x, std::size_t y) {
     if (b[x] != b[y]) return b[x] < b[y];
     if (side_of(x) != side_of(y)) return side_of(x) == Side::Left;
     return x < y;
   };
+  bool changed = false;
   for (std::size_t i = 1; i < order.size(); ++i) {
     const std::size_t id = order[i];
     std::size_t k = i;
     for (; k > 0 && before(id, order[k - 1]); --k) order[k] = order[k - 1];
     order[k] = id;
+    changed = changed || k != i;
   }
+  return changed;
 }
 
 bool same_ungap(const GapPoint& a, const GapPoint& b) {
@@ -182,6 +196,34 @@ class ObstacleArcs {
     w.theta_prev.assign(b0.begin(), b0.end());
     w.theta0.assign(b0.begin(), b0.end());
     w.unwrapped_prev.assign(b0.begin(), b0.end());
+    // A static point's bearing never changes, so its unwrapped bearing stays its bearing of
+    // t = 0 (+ wrap_angle(0) = +0 each step) and a static arc keeps extent0: only the moving
+    // arcs are updated, and a static gap's test against the static arcs is made once.
+    w.moving_arcs.clear();
+    w.static_arcs.clear();
+    for (std::size_t i = 0; i < w.arcs.size(); ++i) {
+      const bool moves = w.moves[w.arcs[i].left] || w.moves[w.arcs[i].right];
+      (moves ? w.moving_arcs : w.static_arcs).push_back(i);
+    }
+    w.extents.resize(w.arcs.size());
+    for (std::size_t i = 0; i < w.arcs.size(); ++i) update_extent(i, b0);
+    w.static_cover.assign(w.theta0.size(), StaticCover{});
+  }
+
+  void update_extent(std::size_t i, const std::vector<double>& b) {
+    const ObstacleArc& a = w_.arcs[i];
+    w_.extents[i] = a.extent0 + (unwrapped(a.right, b) - w_.theta0[a.right]) -
+                    (unwrapped(a.left, b) - w_.theta0[a.left]);
+  }
+
+  /// True when one of the arcs `which` covers the bearing.
+  bool covers(double bearing, const std::vector<double>& b, const std::vector<std::size_t>& which) const {
+    const std::vector<double>& e = w_.extents;
+    for (std::size_t i : which) {
+      if (e[i] >= kTwoPi) return true;
+      if (e[i] > 0.0 && ccw(b[w_.arcs[i].left], bearing) < e[i]) return true;
+    }
+    return false;
   }
 
   /// Bearing of the point at t, unwrapped from the last committed step (|change| < pi);
@@ -192,28 +234,26 @@ class ObstacleArcs {
 
   /// Extent of every arc at the time of the bearings b, for covers.
   void update_extents(const std::vector<double>& b) {
-    w_.extents.resize(w_.arcs.size());
-    for (std::size_t i = 0; i < w_.arcs.size(); ++i) {
-      const ObstacleArc& a = w_.arcs[i];
-      w_.extents[i] = a.extent0 + (unwrapped(a.right, b) - w_.theta0[a.right]) -
-                      (unwrapped(a.left, b) - w_.theta0[a.left]);
-    }
+    for (std::size_t i : w_.moving_arcs) update_extent(i, b);
   }
 
-  /// True when an arc covers the bearing; b: the bearings of update_extents' time.
-  bool covers(double bearing, const std::vector<double>& b) const {
-    const std::vector<double>& e = w_.extents;
-    for (std::size_t i = 0; i < w_.arcs.size(); ++i) {
-      if (e[i] >= kTwoPi) return true;
-      if (e[i] > 0.0 && ccw(b[w_.arcs[i].left], bearing) < e[i]) return true;
+  /// True when the middle bearing of the available gap g lies inside an arc; b: the
+  /// bearings of update_extents' time.
+  bool covers(const PropagatedGap& g, const std::vector<double>& b) const {
+    const double br = b[g.right], bl = b[g.left];
+    const double middle = br + 0.5 * ccw(br, bl);
+    if (w_.moves[g.right] || w_.moves[g.left]) {
+      return covers(middle, b, w_.static_arcs) || covers(middle, b, w_.moving_arcs);
     }
-    return false;
+    StaticCover& c = w_.static_cover[g.right];
+    if (!c.known || c.left != g.left) c = {g.left, true, covers(middle, b, w_.static_arcs)};
+    return c.covered || covers(middle, b, w_.moving_arcs);
   }
 
   /// Moves the unwrapping reference to the time of the bearings b (call once per step, in
-  /// order).
+  /// order); a static point's would stay as it is.
   void commit(const std::vector<double>& b) {
-    for (std::size_t id = 0; id < b.size(); ++id) {
+    for (std::size_t id : w_.moving) {
       w_.unwrapped_prev[id] = unwrapped(id, b);
       w_.theta_prev[id] = b[id];
     }
@@ -228,14 +268,16 @@ class ObstacleArcs {
 void extract_checked(const Points& pts, double t, bool full_circle, ObstacleArcs& arcs,
                      PropagationWorkspace& w, std::vector<Vec2>& position,
                      std::vector<double>& bearing, std::vector<PropagatedGap>& out) {
-  pts.evaluate(t, w, position, bearing);
-  sort_by_bearing(bearing, w.order);
-  extract(pts, w.order, full_circle, w.in_available, out);
+  pts.evaluate_moving(t, w, position, bearing);
+  if (sort_by_bearing(bearing, w.order)) w.order_changed = true;
+  if (w.order_changed) {  // Algorithm 2 reads the order only
+    extract(pts, w.order, full_circle, w.in_available, w.raw);
+    w.order_changed = false;
+  }
+  out.assign(w.raw.begin(), w.raw.end());
   arcs.update_extents(bearing);  // once per time, not per gap
   for (PropagatedGap& g : out) {
-    if (!g.available) continue;
-    const double br = bearing[g.right], bl = bearing[g.left];
-    if (arcs.covers(br + 0.5 * ccw(br, bl), bearing)) g.available = false;
+    if (g.available && arcs.covers(g, bearing)) g.available = false;
   }
 }
 
@@ -245,6 +287,67 @@ bool same(const PropagatedGap& a, const PropagatedGap& b) {
 
 bool contains(const std::vector<PropagatedGap>& gaps, const PropagatedGap& g) {
   return std::any_of(gaps.begin(), gaps.end(), [&](const PropagatedGap& x) { return same(x, g); });
+}
+
+bool same(const std::vector<PropagatedGap>& a, const std::vector<PropagatedGap>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                            [](const PropagatedGap& x, const PropagatedGap& y) { return same(x, y); });
+}
+
+/// d_ij = ||p_l,i - p_l,j||^2 + ||p_r,i - p_r,j||^2 of a row (positions at t_prev) and a
+/// column (positions at t).
+double association_cost(const PropagationWorkspace& w, const PropagatedGap& row,
+                        const PropagatedGap& col) {
+  return (w.position_prev[row.left] - w.position_step[col.left]).squaredNorm() +
+         (w.position_prev[row.right] - w.position_step[col.right]).squaredNorm();
+}
+
+/// True when the assignment of the step certainly matches every gap to itself, without
+/// solving it: the gaps are those of the previous step, in the same order (rows w.rows =
+/// those gaps, then any stand-ins; columns w.cur), and every gap's own cost d_jj is below
+/// the cost of each earlier other gap and not above that of any later one, in its row when
+/// the matrix is square, in its column when stand-ins make it tall. solve_assignment adds
+/// the rows (of the transpose when tall) in order, and with all potentials still 0 gives
+/// each the first column of least cost in its first scan: gap j to gap j, stand-ins
+/// unmatched, as it would return. A static gap (both points without velocity) has d_jj = 0
+/// and costs to the other static gaps that do not change within a call (static_pairs_
+/// distinct, checked once per list), so a step of a mostly static scene costs O(gaps x
+/// moving gaps), not a matrix and a solve.
+bool identity_assignment(PropagationWorkspace& w) {
+  const std::vector<PropagatedGap>& gaps = w.cur;
+  const std::size_t n = gaps.size(), rows = w.rows.size();
+  auto is_static = [&](const PropagatedGap& g) { return !w.moves[g.left] && !w.moves[g.right]; };
+  if (!w.costs_finite) return false;  // the solver names a non-finite cost: let it
+  if (!w.static_pairs_known) {
+    w.static_pairs_distinct = true;
+    for (std::size_t i = 0; i < n && w.static_pairs_distinct; ++i) {
+      if (!is_static(gaps[i])) continue;
+      for (std::size_t j = 0; j < i; ++j) {
+        // d_ij = d_ji bit for bit (the same squares, summed in the same order)
+        if (is_static(gaps[j]) && !(association_cost(w, gaps[i], gaps[j]) > 0.0)) {
+          w.static_pairs_distinct = false;
+          break;
+        }
+      }
+    }
+    w.static_pairs_known = true;
+  }
+  if (!w.static_pairs_distinct) return false;
+  const bool tall = rows > n;
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool own_static = is_static(gaps[j]);
+    const double own = association_cost(w, gaps[j], gaps[j]);  // 0 when static
+    // The others of gap j: the other columns of its row (square), or the other rows of its
+    // column (tall), stand-ins included.
+    for (std::size_t k = 0; k < (tall ? rows : n); ++k) {
+      if (k == j) continue;
+      const PropagatedGap& other = tall ? w.rows[k] : gaps[k];
+      if (own_static && (k > j || (k < n && is_static(other)))) continue;  // >= 0, or checked
+      const double d = tall ? association_cost(w, other, gaps[j]) : association_cost(w, gaps[j], other);
+      if (k < j ? !(own < d) : !(own <= d)) return false;
+    }
+  }
+  return true;
 }
 
 /// n tubes, each with no segment, buffers kept: tubes beyond n are parked in `spare`, and
@@ -322,10 +425,27 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
   // Entries of earlier calls stay valid: atan2 of the same position is the same bearing.
   w.atan2_input.resize(pts.size(), Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
   w.atan2_output.resize(pts.size(), 0.0);
+  w.moving.clear();
+  w.moves.assign(pts.size(), 0);
+  double reach = 0.0;  // bound on every coordinate over the horizon
+  for (std::size_t id = 0; id < pts.size(); ++id) {
+    const GapPoint& p = pts.initial(id);
+    if (p.velocity.x() != 0.0 || p.velocity.y() != 0.0) {
+      w.moving.push_back(id);
+      w.moves[id] = 1;
+    }
+    reach = std::max(reach, p.position.cwiseAbs().maxCoeff() + p.velocity.cwiseAbs().maxCoeff() * config.horizon);
+  }
+  w.costs_finite = reach < 1e150;  // a cost is 4 squares of differences of coordinates
+  w.static_pairs_known = false;
   pts.evaluate(0.0, w, w.position_prev, w.bearing);
+  w.position.assign(w.position_prev.begin(), w.position_prev.end());
+  w.position_step.assign(w.position_prev.begin(), w.position_prev.end());
+  w.bearing_step.assign(w.bearing.begin(), w.bearing.end());
   w.order.resize(pts.size());
   std::iota(w.order.begin(), w.order.end(), std::size_t{0});
   sort_by_bearing(w.bearing, w.order);
+  w.order_changed = true;
   ObstacleArcs arcs(w, full_circle);
 
   const auto steps = static_cast<std::size_t>(std::ceil(config.horizon / config.step - 1e-9));
@@ -362,7 +482,16 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
         w.rows.push_back(s.gap);
       }
     }
-    // d_ij = ||p_l,i - p_l,j||^2 + ||p_r,i - p_r,j||^2, previous positions against current.
+    const bool same_gaps = same(w.cur, w.prev);
+    if (same_gaps && identity_assignment(w)) {
+      // Every gap is assigned to itself and every stand-in stays one: no tube changes (the
+      // stand-ins' rows are numbered again in the next step).
+      std::swap(w.position_prev, w.position_step);
+      arcs.commit(w.bearing_step);
+      t_prev = t;
+      continue;
+    }
+    if (!same_gaps) w.static_pairs_known = false;  // for the list that `prev` becomes
     const std::size_t rows = w.rows.size(), cols = w.cur.size();
     std::vector<long>& row_to_col = w.assignment.row_to_col;
     if (cols == 0) {
@@ -370,11 +499,8 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
     } else {
       w.cost.resize(rows * cols);
       for (std::size_t j = 0; j < cols; ++j) {
-        const PropagatedGap& c = w.cur[j];
         for (std::size_t i = 0; i < rows; ++i) {
-          const PropagatedGap& r = w.rows[i];
-          w.cost[i + j * rows] = (w.position_prev[r.left] - w.position_step[c.left]).squaredNorm() +
-                                 (w.position_prev[r.right] - w.position_step[c.right]).squaredNorm();
+          w.cost[i + j * rows] = association_cost(w, w.rows[i], w.cur[j]);
         }
       }
       const Eigen::Map<const Eigen::MatrixXd> cost(w.cost.data(), static_cast<Eigen::Index>(rows),

@@ -109,13 +109,22 @@ struct Extraction {
   double time = 0.0;
   std::vector<PropagatedGap> gaps;
 };
+/// Whether the static obstacle arcs cover the middle of a static gap (right id -> left id).
+struct StaticCover {
+  std::size_t left = 0;
+  bool known = false;
+  bool covered = false;
+};
 }  // namespace propagation_detail
 
 /// @brief Every buffer propagate_gaps needs, owned by a caller that plans every cycle: once
 ///        it has served as many gaps (and as many events in one step) as a new call needs,
 ///        that call allocates nothing. The members are the stage's scratch, not results.
 struct PropagationWorkspace {
-  // Per point, id = 2 g + side.
+  // Per point, id = 2 g + side. A point without velocity is at one position (bit for bit)
+  // at every t >= 0: only the moving ones are evaluated again.
+  std::vector<std::size_t> moving;   ///< ids of the points with a velocity
+  std::vector<char> moves;           ///< by id
   std::vector<Vec2> position;        ///< at the time being extracted
   std::vector<Vec2> position_step;   ///< at the current step's end
   std::vector<Vec2> position_prev;   ///< at the previous step's end
@@ -124,16 +133,23 @@ struct PropagationWorkspace {
   std::vector<Vec2> atan2_input;     ///< the position whose bearing is atan2_output
   std::vector<double> atan2_output;
   std::vector<std::size_t> order;  ///< ids counter-clockwise, kept between times (nearly sorted)
+  bool order_changed = true;       ///< since `raw` was extracted
+  std::vector<PropagatedGap> raw;  ///< Algorithm 2 on `order`, before the arc test
   std::vector<char> in_available;
-  // The obstacle arcs of t = 0, followed continuously.
+  // The obstacle arcs of t = 0, followed continuously; a static arc keeps its extent.
   std::vector<propagation_detail::ObstacleArc> arcs;
+  std::vector<std::size_t> moving_arcs, static_arcs;  ///< indices into arcs
   std::vector<double> theta0, theta_prev, unwrapped_prev, extents;
+  std::vector<propagation_detail::StaticCover> static_cover;  ///< by Right id
   // One step of Algorithm 1.
   std::vector<propagation_detail::Extraction> extractions;  ///< the first `extracted` are valid
   std::size_t extracted = 0;
   std::vector<PropagatedGap> prev, cur, rows;
   std::vector<propagation_detail::TubeState> state;
   std::vector<double> cost;  ///< rows x cols, column-major
+  bool costs_finite = false;        ///< no cost of this call can overflow
+  bool static_pairs_known = false;  ///< static_pairs_distinct is that of the list `prev`
+  bool static_pairs_distinct = false;
   AssignmentWorkspace assignment_workspace;
   Assignment assignment;
   std::vector<GapTube> spare_tubes;  ///< tubes beyond the last call's count, kept for their capacity
