@@ -319,6 +319,10 @@ bool identity_assignment(PropagationWorkspace& w) {
   auto is_static = [&](const PropagatedGap& g) { return !w.moves[g.left] && !w.moves[g.right]; };
   if (!w.costs_finite) return false;  // the solver names a non-finite cost: let it
   if (!w.static_pairs_known) {
+    w.moving_gaps.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_static(gaps[i])) w.moving_gaps.push_back(i);
+    }
     w.static_pairs_distinct = true;
     for (std::size_t i = 0; i < n && w.static_pairs_distinct; ++i) {
       if (!is_static(gaps[i])) continue;
@@ -334,16 +338,23 @@ bool identity_assignment(PropagationWorkspace& w) {
   }
   if (!w.static_pairs_distinct) return false;
   const bool tall = rows > n;
+  // The others of gap j: the other columns of its row (square), or the other rows of its
+  // column (tall), stand-ins included.
+  auto cost_to = [&](std::size_t j, std::size_t k) {
+    return tall ? association_cost(w, w.rows[k], gaps[j]) : association_cost(w, gaps[j], gaps[k]);
+  };
   for (std::size_t j = 0; j < n; ++j) {
-    const bool own_static = is_static(gaps[j]);
     const double own = association_cost(w, gaps[j], gaps[j]);  // 0 when static
-    // The others of gap j: the other columns of its row (square), or the other rows of its
-    // column (tall), stand-ins included.
+    if (is_static(gaps[j])) {  // only the earlier moving gaps: later costs are >= 0
+      for (std::size_t k : w.moving_gaps) {
+        if (k >= j) break;
+        if (!(own < cost_to(j, k))) return false;
+      }
+      continue;
+    }
     for (std::size_t k = 0; k < (tall ? rows : n); ++k) {
       if (k == j) continue;
-      const PropagatedGap& other = tall ? w.rows[k] : gaps[k];
-      if (own_static && (k > j || (k < n && is_static(other)))) continue;  // >= 0, or checked
-      const double d = tall ? association_cost(w, other, gaps[j]) : association_cost(w, gaps[j], other);
+      const double d = cost_to(j, k);
       if (k < j ? !(own < d) : !(own <= d)) return false;
     }
   }

@@ -148,8 +148,9 @@ struct PropagationWorkspace {
   std::vector<propagation_detail::TubeState> state;
   std::vector<double> cost;  ///< rows x cols, column-major
   bool costs_finite = false;        ///< no cost of this call can overflow
-  bool static_pairs_known = false;  ///< static_pairs_distinct is that of the list `prev`
+  bool static_pairs_known = false;  ///< the two below are those of the list `prev`
   bool static_pairs_distinct = false;
+  std::vector<std::size_t> moving_gaps;  ///< indices in `prev` of the gaps with a moving point
   AssignmentWorkspace assignment_workspace;
   Assignment assignment;
   std::vector<GapTube> spare_tubes;  ///< tubes beyond the last call's count, kept for their capacity
