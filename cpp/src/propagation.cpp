@@ -148,7 +148,8 @@ void extract(const Points& pts, const std::vector<std::size_t>& order, bool full
   const std::size_t pairs = full_circle ? n : n - 1;  // neighbours (k, k + 1), circularly
   auto pairable = [&](std::size_t k, Side first) {
     const std::size_t a = order[k], b = order[(k + 1) % n];
-    return side_of(a) == first && side_of(b) != first && !same_ungap(pts.initial(a), pts.initial(b));
+    return side_of(a) == first && side_of(b) != first &&
+           !same_ungap(pts.initial(a), pts.initial(b));
   };
   in_available.assign(n, 0);
   for (std::size_t k = 0; k < pairs; ++k) {
@@ -217,7 +218,8 @@ class ObstacleArcs {
   }
 
   /// True when one of the arcs `which` covers the bearing.
-  bool covers(double bearing, const std::vector<double>& b, const std::vector<std::size_t>& which) const {
+  bool covers(double bearing, const std::vector<double>& b,
+              const std::vector<std::size_t>& which) const {
     const std::vector<double>& e = w_.extents;
     for (std::size_t i : which) {
       if (e[i] >= kTwoPi) return true;
@@ -290,8 +292,8 @@ bool contains(const std::vector<PropagatedGap>& gaps, const PropagatedGap& g) {
 }
 
 bool same(const std::vector<PropagatedGap>& a, const std::vector<PropagatedGap>& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
-                                            [](const PropagatedGap& x, const PropagatedGap& y) { return same(x, y); });
+  auto same_gap = [](const PropagatedGap& x, const PropagatedGap& y) { return same(x, y); };
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), same_gap);
 }
 
 /// d_ij = ||p_l,i - p_l,j||^2 + ||p_r,i - p_r,j||^2 of a row (positions at t_prev) and a
@@ -445,7 +447,8 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
       w.moving.push_back(id);
       w.moves[id] = 1;
     }
-    reach = std::max(reach, p.position.cwiseAbs().maxCoeff() + p.velocity.cwiseAbs().maxCoeff() * config.horizon);
+    reach = std::max(reach, p.position.cwiseAbs().maxCoeff() +
+                                p.velocity.cwiseAbs().maxCoeff() * config.horizon);
   }
   w.costs_finite = reach < 1e150;  // a cost is 4 squares of differences of coordinates
   w.static_pairs_known = false;
@@ -524,8 +527,8 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
       if (s.done) continue;
       const long col = row_to_col[static_cast<std::size_t>(s.row)];
       const bool ghost = col < 0;
-      const PropagatedGap next =
-          ghost ? PropagatedGap{s.gap.right, s.gap.left, false} : w.cur[static_cast<std::size_t>(col)];
+      const PropagatedGap next = ghost ? PropagatedGap{s.gap.right, s.gap.left, false}
+                                       : w.cur[static_cast<std::size_t>(col)];
       if (!same(next, s.gap)) {
         // The state changed within (t_prev, t]: bisect for the first time it holds. Before the
         // change the old gap is extracted (or, for a stand-in, the new one is not yet).

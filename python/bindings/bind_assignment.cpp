@@ -14,7 +14,8 @@ void bind_assignment(py::module_& m) {
       .def_readonly("row_to_col", &Assignment::row_to_col)
       .def_readonly("col_to_row", &Assignment::col_to_row)
       .def_readonly("total_cost", &Assignment::total_cost);
-  m.def("solve_assignment", py::overload_cast<const Eigen::MatrixXd&>(&solve_assignment), py::arg("cost"),
+  m.def("solve_assignment", py::overload_cast<const Eigen::MatrixXd&>(&solve_assignment),
+        py::arg("cost"),
         "Minimum-cost rectangular assignment of a (rows x cols) cost matrix.");
 }
 

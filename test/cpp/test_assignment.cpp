@@ -11,6 +11,8 @@
 
 #include "dynamic_gap/assignment.hpp"
 #include "dynamic_gap/errors.hpp"
+// Last: its malloc replacements must follow the C library's declarations (Eigen's mm_malloc.h).
+#include "allocation_counter.hpp"
 
 using namespace dynamic_gap;
 
@@ -178,5 +180,39 @@ TEST(Assignment, EmptyMatrices) {
     EXPECT_EQ(a.row_to_col, std::vector<long>(r, -1));
     EXPECT_EQ(a.col_to_row, std::vector<long>(c, -1));
     EXPECT_EQ(a.total_cost, 0.0);
+  }
+}
+
+// The workspace overload, one workspace and result reused over shapes that grow, shrink and
+// turn (tall matrices are read transposed in place): the value function's result each time,
+// and no allocation once the buffers have held the largest shape.
+TEST(Assignment, ReusedWorkspaceGivesTheValueResultWithoutAllocating) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> side(1, 7);
+  std::uniform_real_distribution<double> real(0.0, 10.0);
+  AssignmentWorkspace workspace;
+  Assignment reused;
+  std::vector<double> buffer(7 * 7);
+  for (int trial = 0; trial < 300; ++trial) {
+    const long r = side(rng), c = side(rng);
+    const bool ties = trial % 4 == 0;
+    for (long k = 0; k < r * c; ++k) buffer[k] = ties ? std::floor(real(rng) / 4) : real(rng);
+    const Eigen::Map<const Eigen::MatrixXd> cost(buffer.data(), r, c);
+    const Assignment fresh = solve_assignment(Eigen::MatrixXd(cost));
+    solve_assignment(cost, workspace, reused);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_EQ(reused.row_to_col, fresh.row_to_col);
+    EXPECT_EQ(reused.col_to_row, fresh.col_to_row);
+    EXPECT_EQ(reused.total_cost, fresh.total_cost);
+  }
+  if (!dynamic_gap::testing::kAllocationCounterAvailable) {
+    GTEST_SKIP() << "AddressSanitizer owns malloc";
+  }
+  solve_assignment(Eigen::Map<const Eigen::MatrixXd>(buffer.data(), 7, 7), workspace, reused);
+  for (auto [r, c] : {std::pair<long, long>{7, 7}, {7, 3}, {2, 7}}) {
+    const Eigen::Map<const Eigen::MatrixXd> cost(buffer.data(), r, c);
+    dynamic_gap::testing::CountedAllocations counted;
+    solve_assignment(cost, workspace, reused);
+    EXPECT_EQ(counted.count(), 0) << r << "x" << c;
   }
 }

@@ -44,7 +44,8 @@ Scene random_scene(std::mt19937& rng, int n) {
   auto velocity = [&] { return unit() < 0.35 ? Vec2(Vec2::Zero()) : Vec2(speed(), speed()); };
   long track = 0;
   for (int g = 0; g < n; ++g) {
-    GapPoint r = dynamic_gap::testing::polar_gap_point(range(), bearings[2 * g], velocity(), track++);
+    GapPoint r =
+        dynamic_gap::testing::polar_gap_point(range(), bearings[2 * g], velocity(), track++);
     if (g > 0 && unit() < 0.2) {  // shares the previous gap's Left point
       const GapPoint& l = s.gaps.back().left();
       r = dynamic_gap::testing::gap_point_at(l.position, l.velocity, track++);
@@ -55,7 +56,8 @@ Scene random_scene(std::mt19937& rng, int n) {
     }
     const GapPoint l =
         dynamic_gap::testing::polar_gap_point(range(), bearings[2 * g + 1], velocity(), track++);
-    s.gaps.push_back(dynamic_gap::testing::make_gap(r, l, unit() < 0.5 ? GapKind::Radial : GapKind::Swept));
+    const GapKind kind = unit() < 0.5 ? GapKind::Radial : GapKind::Swept;
+    s.gaps.push_back(dynamic_gap::testing::make_gap(r, l, kind));
   }
   const double choice = unit();
   if (choice < 0.15) s.config.truncate_at_first_change = true;

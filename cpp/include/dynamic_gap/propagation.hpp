@@ -153,7 +153,7 @@ struct PropagationWorkspace {
   std::vector<std::size_t> moving_gaps;  ///< indices in `prev` of the gaps with a moving point
   AssignmentWorkspace assignment_workspace;
   Assignment assignment;
-  std::vector<GapTube> spare_tubes;  ///< tubes beyond the last call's count, kept for their capacity
+  std::vector<GapTube> spare_tubes;  ///< beyond the last call's count, kept for their buffers
 };
 
 /// @brief propagate_gaps into caller-owned tubes (resized to gaps.size(); their segment
