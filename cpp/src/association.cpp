@@ -28,7 +28,8 @@ PointAssociation associate_points(const std::vector<Vec2>& previous,
                                   const std::vector<Vec2>& current,
                                   const AssociationConfig& config) {
   PointAssociation out;
-  associate_points(previous, current, config, out);
+  AssociationWorkspace workspace;
+  associate_points(previous, current, config, workspace, out);
   return out;
 }
 
@@ -46,7 +47,8 @@ void require_finite_points(const std::vector<Vec2>& points, const char* name) {
 }  // namespace
 
 void associate_points(const std::vector<Vec2>& previous, const std::vector<Vec2>& current,
-                      const AssociationConfig& config, PointAssociation& out) {
+                      const AssociationConfig& config, AssociationWorkspace& workspace,
+                      PointAssociation& out) {
   config.validate();
   const long np = static_cast<long>(previous.size()), nc = static_cast<long>(current.size());
   require_finite_points(previous, "previous");
@@ -63,7 +65,9 @@ void associate_points(const std::vector<Vec2>& previous, const std::vector<Vec2>
   // and, among those, the least total distance. When the raw optimum has every pair within
   // tau it is unchanged.
   const double out_of_gate = tau * static_cast<double>(std::min(np, nc) + 1);
-  Eigen::MatrixXd distance(np, nc), cost(np, nc);
+  workspace.distance.resize(static_cast<std::size_t>(np * nc));
+  workspace.cost.resize(static_cast<std::size_t>(np * nc));
+  Eigen::Map<Eigen::MatrixXd> distance(workspace.distance.data(), np, nc), cost(workspace.cost.data(), np, nc);
   for (long i = 0; i < np; ++i) {
     for (long j = 0; j < nc; ++j) {
       distance(i, j) = (previous[i] - current[j]).norm();
@@ -72,7 +76,8 @@ void associate_points(const std::vector<Vec2>& previous, const std::vector<Vec2>
   }
   out.previous_of_current.assign(nc, -1);
   out.distance.assign(nc, std::numeric_limits<double>::infinity());
-  const Assignment a = solve_assignment(cost);
+  solve_assignment(cost, workspace.solver, workspace.assignment);
+  const Assignment& a = workspace.assignment;
   for (long j = 0; j < nc; ++j) {
     const long i = a.col_to_row[j];
     if (i >= 0 && distance(i, j) <= tau) {

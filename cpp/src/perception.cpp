@@ -152,7 +152,7 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
     AssociationConfig gated = config_.association;
     gated.max_distance = gate_distance(config_.association, dt);
     compensate_ego_motion(w.previous, v_mid, w_mid, dt, w.compensated);
-    associate_points(w.compensated, current, gated, assoc);
+    associate_points(w.compensated, current, gated, w.association_workspace, assoc);
     for (Track& t : tracks) t.filter.predict(dt, w_mid, acc);
   } else {
     assoc.previous_of_current.assign(current.size(), -1);

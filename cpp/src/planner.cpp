@@ -236,7 +236,7 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
   for (const ManipulatedGap& m : out.manipulated) manipulated.push_back(m.gap);
   out.timings.manipulation = watch.lap();
 
-  out.tubes = propagate_gaps(manipulated, perceived.full_circle, config_.propagation);
+  propagate_gaps(manipulated, perceived.full_circle, config_.propagation, scratch_.propagation, out.tubes);
   out.timings.propagation = watch.lap();
 
   out.feasibility = evaluate_tubes(out.tubes, config_.rollout, start, waypoint, config_.feasibility);

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "dynamic_gap/assignment.hpp"
+
 #include "dynamic_gap/ego_motion.hpp"
 #include "dynamic_gap/geometry.hpp"
 
@@ -48,9 +50,18 @@ struct PointAssociation {
 PointAssociation associate_points(const std::vector<Vec2>& previous,
                                   const std::vector<Vec2>& current,
                                   const AssociationConfig& config);
-/// @brief associate_points() into `out` (its capacity reused).
+/// @brief The scratch buffers of associate_points, kept by a caller that associates every scan.
+struct AssociationWorkspace {
+  std::vector<double> distance, cost;  ///< column-major previous x current
+  AssignmentWorkspace solver;
+  Assignment assignment;
+};
+
+/// @brief associate_points() into `out` and a caller-owned workspace (no allocation once they
+///        have held as many points).
 void associate_points(const std::vector<Vec2>& previous, const std::vector<Vec2>& current,
-                      const AssociationConfig& config, PointAssociation& out);
+                      const AssociationConfig& config, AssociationWorkspace& workspace,
+                      PointAssociation& out);
 
 /// @brief Moves points seen in the previous robot frame into the current one, given the
 ///        ego twist held over dt: removes the robot's own translation and rotation.

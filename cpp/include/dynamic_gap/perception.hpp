@@ -93,6 +93,7 @@ class GapPerception {
     std::vector<std::size_t> measurement_of;           ///< per gap point, its measurement
     std::vector<long> measurement_at_beam;             ///< per beam, its measurement or -1
     PointAssociation association;
+    AssociationWorkspace association_workspace;
   };
   Scratch scratch_;
 };

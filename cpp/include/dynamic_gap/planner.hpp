@@ -249,6 +249,7 @@ class Planner {
     std::vector<std::array<long, 2>> ids;       ///< per candidate, the point tracks it was built for
     Trajectory current_now;                     ///< the tracked trajectory in the current frame
     std::optional<CurrentTrajectory> current;   ///< its re-evaluation for the switching rules
+    PropagationWorkspace propagation;
   };
   Scratch scratch_;
   const std::vector<Vec2>* remembered_ = nullptr;  ///< during plan(): its remembered obstacles
