@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dynamic_gap/errors.hpp"
 
@@ -14,13 +15,19 @@ double ccw_span(const Vec2& right, const Vec2& left) {
 }
 }  // namespace
 
-double goal_kappa(const GapPoint& right, const GapPoint& left, std::optional<Vec2> waypoint) {
+namespace {
+
+/// goal_kappa's rule; `span_out` is set to NaN when the points are unusable, or to the span
+/// when it is not in (0, pi): goal_kappa throws for both, try_place_gap_goal declines.
+std::optional<double> kappa_of(const GapPoint& right, const GapPoint& left, std::optional<Vec2> waypoint,
+                               double& span_out) {
   const Vec2& pr = right.position;
   const Vec2& pl = left.position;
-  require_input(pr.allFinite() && pl.allFinite() && pr.norm() > 0.0 && pl.norm() > 0.0,
-                "gap points", "finite and away from the robot", pr.norm());
+  span_out = std::numeric_limits<double>::quiet_NaN();
+  if (!(pr.allFinite() && pl.allFinite() && pr.norm() > 0.0 && pl.norm() > 0.0)) return std::nullopt;
   const double span = ccw_span(pr, pl);
-  require_input(span > 0.0 && span < kPi, "gap span", "in (0, pi) (reduce it first)", span);
+  span_out = span;
+  if (!(span > 0.0 && span < kPi)) return std::nullopt;
   if (!waypoint || !waypoint->allFinite() || waypoint->norm() == 0.0) return 0.5;
   const double c = ccw_span(pr, *waypoint);
   double offset = c;  // from the right point, counter-clockwise
@@ -32,12 +39,35 @@ double goal_kappa(const GapPoint& right, const GapPoint& left, std::optional<Vec
   return std::clamp(cr / (cr - cl), 0.0, 1.0);
 }
 
-GapGoal place_gap_goal(const Gap& gap, std::optional<Vec2> waypoint) {
+GapGoal combined(const Gap& gap, double kappa) {
   GapGoal g;
-  g.kappa = goal_kappa(gap.right(), gap.left(), waypoint);
+  g.kappa = kappa;
   g.position = g.kappa * gap.left().position + (1.0 - g.kappa) * gap.right().position;
   g.velocity = g.kappa * gap.left().velocity + (1.0 - g.kappa) * gap.right().velocity;
   return g;
+}
+
+}  // namespace
+
+double goal_kappa(const GapPoint& right, const GapPoint& left, std::optional<Vec2> waypoint) {
+  double span = 0.0;
+  const std::optional<double> kappa = kappa_of(right, left, waypoint, span);
+  if (kappa) return *kappa;
+  require_input(!std::isnan(span), "gap points", "finite and away from the robot",
+                right.position.norm());
+  require_input(false, "gap span", "in (0, pi) (reduce it first)", span);
+  return 0.5;  // not reached
+}
+
+GapGoal place_gap_goal(const Gap& gap, std::optional<Vec2> waypoint) {
+  return combined(gap, goal_kappa(gap.right(), gap.left(), waypoint));
+}
+
+std::optional<GapGoal> try_place_gap_goal(const Gap& gap, std::optional<Vec2> waypoint) {
+  double span = 0.0;
+  const std::optional<double> kappa = kappa_of(gap.right(), gap.left(), waypoint, span);
+  if (!kappa) return std::nullopt;
+  return combined(gap, *kappa);
 }
 
 std::optional<GapGoal> place_ungap_goal(const GapPoint& right_end, const GapPoint& left_end,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "dynamic_gap/errors.hpp"
@@ -37,6 +38,10 @@ constexpr double kSpeedEps = 1e-9;
 
 Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
 
+/// Bitwise equality (== would equate -0 and +0, whose bearings differ).
+bool same_bits(const Vec2& a, const Vec2& b) { return std::memcmp(a.data(), b.data(), sizeof(Vec2)) == 0; }
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
 /// Parallel navigation (pursuit_guidance.hpp) in vector form, for the rollout's inner loop:
 /// the same course, with the heading as a unit vector (no atan2, asin or sincos per tick:
 /// they were a tenth of the planning cycle once feasibility rolled every tube out as well).
@@ -49,8 +54,10 @@ struct Course {
 };
 
 Course pn_course(const Vec2& goal, const Vec2& goal_velocity, double speed) {
-  require_input(goal.allFinite(), "goal", "finite", goal.transpose());
-  require_input(goal_velocity.allFinite(), "goal_velocity", "finite", goal_velocity.transpose());
+  // Checked only when it fails: this runs every tick.
+  if (!goal.allFinite()) require_input(false, "goal", "finite", goal.transpose());
+  if (!goal_velocity.allFinite())
+    require_input(false, "goal_velocity", "finite", goal_velocity.transpose());
   Course out;
   const double r = goal.norm();
   const Vec2 u = goal / r;
@@ -78,11 +85,20 @@ struct Tick {
 };
 
 /// Integrates the robot through the phases of a rollout (approach, hold, pass, trail) and
-/// records trajectory points on the sample grid and at the start of every phase.
+/// records trajectory points on the sample grid and at the start of every phase into `out`
+/// (cleared first, its capacity kept), or only when and where a goal is met without `out`
+/// (a probe: all the kinematic checks need).
 class Roller {
  public:
-  Roller(const RolloutConfig& c, const std::optional<StartMotion>& start) : c_(c) {
+  Roller(const RolloutConfig& c, const std::optional<StartMotion>& start, Trajectory* out)
+      : c_(c), out_(out) {
     c_.validate();
+    if (out_) {
+      out_->points.clear();
+      out_->index = -1;
+      out_->arrival_time.reset();
+      out_->arrival_segment = -1;
+    }
     if (start) {
       require_input(start->velocity.allFinite() && std::isfinite(start->angular_velocity),
                     "start", "finite", start->velocity.transpose());
@@ -90,7 +106,7 @@ class Roller {
       velocity_ = start->velocity;  // the body frame at planning time is the planning frame
       speed_ = c_.model == RobotModel::DifferentialDrive ? start->velocity.x() : start->velocity.norm();
       yaw_rate_ = start->angular_velocity;
-      if (c_.model == RobotModel::Holonomic && speed_ > kSpeedEps) yaw_ = bearing_of(velocity_);
+      if (c_.model == RobotModel::Holonomic && speed_ > kSpeedEps) travel(velocity_);
     }
   }
 
@@ -103,7 +119,7 @@ class Roller {
   bool approach(const GapGoal& goal, double t0, double t_end, long segment = 0, bool stop = false) {
     new_phase();
     t_end = std::min(t_end, c_.horizon);
-    pass_direction_ = unit(yaw_);
+    pass_direction_ = heading_unit();
     while (t_ < t_end - kTimeEps) {
       const Vec2 rel = goal_at(goal, t0, t_) - p_;
       const double distance = rel.norm();
@@ -201,21 +217,53 @@ class Roller {
 
   /// Records that the goal of `segment` is met now.
   bool arrived(long segment) {
-    traj_.arrival_time = t_;
-    traj_.arrival_segment = segment;
+    arrival_time_ = t_;
+    arrival_segment_ = segment;
+    if (out_) {
+      out_->arrival_time = t_;
+      out_->arrival_segment = segment;
+    }
     return true;
   }
 
-  Trajectory finish(TrajectorySource source) {
+  /// When and where a goal was met (a probe's result).
+  RolloutArrival arrival() const { return {arrival_time_, arrival_segment_}; }
+
+  void finish(TrajectorySource source) {
+    if (!out_) return;
     // The unicycle's velocity is along its (new) yaw.
     if (c_.model == RobotModel::DifferentialDrive) last_velocity_ = last_velocity_.norm() * unit(yaw_);
     record(last_velocity_, true);
-    traj_.source = source;
-    return std::move(traj_);
+    out_->source = source;
   }
 
  private:
   void new_phase() { phase_start_ = true; }
+
+  /// A holonomic point heads where it travels: its yaw is the bearing of its last velocity,
+  /// taken (atan2) only when read, and again only when that velocity changed (bitwise).
+  void travel(const Vec2& velocity) {
+    if (!yaw_stale_ && same_bits(velocity, travel_)) return;
+    travel_ = velocity;
+    yaw_stale_ = true;
+  }
+  double yaw() {
+    if (yaw_stale_) {
+      yaw_ = bearing_of(travel_);
+      yaw_stale_ = false;
+    }
+    return yaw_;
+  }
+  /// unit(yaw()), the sine and cosine taken again only when the yaw changed.
+  Vec2 heading_unit() {
+    const double y = yaw();
+    if (!unit_valid_ || !same_bits(y, unit_yaw_)) {
+      unit_ = unit(y);
+      unit_yaw_ = y;
+      unit_valid_ = true;
+    }
+    return unit_;
+  }
 
   /// The next tick ends at the next sample time, t_end, or one integration step.
   double tick_length(double t_end) const {
@@ -275,8 +323,7 @@ class Roller {
 
   void advance(const Tick& cmd, double dt) {
     // The heading of a holonomic point is its direction of travel (kept while standing).
-    if (c_.model == RobotModel::Holonomic && cmd.speed > kSpeedEps)
-      yaw_ = bearing_of(cmd.velocity);
+    if (c_.model == RobotModel::Holonomic && cmd.speed > kSpeedEps) travel(cmd.velocity);
     record(cmd.velocity, phase_start_);
     phase_start_ = false;
     if (limited_ && c_.model == RobotModel::Holonomic) {
@@ -284,7 +331,9 @@ class Roller {
     } else {
       const double v = limited_ ? 0.5 * (speed_ + cmd.speed) : cmd.speed;
       const double w = limited_ ? 0.5 * (yaw_rate_ + cmd.yaw_rate) : cmd.yaw_rate;
-      if (c_.model == RobotModel::Holonomic || std::abs(w) < 1e-12) {
+      if (c_.model == RobotModel::Holonomic) {
+        p_ += v * dt * heading_unit();
+      } else if (std::abs(w) < 1e-12) {
         p_ += v * dt * unit(yaw_);
       } else {  // exact arc of a constant (v, omega)
         const double y1 = yaw_ + w * dt;
@@ -305,21 +354,30 @@ class Roller {
   /// Appends the current state with the velocity from now on, on the sample grid or when
   /// forced; a second record at the same time replaces the first (right-continuous).
   void record(const Vec2& velocity, bool force) {
+    if (!out_) return;
     const double k = std::round(t_ / c_.step);
     const bool on_grid = std::abs(t_ - k * c_.step) < kTimeEps;
     if (!on_grid && !force) return;
-    TrajectoryPoint pt{t_, p_, yaw_, velocity};
-    if (!traj_.points.empty() && std::abs(traj_.points.back().time - t_) < kTimeEps) {
-      traj_.points.back() = pt;
+    const double heading = c_.model == RobotModel::Holonomic ? yaw() : yaw_;
+    TrajectoryPoint pt{t_, p_, heading, velocity};
+    std::vector<TrajectoryPoint>& points = out_->points;
+    if (!points.empty() && std::abs(points.back().time - t_) < kTimeEps) {
+      points.back() = pt;
     } else {
-      traj_.points.push_back(pt);
+      points.push_back(pt);
     }
   }
 
   RolloutConfig c_;
+  Trajectory* out_;  ///< null for a probe
   double t_ = 0.0;
   Vec2 p_ = Vec2::Zero();
-  double yaw_ = 0.0;  ///< body yaw (unicycle) or last direction of travel (holonomic)
+  double yaw_ = 0.0;  ///< body yaw (unicycle) or last direction of travel (holonomic, see yaw())
+  Vec2 travel_ = Vec2::Zero();  ///< holonomic: the velocity whose bearing is the yaw
+  bool yaw_stale_ = false;      ///< holonomic: yaw_ is not yet the bearing of travel_
+  Vec2 unit_ = Vec2(1.0, 0.0);  ///< unit(unit_yaw_)
+  double unit_yaw_ = 0.0;
+  bool unit_valid_ = false;
   Vec2 pass_direction_ = Vec2(1.0, 0.0);  ///< unit heading of the last approach
   Vec2 last_velocity_ = Vec2::Zero();
   bool phase_start_ = true;
@@ -328,28 +386,39 @@ class Roller {
   Vec2 velocity_ = Vec2::Zero();  ///< limited: the world velocity now (m/s)
   double speed_ = 0.0;            ///< limited: the speed (unicycle: signed forward speed), m/s
   double yaw_rate_ = 0.0;         ///< limited unicycle: the yaw rate now (rad/s)
-  Trajectory traj_;
+  std::optional<double> arrival_time_;
+  long arrival_segment_ = -1;
 };
 
 }  // namespace
 
+void rollout_goal_into(const GapGoal& goal, const RolloutConfig& config, Trajectory& out,
+                       const std::optional<StartMotion>& start) {
+  Roller r(config, start, &out);
+  if (r.approach(goal, 0.0, config.horizon)) r.pass();
+  r.finish(TrajectorySource::GapTube);
+}
+
 Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config,
                         const std::optional<StartMotion>& start) {
-  Roller r(config, start);
-  if (r.approach(goal, 0.0, config.horizon)) r.pass();
-  return r.finish(TrajectorySource::GapTube);
+  Trajectory out;
+  rollout_goal_into(goal, config, out, start);
+  return out;
 }
 
 namespace {
 
-/// rollout_tube; without `pass_through` it ends where a goal is met.
-Trajectory roll_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
-                     const RolloutConfig& config, const std::optional<StartMotion>& start,
-                     bool pass_through) {
-  require_input(goals.size() == tube.segments.size(), "goals.size()",
-                "the number of tube segments (" + std::to_string(tube.segments.size()) + ")",
-                goals.size());
-  Roller r(config, start);
+/// rollout_tube into `out` (a probe without it); without `pass_through` it ends where a goal
+/// is met.
+RolloutArrival roll_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
+                         const RolloutConfig& config, const std::optional<StartMotion>& start,
+                         bool pass_through, Trajectory* out) {
+  if (goals.size() != tube.segments.size()) {
+    require_input(false, "goals.size()",
+                  "the number of tube segments (" + std::to_string(tube.segments.size()) + ")",
+                  goals.size());
+  }
+  Roller r(config, start, out);
   const std::size_t n = tube.segments.size();
   for (std::size_t i = 0; i < n && !r.at_horizon(); ++i) {
     const TubeSegment& seg = tube.segments[i];
@@ -369,8 +438,25 @@ Trajectory roll_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
       break;
     }
   }
-  return r.finish(TrajectorySource::GapTube);
+  r.finish(TrajectorySource::GapTube);
+  return r.arrival();
 }
+
+}  // namespace
+
+bool place_tube_goals(const GapTube& tube, std::optional<Vec2> waypoint,
+                      std::vector<GapGoal>& goals) {
+  goals.assign(tube.segments.size(), GapGoal{});
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    if (!tube.segments[i].available) continue;
+    const std::optional<GapGoal> g = try_place_gap_goal(tube.segments[i].gap, waypoint);
+    if (!g) return false;
+    goals[i] = *g;
+  }
+  return true;
+}
+
+namespace {
 
 std::vector<GapGoal> tube_goals(const GapTube& tube, std::optional<Vec2> waypoint) {
   std::vector<GapGoal> goals(tube.segments.size());
@@ -381,41 +467,100 @@ std::vector<GapGoal> tube_goals(const GapTube& tube, std::optional<Vec2> waypoin
 
 }  // namespace
 
+void rollout_tube_into(const GapTube& tube, const std::vector<GapGoal>& goals,
+                       const RolloutConfig& config, Trajectory& out,
+                       const std::optional<StartMotion>& start) {
+  roll_tube(tube, goals, config, start, true, &out);
+}
+
 Trajectory rollout_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
                         const RolloutConfig& config, const std::optional<StartMotion>& start) {
-  return roll_tube(tube, goals, config, start, true);
+  Trajectory out;
+  roll_tube(tube, goals, config, start, true, &out);
+  return out;
 }
 
 Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
                         std::optional<Vec2> waypoint, const std::optional<StartMotion>& start) {
-  return roll_tube(tube, tube_goals(tube, waypoint), config, start, true);
+  Trajectory out;
+  roll_tube(tube, tube_goals(tube, waypoint), config, start, true, &out);
+  return out;
 }
 
 Trajectory rollout_tube_to_goal(const GapTube& tube, const RolloutConfig& config,
                                 std::optional<Vec2> waypoint, const StartMotion& start) {
-  return roll_tube(tube, tube_goals(tube, waypoint), config, start, false);
+  Trajectory out;
+  roll_tube(tube, tube_goals(tube, waypoint), config, start, false, &out);
+  return out;
+}
+
+RolloutArrival tube_arrival(const GapTube& tube, const std::vector<GapGoal>& goals,
+                            const RolloutConfig& config, const StartMotion& start) {
+  return roll_tube(tube, goals, config, start, false, nullptr);
+}
+
+void rollout_ungap_into(const GapGoal& ungap_goal, const RolloutConfig& config, Trajectory& out,
+                        const std::optional<StartMotion>& start) {
+  Roller r(config, start, &out);
+  if (r.approach(ungap_goal, 0.0, config.horizon)) r.trail(ungap_goal, 0.0);
+  r.finish(TrajectorySource::Ungap);
 }
 
 Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config,
                          const std::optional<StartMotion>& start) {
-  Roller r(config, start);
-  if (r.approach(ungap_goal, 0.0, config.horizon)) r.trail(ungap_goal, 0.0);
-  return r.finish(TrajectorySource::Ungap);
+  Trajectory out;
+  rollout_ungap_into(ungap_goal, config, out, start);
+  return out;
+}
+
+RolloutArrival ungap_arrival(const GapGoal& ungap_goal, const RolloutConfig& config,
+                             const StartMotion& start) {
+  Roller r(config, start, nullptr);
+  r.approach(ungap_goal, 0.0, config.horizon);  // trailing after the arrival changes nothing
+  return r.arrival();
+}
+
+namespace {
+
+RolloutArrival roll_to_rest(const Vec2& point, const RolloutConfig& config,
+                            const std::optional<StartMotion>& start, Trajectory* out) {
+  require_input(point.allFinite(), "point", "finite", point.transpose());
+  Roller r(config, start, out);
+  r.approach(GapGoal{point, Vec2::Zero(), 0.5}, 0.0, config.horizon, 0, true);
+  if (out) r.hold(config.horizon, std::nullopt);  // standing there changes no arrival
+  r.finish(TrajectorySource::Evasive);
+  return r.arrival();
+}
+
+}  // namespace
+
+void rollout_to_rest_into(const Vec2& point, const RolloutConfig& config, Trajectory& out,
+                          const std::optional<StartMotion>& start) {
+  roll_to_rest(point, config, start, &out);
 }
 
 Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config,
                            const std::optional<StartMotion>& start) {
-  require_input(point.allFinite(), "point", "finite", point.transpose());
-  Roller r(config, start);
-  r.approach(GapGoal{point, Vec2::Zero(), 0.5}, 0.0, config.horizon, 0, true);
+  Trajectory out;
+  roll_to_rest(point, config, start, &out);
+  return out;
+}
+
+RolloutArrival rest_arrival(const Vec2& point, const RolloutConfig& config,
+                            const StartMotion& start) {
+  return roll_to_rest(point, config, start, nullptr);
+}
+
+void idle_trajectory_into(const RolloutConfig& config, Trajectory& out) {
+  Roller r(config, std::nullopt, &out);
   r.hold(config.horizon, std::nullopt);
-  return r.finish(TrajectorySource::Evasive);
+  r.finish(TrajectorySource::Idle);
 }
 
 Trajectory idle_trajectory(const RolloutConfig& config) {
-  Roller r(config, std::nullopt);
-  r.hold(config.horizon, std::nullopt);
-  return r.finish(TrajectorySource::Idle);
+  Trajectory out;
+  idle_trajectory_into(config, out);
+  return out;
 }
 
 }  // namespace dynamic_gap

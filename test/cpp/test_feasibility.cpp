@@ -334,3 +334,124 @@ TEST(Feasibility, PruneKeepsFeasibleTubesInOrder) {
   EXPECT_TRUE(kept[0].result.feasible && kept[1].result.feasible);
   EXPECT_THROW(prune_infeasible(tubes, {res[0]}), InvalidInput);
 }
+
+// ---------------------------------------------------------------- caller-owned outputs
+// The workspace overload the planner calls every cycle (issue 14): the verdicts of
+// evaluate_tube, the goals the candidate rollout needs, and no heap allocation once warm.
+
+#include <random>
+
+#include "allocation_counter.hpp"
+#include "random_tubes.hpp"
+
+namespace {
+
+using dynamic_gap::testing::CountedAllocations;
+using dynamic_gap::testing::kAllocationCounterAvailable;
+
+void expect_same(const FeasibilityResult& a, const FeasibilityResult& b, bool reach_time = true) {
+  EXPECT_EQ(a.feasible, b.feasible);
+  EXPECT_EQ(a.failure, b.failure);
+  EXPECT_EQ(a.reason, b.reason);
+  EXPECT_EQ(a.segment, b.segment);
+  EXPECT_EQ(a.start_time, b.start_time);
+  EXPECT_EQ(a.start_position, b.start_position);
+  EXPECT_EQ(a.goal.position, b.goal.position);
+  EXPECT_EQ(a.goal.velocity, b.goal.velocity);
+  EXPECT_EQ(a.goal.kappa, b.goal.kappa);
+  EXPECT_EQ(a.interception.feasible, b.interception.feasible);
+  EXPECT_EQ(a.interception.reason, b.interception.reason);
+  EXPECT_EQ(a.interception.heading, b.interception.heading);
+  EXPECT_EQ(a.interception.time, b.interception.time);
+  EXPECT_EQ(a.interception.point, b.interception.point);
+  EXPECT_EQ(a.interception.theta_e, b.interception.theta_e);
+  EXPECT_EQ(a.interception.theta_g, b.interception.theta_g);
+  if (reach_time) EXPECT_EQ(a.reach_time, b.reach_time);
+}
+
+std::vector<GapTube> random_tubes(std::mt19937& rng, std::size_t n) {
+  std::vector<GapTube> tubes;
+  for (std::size_t i = 0; i < n; ++i) tubes.push_back(dynamic_gap::testing::random_tube(rng));
+  return tubes;
+}
+
+}  // namespace
+
+TEST(FeasibilityWorkspace, RepeatedCallsGiveEvaluateTubesResultsAndTheRolloutGoals) {
+  std::mt19937 rng(11);
+  FeasibilityWorkspace workspace;  // one for all calls, as in the planner
+  std::vector<FeasibilityResult> out;
+  FeasibilityWorkspace skipping;
+  skipping.skip_decided_rollouts = true;
+  std::vector<FeasibilityResult> skipped;
+  std::size_t feasible = 0, failed = 0, unreached = 0, skips = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    SCOPED_TRACE(trial);
+    // Varying counts: the workspace shrinks and grows across calls.
+    const std::vector<GapTube> tubes = random_tubes(rng, 1 + static_cast<std::size_t>(trial % 9));
+    const RolloutConfig robot = dynamic_gap::testing::random_robot(rng);
+    const StartMotion start = dynamic_gap::testing::random_start(rng);
+    FeasibilityConfig config;
+    config.reject_beyond_horizon = trial % 4 == 0;
+    const Vec2 waypoint(3.0, 0.5 * (trial % 7) - 1.5);
+    evaluate_tubes(tubes, robot, start, waypoint, config, workspace, out);
+    evaluate_tubes(tubes, robot, start, waypoint, config, skipping, skipped);
+    ASSERT_EQ(out.size(), tubes.size());
+    ASSERT_EQ(skipped.size(), tubes.size());
+    for (std::size_t i = 0; i < tubes.size(); ++i) {
+      const FeasibilityResult expected = evaluate_tube(tubes[i], robot, start, waypoint, config);
+      expect_same(out[i], expected);
+      // Skipping only the rollouts that cannot fail: the same verdicts, reach_time at most
+      // dropped.
+      expect_same(skipped[i], expected, false);
+      if (skipped[i].reach_time) EXPECT_EQ(skipped[i].reach_time, expected.reach_time);
+      if (expected.reach_time && !skipped[i].reach_time) ++skips;
+      if (!expected.feasible) {
+        ++failed;
+        unreached += expected.failure == Infeasibility::Unreachable;
+        continue;
+      }
+      ++feasible;
+      // The goals left for the candidate rollout: its trajectory exactly.
+      ASSERT_EQ(workspace.goals[i].size(), tubes[i].segments.size());
+      Trajectory t;
+      rollout_tube_into(tubes[i], workspace.goals[i], robot, t);
+      const Trajectory value = rollout_tube(tubes[i], robot, waypoint);
+      ASSERT_EQ(t.points.size(), value.points.size());
+      for (std::size_t k = 0; k < t.points.size(); ++k) {
+        EXPECT_EQ(t.points[k].position, value.points[k].position);
+        EXPECT_EQ(t.points[k].heading, value.points[k].heading);
+      }
+    }
+  }
+  // The scenes exercise every path.
+  EXPECT_GT(feasible, 50u);
+  EXPECT_GT(failed, 50u);
+  EXPECT_GT(unreached, 0u);
+  EXPECT_GT(skips, 20u);
+}
+
+TEST(FeasibilityWorkspace, NoHeapAllocationOnceWarm) {
+  if (!kAllocationCounterAvailable) GTEST_SKIP() << "AddressSanitizer owns malloc";
+  std::mt19937 rng(5);
+  const std::vector<GapTube> tubes = random_tubes(rng, 12);
+  const RolloutConfig robot = accelerating_robot(RobotModel::Holonomic, 0.5);
+  const StartMotion start{Vec2(0.2, 0.1), 0.0};
+  const Vec2 waypoint(3.0, 0.0);
+  FeasibilityWorkspace workspace;
+  std::vector<FeasibilityResult> out;
+  evaluate_tubes(tubes, robot, start, waypoint, {}, workspace, out);  // warm-up
+  std::size_t failures = 0;
+  for (const FeasibilityResult& r : out) failures += !r.feasible;
+  ASSERT_GT(failures, 0u);  // failures too: their reasons reuse the strings' capacity
+  ASSERT_LT(failures, out.size());
+  {
+    // The value-returning overload, as the planner calls it today, allocates.
+    CountedAllocations counted;
+    (void)evaluate_tubes(tubes, robot, start, waypoint, {});
+    EXPECT_GT(counted.count(), 0);
+  }
+  CountedAllocations counted;
+  evaluate_tubes(tubes, robot, start, waypoint, {}, workspace, out);
+  EXPECT_EQ(counted.count(), 0);
+}

@@ -104,3 +104,27 @@ TEST(UngapGoal, TooCloseOrNonConvexGivesNone) {
   EXPECT_FALSE(place_ungap_goal(pt(2.0, -2.0), pt(2.0, 2.0), 0.3));
   EXPECT_THROW(place_ungap_goal(pt(2.0, -0.1), pt(2.0, 0.1), 0.0), InvalidInput);
 }
+
+TEST(GapGoal, TryPlaceDeclinesExactlyWherePlaceThrows) {
+  // Non-convex, empty, at the robot, not finite; and convex ones with and without a waypoint.
+  GapPoint at_robot = pt(1.0, 0.0);
+  at_robot.position = Vec2::Zero();
+  GapPoint not_finite = pt(1.0, 0.3);
+  not_finite.position.x() = std::nan("");
+  const Gap refused[] = {gap(pt(2.0, -2.0), pt(2.0, 2.0)), gap(pt(2.0, 1.0), pt(2.0, 1.0)),
+                         gap(at_robot, pt(2.0, 0.5)), gap(pt(2.0, -0.5), not_finite)};
+  for (const Gap& g : refused) {
+    EXPECT_THROW(place_gap_goal(g, Vec2(3.0, 0.0)), InvalidInput);
+    EXPECT_FALSE(try_place_gap_goal(g, Vec2(3.0, 0.0)).has_value());
+  }
+  const Gap g = gap(pt(2.0, -0.4, Vec2(0.1, 0.2)), pt(3.0, 0.6, Vec2(-0.3, 0.0)));
+  for (const std::optional<Vec2>& w : {std::optional<Vec2>(), std::optional<Vec2>(Vec2(3.0, 1.0)),
+                                       std::optional<Vec2>(Vec2(-1.0, -3.0))}) {
+    const GapGoal expected = place_gap_goal(g, w);
+    const std::optional<GapGoal> got = try_place_gap_goal(g, w);
+    ASSERT_TRUE(got.has_value());
+    EXPECT_EQ(got->position, expected.position);
+    EXPECT_EQ(got->velocity, expected.velocity);
+    EXPECT_EQ(got->kappa, expected.kappa);
+  }
+}

@@ -369,3 +369,116 @@ TEST(Rollout, ToRestFromPresentMotionBrakesToStandAtThePoint) {
   bad.velocity.x() = std::nan("");
   EXPECT_THROW(rollout_to_rest({2.0, 0.0}, c, bad), InvalidInput);
 }
+
+// ---------------------------------------------------------------- caller-owned outputs
+// The *_into overloads and the arrival probes the planner calls every cycle (issue 14): the
+// same trajectories as the value-returning functions, with no heap allocation once warm.
+
+#include "allocation_counter.hpp"
+#include "random_tubes.hpp"
+
+namespace {
+
+using dynamic_gap::testing::CountedAllocations;
+using dynamic_gap::testing::kAllocationCounterAvailable;
+
+void expect_same(const Trajectory& a, const Trajectory& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t k = 0; k < a.points.size(); ++k) {
+    // Bitwise: the overloads must not change a single rounding.
+    EXPECT_EQ(a.points[k].time, b.points[k].time) << k;
+    EXPECT_EQ(a.points[k].position, b.points[k].position) << k;
+    EXPECT_EQ(a.points[k].heading, b.points[k].heading) << k;
+    EXPECT_EQ(a.points[k].velocity, b.points[k].velocity) << k;
+  }
+  EXPECT_EQ(a.source, b.source);
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.arrival_time, b.arrival_time);
+  EXPECT_EQ(a.arrival_segment, b.arrival_segment);
+}
+
+}  // namespace
+
+TEST(RolloutInto, ReusedTrajectoryAndProbesGiveTheValueFunctionsResults) {
+  std::mt19937 rng(14);
+  Trajectory reused;  // one output for every call: nothing of a previous call may leak
+  std::vector<GapGoal> goals;
+  for (int trial = 0; trial < 300; ++trial) {
+    const GapTube tube = dynamic_gap::testing::random_tube(rng);
+    const RolloutConfig c = dynamic_gap::testing::random_robot(rng);
+    const StartMotion start = dynamic_gap::testing::random_start(rng);
+    const std::optional<Vec2> waypoint =
+        trial % 3 == 0 ? std::nullopt : std::optional<Vec2>(Vec2(3.0, 2.0 * (trial % 5) - 4.0));
+    SCOPED_TRACE(trial);
+    const bool placed = place_tube_goals(tube, waypoint, goals);
+    bool throws = false;
+    try {
+      (void)rollout_tube(tube, c, waypoint);
+    } catch (const InvalidInput&) {
+      throws = true;
+    }
+    ASSERT_EQ(placed, !throws);
+    if (!placed) continue;
+    rollout_tube_into(tube, goals, c, reused);
+    expect_same(reused, rollout_tube(tube, c, waypoint));
+    rollout_tube_into(tube, goals, c, reused, start);
+    expect_same(reused, rollout_tube(tube, goals, c, start));
+    const Trajectory to_goal = rollout_tube_to_goal(tube, c, waypoint, start);
+    const RolloutArrival probe = tube_arrival(tube, goals, c, start);
+    EXPECT_EQ(probe.time, to_goal.arrival_time);
+    EXPECT_EQ(probe.segment, to_goal.arrival_segment);
+
+    const GapGoal& g = goals[0];
+    rollout_goal_into(g, c, reused, start);
+    expect_same(reused, rollout_goal(g, c, start));
+    rollout_ungap_into(g, c, reused);
+    expect_same(reused, rollout_ungap(g, c));
+    EXPECT_EQ(ungap_arrival(g, c, start).time, rollout_ungap(g, c, start).arrival_time);
+    rollout_to_rest_into(g.position, c, reused);
+    expect_same(reused, rollout_to_rest(g.position, c));
+    EXPECT_EQ(rest_arrival(g.position, c, start).time,
+              rollout_to_rest(g.position, c, start).arrival_time);
+    idle_trajectory_into(c, reused);
+    expect_same(reused, idle_trajectory(c));
+  }
+}
+
+TEST(RolloutInto, NoHeapAllocationWithAWarmTrajectory) {
+  if (!kAllocationCounterAvailable) GTEST_SKIP() << "AddressSanitizer owns malloc";
+  std::mt19937 rng(3);
+  std::vector<GapTube> tubes;
+  while (tubes.size() < 20) {
+    GapTube t = dynamic_gap::testing::random_tube(rng);
+    std::vector<GapGoal> goals;
+    if (place_tube_goals(t, Vec2(3.0, 0.0), goals)) tubes.push_back(t);
+  }
+  RolloutConfig c;
+  const StartMotion start{Vec2(0.2, 0.1), 0.1};
+  for (RobotModel model : {RobotModel::Holonomic, RobotModel::DifferentialDrive}) {
+    c.model = model;
+    Trajectory out;
+    std::vector<GapGoal> goals;
+    goals.reserve(8);
+    out.points.reserve(64);
+    {
+      // The value-returning path, as the planner calls it today, allocates.
+      CountedAllocations counted;
+      (void)rollout_tube(tubes[0], c, Vec2(3.0, 0.0));
+      EXPECT_GT(counted.count(), 0);
+    }
+    CountedAllocations counted;
+    for (const GapTube& t : tubes) {
+      ASSERT_TRUE(place_tube_goals(t, Vec2(3.0, 0.0), goals));
+      rollout_tube_into(t, goals, c, out);
+      rollout_tube_into(t, goals, c, out, start);
+      (void)tube_arrival(t, goals, c, start);
+      (void)ungap_arrival(goals.back(), c, start);
+      rollout_ungap_into(goals.back(), c, out);
+      (void)rest_arrival(Vec2(1.0, 0.5), c, start);
+      rollout_to_rest_into(Vec2(1.0, 0.5), c, out);
+      rollout_goal_into(goals.back(), c, out);
+      idle_trajectory_into(c, out);
+    }
+    EXPECT_EQ(counted.count(), 0);
+  }
+}

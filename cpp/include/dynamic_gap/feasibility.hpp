@@ -143,6 +143,31 @@ std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,
                                               std::optional<Vec2> waypoint,
                                               const FeasibilityConfig& config = {});
 
+/// @brief arrives_by for a probe's arrival (tube_arrival, ungap_arrival, rest_arrival).
+bool arrives_by(const RolloutArrival& limited, double deadline);
+
+/// @brief Caller-owned storage of the kinematic evaluate_tubes, reused across cycles.
+struct FeasibilityWorkspace {
+  /// goals[i]: the segment goals of tubes[i] (place_tube_goals) when its verdict is feasible
+  /// (empty or partial otherwise): what rollout_tube(tubes[i], config, waypoint) rolls out
+  /// toward, so rollout_tube_into(tubes[i], goals[i], ...) gives that trajectory.
+  std::vector<std::vector<GapGoal>> goals;
+  FeasibilityResult scratch;  ///< the first failure while later segments are tried
+  /// Skip the kinematic rollout of a tube whose verdict it cannot change: the PN check passed
+  /// on the last segment of an untruncated tube, no earlier segment is available, and an
+  /// arrival beyond the horizon is allowed there (beyond_horizon_allowed). The verdicts are
+  /// the same; reach_time is then left empty ("not checked"). Off: every reach_time is set.
+  bool skip_decided_rollouts = false;
+};
+
+/// @brief The kinematic evaluate_tubes into `out` (one verdict per tube; its strings'
+///        capacity kept), the tubes' goals into workspace.goals: no heap allocation in
+///        steady state while the tubes are feasible (a failure formats its reason).
+void evaluate_tubes(const std::vector<GapTube>& tubes, const RolloutConfig& robot,
+                    const StartMotion& start, std::optional<Vec2> waypoint,
+                    const FeasibilityConfig& config, FeasibilityWorkspace& workspace,
+                    std::vector<FeasibilityResult>& out);
+
 /// @brief A tube that passed, with its verdict (the rollout needs both).
 struct FeasibleTube {
   GapTube tube;

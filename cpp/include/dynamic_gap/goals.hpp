@@ -29,6 +29,10 @@ double goal_kappa(const GapPoint& right, const GapPoint& left, std::optional<Vec
 ///        states (position and velocity) with goal_kappa's weight.
 GapGoal place_gap_goal(const Gap& gap, std::optional<Vec2> waypoint = std::nullopt);
 
+/// @brief place_gap_goal without the exception: nullopt where it throws InvalidInput (a gap
+///        point at the robot or not finite, or a span not in (0, pi)).
+std::optional<GapGoal> try_place_gap_goal(const Gap& gap, std::optional<Vec2> waypoint = std::nullopt);
+
 /// @brief The goal of an ungap, from its two points (Right end: the left point of one gap;
 ///        Left end: the right point of the next gap counter-clockwise).
 ///

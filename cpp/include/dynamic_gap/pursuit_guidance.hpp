@@ -32,6 +32,10 @@ struct Interception {
 /// The root with cos(theta_e) >= 0 is taken: it closes fastest.
 Interception parallel_navigation(const Vec2& goal, const Vec2& goal_velocity, double robot_speed);
 
+/// @brief parallel_navigation into `out` (every field written; the reason's capacity kept).
+void parallel_navigation_into(const Vec2& goal, const Vec2& goal_velocity, double robot_speed,
+                              Interception& out);
+
 /// @brief Whether the robot, flying the PN course to the goal kappa p_l + (1-kappa) p_r of
 ///        two constant-velocity points, meets the line through the points first at the goal.
 ///

@@ -85,6 +85,11 @@ struct StartMotion {
 Trajectory rollout_goal(const GapGoal& goal, const RolloutConfig& config,
                         const std::optional<StartMotion>& start = std::nullopt);
 
+/// @brief rollout_goal into `out`, reusing its point storage (the *_into functions fill a
+///        caller-owned Trajectory exactly as their namesakes return it, index -1).
+void rollout_goal_into(const GapGoal& goal, const RolloutConfig& config, Trajectory& out,
+                       const std::optional<StartMotion>& start = std::nullopt);
+
 /// @brief Trajectory through a gap tube, chaining its segments (goals[i] is segment i's goal
 ///        at the segment's start time; ignored for unavailable segments).
 ///
@@ -112,11 +117,44 @@ Trajectory rollout_tube(const GapTube& tube, const RolloutConfig& config,
 Trajectory rollout_tube_to_goal(const GapTube& tube, const RolloutConfig& config,
                                 std::optional<Vec2> waypoint, const StartMotion& start);
 
+/// @brief The goal of each available segment of `tube` (place_gap_goal), into `goals` (one per
+///        segment, its capacity kept; unavailable segments get a default goal): what
+///        rollout_tube(tube, config, waypoint) rolls out toward.
+/// @return false where that rollout throws: an available segment's gap is not convex.
+bool place_tube_goals(const GapTube& tube, std::optional<Vec2> waypoint,
+                      std::vector<GapGoal>& goals);
+
+/// @brief rollout_tube(tube, goals, config, start) written into `out`, whose point storage is
+///        reused: no heap allocation once `out` has held a trajectory as long.
+void rollout_tube_into(const GapTube& tube, const std::vector<GapGoal>& goals,
+                       const RolloutConfig& config, Trajectory& out,
+                       const std::optional<StartMotion>& start = std::nullopt);
+
+/// @brief When and where a rollout met its goal: Trajectory::arrival_time and arrival_segment.
+struct RolloutArrival {
+  std::optional<double> time;
+  long segment = -1;
+};
+
+/// @brief The arrival of rollout_tube_to_goal (tube rolled out from `start` toward `goals`),
+///        without recording the trajectory: exactly that trajectory's arrival, and no heap
+///        allocation.
+RolloutArrival tube_arrival(const GapTube& tube, const std::vector<GapGoal>& goals,
+                            const RolloutConfig& config, const StartMotion& start);
+
 /// @brief Trajectory trailing a receding obstacle inside an ungap: PN toward the (inward
 ///        inflated) ungap goal, then shadowing it with its velocity (clipped to max_speed)
 ///        until the horizon.
 Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config,
                          const std::optional<StartMotion>& start = std::nullopt);
+
+/// @brief rollout_ungap into `out`, reusing its point storage.
+void rollout_ungap_into(const GapGoal& ungap_goal, const RolloutConfig& config, Trajectory& out,
+                        const std::optional<StartMotion>& start = std::nullopt);
+
+/// @brief The arrival of rollout_ungap(ungap_goal, config, start), without the trajectory.
+RolloutArrival ungap_arrival(const GapGoal& ungap_goal, const RolloutConfig& config,
+                             const StartMotion& start);
 
 /// @brief Straight to a static point at max_speed, then standing there until the horizon
 ///        (source Evasive; the unicycle turns toward the point first, as in rollout_goal).
@@ -125,7 +163,18 @@ Trajectory rollout_ungap(const GapGoal& ungap_goal, const RolloutConfig& config,
 Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config,
                            const std::optional<StartMotion>& start = std::nullopt);
 
+/// @brief rollout_to_rest into `out`, reusing its point storage.
+void rollout_to_rest_into(const Vec2& point, const RolloutConfig& config, Trajectory& out,
+                          const std::optional<StartMotion>& start = std::nullopt);
+
+/// @brief The arrival of rollout_to_rest(point, config, start), without the trajectory.
+RolloutArrival rest_arrival(const Vec2& point, const RolloutConfig& config,
+                            const StartMotion& start);
+
 /// @brief The robot standing at the origin until the horizon (source Idle).
 Trajectory idle_trajectory(const RolloutConfig& config);
+
+/// @brief idle_trajectory into `out`, reusing its point storage.
+void idle_trajectory_into(const RolloutConfig& config, Trajectory& out);
 
 }  // namespace dynamic_gap
