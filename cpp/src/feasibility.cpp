@@ -147,23 +147,20 @@ void evaluate_pn(const GapTube& tube, double robot_speed, std::optional<Vec2> wa
   for (std::size_t k = 0; k < tube.segments.size(); ++k) {
     const TubeSegment& seg = tube.segments[k];
     if (!seg.available) continue;
-    FeasibilityResult& r = failed_before ? out : first_failure;
-    if (attempt(tube, k, robot, robot_speed, waypoint, config, r)) {
-      if (&r != &out) std::swap(out, r);
-      return;
-    }
-    if (r.failure != Infeasibility::ClosesFirst) {
+    if (attempt(tube, k, robot, robot_speed, waypoint, config, out)) return;
+    if (out.failure != Infeasibility::ClosesFirst) {
       if (failed_before) {
-        r.reason += " (after: ";
-        r.reason += first_failure.reason;
-        r.reason += ')';
+        out.reason += " (after: ";
+        out.reason += first_failure.reason;
+        out.reason += ')';
       }
-      if (&r != &out) std::swap(out, r);
       return;
     }
     // The segment ended before the intercept: the robot flew the PN heading all along it.
-    robot += polar_point(robot_speed * seg.lifespan, r.interception.heading);
+    robot += polar_point(robot_speed * seg.lifespan, out.interception.heading);
     ++failures;
+    // Copies, not swaps: each string keeps its own capacity across cycles.
+    if (!failed_before) first_failure = out;
     failed_before = true;
   }
   if (!failed_before) {
@@ -172,7 +169,7 @@ void evaluate_pn(const GapTube& tube, double robot_speed, std::optional<Vec2> wa
     out.reason.assign("the gap is closed over the whole horizon");
     return;
   }
-  std::swap(out, first_failure);
+  out = first_failure;
   if (failures > 1) {
     char buf[96];
     std::snprintf(buf, sizeof buf, " (and %zu later available segment(s) end first too)",
@@ -278,10 +275,6 @@ FeasibilityResult evaluate_tube(const GapTube& tube, const RolloutConfig& robot,
 
 bool arrives_by(const Trajectory& limited, double deadline) {
   return limited.arrival_time && *limited.arrival_time <= deadline + 1e-9;
-}
-
-bool arrives_by(const RolloutArrival& limited, double deadline) {
-  return limited.time && *limited.time <= deadline + 1e-9;
 }
 
 std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,

@@ -143,9 +143,6 @@ std::vector<FeasibilityResult> evaluate_tubes(const std::vector<GapTube>& tubes,
                                               std::optional<Vec2> waypoint,
                                               const FeasibilityConfig& config = {});
 
-/// @brief arrives_by for a probe's arrival (tube_arrival, ungap_arrival, rest_arrival).
-bool arrives_by(const RolloutArrival& limited, double deadline);
-
 /// @brief Caller-owned storage of the kinematic evaluate_tubes, reused across cycles.
 struct FeasibilityWorkspace {
   /// goals[i]: the segment goals of tubes[i] (place_tube_goals) when its verdict is feasible

@@ -134,6 +134,9 @@ void rollout_tube_into(const GapTube& tube, const std::vector<GapGoal>& goals,
 struct RolloutArrival {
   std::optional<double> time;
   long segment = -1;
+  /// @brief arrives_by (feasibility.hpp) of the probed trajectory: met no later than
+  ///        `deadline` (s).
+  bool by(double deadline) const { return time && *time <= deadline + 1e-9; }
 };
 
 /// @brief The arrival of rollout_tube_to_goal (tube rolled out from `start` toward `goals`),
