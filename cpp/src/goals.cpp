@@ -13,9 +13,6 @@ double ccw_span(const Vec2& right, const Vec2& left) {
   const double d = wrap_angle(bearing_of(left) - bearing_of(right));
   return d < 0.0 ? d + kTwoPi : d;
 }
-}  // namespace
-
-namespace {
 
 /// goal_kappa's rule; `span_out` is set to NaN when the points are unusable, or to the span
 /// when it is not in (0, pi): goal_kappa throws for both, try_place_gap_goal declines.
