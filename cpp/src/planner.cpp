@@ -239,21 +239,20 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
   propagate_gaps(manipulated, perceived.full_circle, config_.propagation, scratch_.propagation, out.tubes);
   out.timings.propagation = watch.lap();
 
-  out.feasibility = evaluate_tubes(out.tubes, config_.rollout, start, waypoint, config_.feasibility);
+  // Rollouts that cannot change a verdict are skipped (FeasibilityWorkspace): the verdicts are
+  // the same, and such a tube's reach_time is left empty ("not checked").
+  scratch_.feasibility.skip_decided_rollouts = true;
+  evaluate_tubes(out.tubes, config_.rollout, start, waypoint, config_.feasibility, scratch_.feasibility,
+                 out.feasibility);
   out.timings.feasibility = watch.lap();
 
   std::vector<std::array<long, 2>>& ids = scratch_.ids;
   for (std::size_t i = 0; i < out.tubes.size(); ++i) {
     if (!out.feasibility[i].feasible) continue;
+    // A feasible tube has its goals placed (a later segment without a goal on its chord,
+    // span >= pi, makes it infeasible), so its rollout cannot fail.
     Trajectory& t = trajectories_.append(out.candidates);
-    try {
-      t = rollout_tube(out.tubes[i], config_.rollout, waypoint);
-    } catch (const InvalidInput&) {
-      // A later segment of the tube is not convex (span >= pi), so it has no goal on its
-      // chord: the tube cannot be rolled out and is no candidate.
-      out.candidates.pop_back();
-      continue;
-    }
+    rollout_tube_into(out.tubes[i], scratch_.feasibility.goals[i], config_.rollout, t);
     t.source = TrajectorySource::GapTube;
     t.index = static_cast<long>(i);
     const Gap& g = out.tubes[i].segments.front().gap;
@@ -270,9 +269,9 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
         right_end, left_end, config_.manipulation.inflated_radius(), waypoint);
     if (!goal) continue;
     // The same kinematic check as for tubes: reached from the present motion in the horizon.
-    if (!arrives_by(rollout_ungap(*goal, config_.rollout, start), config_.horizon.horizon)) continue;
+    if (!ungap_arrival(*goal, config_.rollout, start).by(config_.horizon.horizon)) continue;
     Trajectory& t = trajectories_.append(out.candidates);
-    t = rollout_ungap(*goal, config_.rollout);
+    rollout_ungap_into(*goal, config_.rollout, t);
     t.source = TrajectorySource::Ungap;
     t.index = static_cast<long>(u);
     ids.push_back({right_end.track_id, left_end.track_id});
@@ -287,8 +286,11 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
   // the candidate was never safe (test_trajectory_to_a_goal_near_a_wall_stops_at_the_goal).
   if (corridor_clear(*perceived.scan, waypoint, config_.manipulation.inflated_radius())) {
     Trajectory& t = trajectories_.append(out.candidates);
-    t = waypoint_is_goal ? rollout_to_rest(waypoint, config_.rollout)
-                         : rollout_goal(GapGoal{waypoint, Vec2::Zero(), 0.5}, config_.rollout);
+    if (waypoint_is_goal) {
+      rollout_to_rest_into(waypoint, config_.rollout, t);
+    } else {
+      rollout_goal_into(GapGoal{waypoint, Vec2::Zero(), 0.5}, config_.rollout, t);
+    }
     t.source = TrajectorySource::Waypoint;
     t.index = -1;
     ids.push_back({kWaypointTrack, kWaypointTrack});
@@ -319,12 +321,14 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
         return d.reason == DropReason::InflationDegenerate || d.reason == DropReason::PointTooClose;
       });
   const bool boxed_in = every_candidate_starts_in_collision || too_near_to_inflate;
-  if (!boxed_in && scored(idle_trajectory(config_.rollout)).safe()) return -1;
+  idle_trajectory_into(config_.rollout, scratch_.idle);
+  if (!boxed_in && scored(scratch_.idle).safe()) return -1;
   // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
   // ended in a wall in a corridor, so none was safe and the robot stood in front of a
   // person walking down the corridor (corridor_approaching, holonomic: an agent contact);
   // stepping aside by half a metre and waiting lets the person pass.
-  std::vector<Trajectory> evasive;
+  std::vector<Trajectory>& evasive = scratch_.evasive;
+  evasive_pool_.reclaim(evasive);
   const double reach = config_.robot.max_linear_velocity * config_.horizon.horizon;
   const double clearance = config_.manipulation.inflated_radius();
   for (int k = 0; k < kEvasiveDirections; ++k) {
@@ -334,19 +338,19 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       const double d = fraction * run;
       if (d < kMinEvasiveRun) continue;
       // Reached (at rest) from the present motion within the horizon, as for tubes.
-      if (!arrives_by(rollout_to_rest(d * u, config_.rollout, start), config_.horizon.horizon)) continue;
-      Trajectory t = rollout_to_rest(d * u, config_.rollout);
+      if (!rest_arrival(d * u, config_.rollout, start).by(config_.horizon.horizon)) continue;
+      Trajectory& t = evasive_pool_.append(evasive);
+      rollout_to_rest_into(d * u, config_.rollout, t);
       t.index = k;
-      evasive.push_back(std::move(t));
     }
   }
-  std::vector<TrajectoryCost> costs;
+  std::vector<TrajectoryCost>& costs = scratch_.evasive_costs;
   scored(evasive, costs);
   long best = -1;
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (!costs[k].safe()) continue;
     const long index = static_cast<long>(out.candidates.size());
-    out.candidates.push_back(evasive[k]);
+    trajectories_.append(out.candidates) = evasive[k];  // copy-assigned into a spare's storage
     out.costs.push_back(costs[k]);
     ids.push_back({kEvasiveTrack, kEvasiveTrack});
     if (best < 0 || costs[k].total < out.costs[static_cast<std::size_t>(best)].total) best = index;
@@ -645,9 +649,9 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
     c.robot_position = to_planning * (odom_pose.position - current_->origin.position);
     // Over at least switching.rescore_lookahead: see SwitchingConfig.
     c.cost = current_now.points.size() > 1
-                 ? scored(continued_to(current_now, config_.switching.rescore_lookahead,
-                                              config_.horizon.step))
-                       .total
+                 ? (continued_to(current_now, config_.switching.rescore_lookahead, config_.horizon.step,
+                                 scratch_.continued),
+                    scored(scratch_.continued).total)
                  : std::numeric_limits<double>::infinity();
     // An escape is kept while its re-score stays safe and nothing safe scores better:
     // re-planned every cycle, the best escape flipped between directions and the robot

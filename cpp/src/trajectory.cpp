@@ -6,8 +6,14 @@
 namespace dynamic_gap {
 
 Trajectory continued_to(const Trajectory& trajectory, double duration, double step) {
-  Trajectory out = trajectory;
-  if (out.empty() || !(step > 0.0) || out.duration() >= duration) return out;
+  Trajectory out;
+  continued_to(trajectory, duration, step, out);
+  return out;
+}
+
+void continued_to(const Trajectory& trajectory, double duration, double step, Trajectory& out) {
+  out = trajectory;  // copy-assigned: out's point storage is reused
+  if (out.empty() || !(step > 0.0) || out.duration() >= duration) return;
   const TrajectoryPoint end = out.points.back();
   constexpr double kTimeEps = 1e-9;
   double t = (std::floor(end.time / step + kTimeEps) + 1.0) * step;
@@ -19,7 +25,6 @@ Trajectory continued_to(const Trajectory& trajectory, double duration, double st
     out.points.push_back(p);
     if (at >= duration - kTimeEps) break;
   }
-  return out;
 }
 
 }  // namespace dynamic_gap

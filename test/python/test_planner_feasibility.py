@@ -35,7 +35,14 @@ def test_doorway_is_reached_later_from_rest_than_at_speed(model):
         planner = dg.Planner(config)
         ego = dg.EgoMotion(np.array([speed, 0.0]), 0.0)
         out = planner.update(dg.PlannerInput(scan, ego, dg.Pose2(np.zeros(2), 0.0), [np.array([4.5, 0.0])], 0.0))
-        ahead = [(r, t) for r, t in zip(out.feasibility, out.tubes)
+        # The planner skips the rollouts that cannot change a verdict (out.feasibility then has
+        # no reach_time for them): the same stage on the planner's tubes, with its config and
+        # the robot's motion, sets every reach_time.
+        resolved = planner.config
+        verdicts = dg.evaluate_tubes(out.tubes, resolved.rollout, dg.StartMotion(ego.linear_velocity, 0.0),
+                                     out.waypoint, resolved.feasibility)
+        assert [r.feasible for r in verdicts] == [r.feasible for r in out.feasibility]
+        ahead = [(r, t) for r, t in zip(verdicts, out.tubes)
                  if r.feasible and abs(math.atan2(r.goal.position[1], r.goal.position[0])) < 0.05]
         assert ahead, [r.reason for r in out.feasibility]
         r = ahead[0][0]

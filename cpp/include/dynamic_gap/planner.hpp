@@ -250,10 +250,15 @@ class Planner {
     Trajectory current_now;                     ///< the tracked trajectory in the current frame
     std::optional<CurrentTrajectory> current;   ///< its re-evaluation for the switching rules
     PropagationWorkspace propagation;
+    FeasibilityWorkspace feasibility;
+    Trajectory idle, continued;                 ///< standing still; the tracked plan continued
+    std::vector<Trajectory> evasive;            ///< straight escapes (evasive_pool_'s)
+    std::vector<TrajectoryCost> evasive_costs;
   };
   Scratch scratch_;
   const std::vector<Vec2>* remembered_ = nullptr;  ///< during plan(): its remembered obstacles
   SparePool<Trajectory> trajectories_;  ///< spare candidate trajectories, with their buffers
+  SparePool<Trajectory> evasive_pool_;  ///< spare escapes
 };
 
 }  // namespace dynamic_gap

@@ -44,5 +44,7 @@ struct Trajectory {
 ///        with a point every `step` seconds (on the step grid) and one at `duration`; the
 ///        trajectory itself when it already lasts that long (or is empty).
 Trajectory continued_to(const Trajectory& trajectory, double duration, double step);
+/// @brief continued_to() into `out` (its point storage reused).
+void continued_to(const Trajectory& trajectory, double duration, double step, Trajectory& out);
 
 }  // namespace dynamic_gap
