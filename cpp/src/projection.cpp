@@ -1,7 +1,9 @@
 #include "dynamic_gap/projection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "dynamic_gap/errors.hpp"
 
@@ -58,6 +60,29 @@ Vec2 nearest_surface_point(const std::vector<Vec2>& pts, const Vec2& x, double j
   return best;
 }
 
+/// Whether the scan surface comes nearer to x than floor, i.e. whether
+/// |nearest_surface_point(pts, x, join) - x| < floor, decided on the same candidates with the
+/// same arithmetic (the norm of the nearest is the smallest norm), over the beams i of `near`
+/// only: the caller lists every i whose point or segment to i + 1 can be within floor of x.
+bool closer_than(const std::vector<Vec2>& pts, const std::uint32_t* near, std::size_t count,
+                 const Vec2& x, double floor, double join) {
+  const std::size_t n = pts.size();
+  auto closer = [&](const Vec2& q) { return std::sqrt((q - x).squaredNorm()) < floor; };
+  for (std::size_t s = 0; s < count; ++s) {
+    const std::size_t i = near[s];
+    const Vec2& a = pts[i];
+    if (!a.allFinite()) continue;
+    if (closer(a)) return true;
+    if (n < 2) continue;
+    const Vec2& b = pts[(i + 1) % n];
+    if (!b.allFinite() || (b - a).norm() > join) continue;
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    if (len2 > 0.0 && closer(a + std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) * ab)) return true;
+  }
+  return false;
+}
+
 /// Displacement over time t of a robot commanded with body velocity v and yaw rate w.
 Vec2 displacement(const Vec2& v, double w, double t) {
   if (std::abs(w) < 1e-9) return v * t;
@@ -99,10 +124,31 @@ ProjectionResult project_command(const Command& command, const std::vector<Vec2>
 
   // 2. Over check_time, no closer than min(d_min, r_c).
   const double floor = std::min(out.nearest_distance, config.min_clearance) - kDistanceEps;
+  // The check visits only the points that can come within floor of a displacement: it is at
+  // most |v| check_time long (a chord of the arc), and a point or its segment (at most
+  // join_distance long) farther than floor + join + that from the robot cannot (the bisection
+  // below made step 2 cost 21 passes over the whole scan). Up to kNear of them are listed on
+  // the stack; beyond that, all points are visited.
+  constexpr std::size_t kNear = 1024;
+  std::array<std::uint32_t, kNear> near;
+  std::size_t near_count = 0;
+  bool listed = false;
   auto safe = [&](double scale) {
     const Vec2 d = displacement(scale * v, command.angular_velocity, config.check_time);
-    return scan_distance(scan_points, d, config) >= floor;
+    if (!listed) return scan_distance(scan_points, d, config) >= floor;
+    return !closer_than(scan_points, near.data(), near_count, d, floor, config.join_distance);
   };
+  if (config.check_time > 0.0 && v.norm() > 0.0) {
+    const double reach = std::max(floor, 0.0) + config.join_distance +
+                         v.norm() * config.check_time * (1.0 + 1e-9) + 1e-6;
+    listed = scan_points.size() <= std::numeric_limits<std::uint32_t>::max();
+    for (std::size_t i = 0; listed && i < scan_points.size(); ++i) {
+      // A non-finite point is never a candidate, but its segment is not either: skip it too.
+      if (!(scan_points[i].squaredNorm() <= reach * reach)) continue;
+      if (near_count == kNear) listed = false;
+      else near[near_count++] = static_cast<std::uint32_t>(i);
+    }
+  }
   if (config.check_time > 0.0 && v.norm() > 0.0 && !safe(1.0)) {
     double lo = 0.0, hi = 1.0;  // safe(lo) holds: standing still keeps d_min
     for (int k = 0; k < kBisections; ++k) {

@@ -12,13 +12,25 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool finite_nonneg(double x) { return std::isfinite(x) && x >= 0.0; }
 
-/// Calls f(beam) for every beam of the scans that can hold a point within radius of p.
-template <typename F>
-void for_each_beam_near(const PropagatedScans& scans, const Vec2& p, double radius, F&& f) {
+/// Calls f(beam) for every beam of the scans that can hold a point within radius of p, in
+/// increasing index from the clockwise end of p's bearing window, skipping whole blocks of
+/// BlockRanges::kBlock beams for which keep_block(block) is false.
+template <typename Keep, typename F>
+void for_each_beam_near(const PropagatedScans& scans, const Vec2& p, double radius,
+                        Keep&& keep_block, F&& f) {
   const long n = static_cast<long>(scans.beams());
+  const long block = static_cast<long>(BlockRanges::kBlock);
+  // Beams [lo, hi) of the scan, block by block.
+  auto run = [&](long lo, long hi) {
+    for (long j = lo / block; j * block < hi; ++j) {
+      if (!keep_block(static_cast<std::size_t>(j))) continue;
+      const long end = std::min(hi, (j + 1) * block);
+      for (long b = std::max(lo, j * block); b < end; ++b) f(static_cast<std::size_t>(b));
+    }
+  };
   const double rp = p.norm();
   if (rp <= radius) {
-    for (long b = 0; b < n; ++b) f(static_cast<std::size_t>(b));
+    run(0, n);
     return;
   }
   const double inc = scans.angle_increment();
@@ -29,15 +41,23 @@ void for_each_beam_near(const PropagatedScans& scans, const Vec2& p, double radi
   // bearing just clockwise of angle_min reaches beam 0 from the top of the turn.
   const long turn = std::max(n, std::lround(kTwoPi / inc));
   if (2 * m + 1 >= turn) {
-    for (long b = 0; b < n; ++b) f(static_cast<std::size_t>(b));
+    run(0, n);
     return;
   }
   const double offset = wrap_angle(bearing_of(p) - scans.angle_min() - kPi) + kPi;
   const long c = std::lround(offset / inc);
-  for (long s = c - m; s <= c + m; ++s) {
-    const long b = ((s % turn) + turn) % turn;
-    if (b < n) f(static_cast<std::size_t>(b));
-  }
+  // Window indices c - m .. c + m taken modulo the turn: at most two runs (less than a turn),
+  // the part up to the top of the turn first, as a sweep of the window visits them.
+  const long first = (((c - m) % turn) + turn) % turn;
+  const long count = 2 * m + 1;
+  const long top = std::min(first + count, turn);
+  run(first, std::min(top, n));
+  if (first + count > turn) run(0, std::min(first + count - turn, n));
+}
+
+template <typename F>
+void for_each_beam_near(const PropagatedScans& scans, const Vec2& p, double radius, F&& f) {
+  for_each_beam_near(scans, p, radius, [](std::size_t) { return true; }, f);
 }
 
 /// for_each_beam_near with the beams of a pose within radius of the robot taken from `near`
@@ -156,6 +176,32 @@ const std::vector<std::size_t>& NearBeams::beams(std::size_t k) const {
   return out;
 }
 
+void BlockRanges::reset(const PropagatedScans& scans) {
+  scans_ = &scans;
+  blocks_ = (scans.beams() + kBlock - 1) / kBlock;
+  lo_.resize(scans.steps() * blocks_);
+  hi_.resize(scans.steps() * blocks_);
+  built_.assign(scans.steps(), 0);
+}
+
+void BlockRanges::build(std::size_t k) const {
+  // A margin far above rounding (range and |point| agree to a few ulp).
+  constexpr double kMargin = 1e-6;
+  const std::size_t n = scans_->beams();
+  const double* range = scans_->ranges(k);
+  for (std::size_t j = 0; j < blocks_; ++j) {
+    double lo = kInf, hi = -kInf;
+    for (std::size_t b = j * kBlock, end = std::min(n, b + kBlock); b < end; ++b) {
+      if (!scans_->occupied(k, b)) continue;
+      lo = std::min(lo, range[b]);
+      hi = std::max(hi, range[b]);
+    }
+    lo_[k * blocks_ + j] = lo - kMargin;
+    hi_[k * blocks_ + j] = hi + kMargin;
+  }
+  built_[k] = 1;
+}
+
 PoseWiseScorer::PoseWiseScorer(const ScoringConfig& config) : config_(config) {
   config_.validate();
 }
@@ -167,6 +213,7 @@ void PoseWiseScorer::prepare(const ScoringContext& context) {
   // Every pose's search radius, max_distance + the reach of L_k, is within this one's half.
   const double reach = scans.steps() > 0 ? scans.max_reach(scans.steps() - 1) : 0.0;
   near_.reset(scans, 2.0 * (config_.max_distance + reach));
+  blocks_.reset(scans);
 }
 
 void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) const {
@@ -182,9 +229,17 @@ void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) c
     const Vec2& p = pts[k].position;
     const double cutoff = config_.max_distance;
     const double radius = cutoff + scans.max_reach(at);
-    // scan_distance, with the beams of a pose near the robot from near_ (see NearBeams).
+    // scan_distance, with the beams of a pose near the robot from near_ (see NearBeams) and
+    // the blocks out of reach skipped (see BlockRanges).
+    const double rp = p.norm();
     const double d = distance_over(scans, at, p, cutoff, [&](auto&& f) {
-      for_each_beam_near(scans, near_, at, p, radius, f);
+      if (rp <= radius) {
+        for (std::size_t b : near_.beams(at)) f(b);
+        return;
+      }
+      for_each_beam_near(
+          scans, p, radius,
+          [&](std::size_t block) { return blocks_.may_reach(at, block, rp, radius); }, f);
     });
     cost.min_distance = std::min(cost.min_distance, d);
     const double c = obstacle_cost(d, config_);

@@ -73,6 +73,36 @@ class NearBeams {
   mutable std::vector<bool> built_;
 };
 
+/// @brief Per propagated scan, the smallest and largest range of the occupied beams of each
+///        block of kBlock consecutive beams, gathered once per scan and cycle.
+///
+/// A point q is at least ||q| - |p|| from a pose p, so a block whose ranges all lie outside
+/// [|p| - R, |p| + R] holds no point within R of p and scoring skips it whole: the same
+/// result (a skipped point could not have been taken), without visiting the wall beams a
+/// pose's bearing window crosses far behind or in front of it. A point's range is its norm
+/// (PropagatedScans keeps range = |point| for every occupied beam); the bounds allow 1e-6 m.
+class BlockRanges {
+ public:
+  static constexpr std::size_t kBlock = 16;
+  /// @brief Forgets the bounds; each scan's are gathered on first use.
+  void reset(const PropagatedScans& scans);
+  /// @brief False when no point of beams [block kBlock, (block + 1) kBlock) of L_k can be
+  ///        within radius of a pose at distance pose_range from the robot.
+  bool may_reach(std::size_t k, std::size_t block, double pose_range, double radius) const {
+    if (!built_[k]) build(k);
+    const std::size_t j = k * blocks_ + block;
+    return lo_[j] <= pose_range + radius && hi_[j] >= pose_range - radius;
+  }
+
+ private:
+  void build(std::size_t k) const;
+  const PropagatedScans* scans_ = nullptr;
+  std::size_t blocks_ = 0;
+  // Filled lazily from const scoring calls (as NearBeams); capacity kept across cycles.
+  mutable std::vector<double> lo_, hi_;  // [k * blocks_ + block], widened by the margin
+  mutable std::vector<char> built_;
+};
+
 /// @brief Per-trajectory cost breakdown; total = terminal + obstacle + social.
 struct TrajectoryCost {
   double terminal = 0.0;  ///< w ||p[N] - p*||
@@ -123,6 +153,7 @@ class PoseWiseScorer : public Scorer {
  private:
   ScoringConfig config_;
   NearBeams near_;  ///< within 2 (max_distance + the largest reach of the scans)
+  BlockRanges blocks_;
 };
 
 /// @brief DGap+Social: mean over poses k = 1..N of the largest rel_vel_cost between the
