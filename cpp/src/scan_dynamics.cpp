@@ -34,19 +34,15 @@ bool is_motion_evidence(const PolarScan& scan, const ScanSurfaces& surfaces, std
   return true;
 }
 
-/// The nearest evidence point on the beam's surface in one direction, and the arc length to it.
-struct Candidate {
-  long point = -1;
-  double arc = 0.0;
-};
+using Candidate = ScanPropagationWorkspace::Nearest;
 
 /// For every beam, the nearest marked point of its surface at or before it in the sweep's
 /// direction (forward: increasing index, i.e. clockwise of the beam). A full circle is swept
 /// twice so that surfaces across the scan's start (or all round) are seen whole.
-std::vector<Candidate> nearest_along(const PolarScan& scan, const ScanSurfaces& surfaces,
-                                     const std::vector<long>& mark, bool forward) {
+void nearest_along(const PolarScan& scan, const ScanSurfaces& surfaces,
+                   const std::vector<long>& mark, bool forward, std::vector<Candidate>& out) {
   const std::size_t n = scan.size();
-  std::vector<Candidate> out(n);
+  out.assign(n, Candidate{});
   const std::size_t passes = scan.full_circle() ? 2 : 1;
   Candidate cur;
   long prev = -1;
@@ -64,32 +60,53 @@ std::vector<Candidate> nearest_along(const PolarScan& scan, const ScanSurfaces& 
     if (s + n >= passes * n) out[i] = cur;
     prev = static_cast<long>(i);
   }
-  return out;
 }
 
+
+/// Sorts `order` by increasing off, stably (insertion): the result of std::stable_sort,
+/// which allocates a buffer, for the few gap points of a cycle.
+void sort_by_offset(std::vector<std::size_t>& order, const std::vector<double>& off) {
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const std::size_t v = order[i];
+    std::size_t j = i;
+    for (; j > 0 && off[v] < off[order[j - 1]]; --j) order[j] = order[j - 1];
+    order[j] = v;
+  }
+}
 
 }  // namespace
 
 std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
                                                const std::vector<GapPoint>& points,
                                                const ScanPropagationConfig& config) {
+  ScanPropagationWorkspace workspace;
+  std::vector<BeamDynamics> out;
+  assign_scan_dynamics(scan, points, config, workspace, out);
+  return out;
+}
+
+void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& points,
+                          const ScanPropagationConfig& config,
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
   config.validate();
   const std::size_t n = scan.size();
-  std::vector<BeamDynamics> out(n);
-  if (points.empty()) return out;
+  out.assign(n, BeamDynamics{});
+  if (points.empty()) return;
   const double a0 = scan.angle_min();
   // Gap points in counter-clockwise order from the scan's first beam. The bearing is taken
   // from the position (the paper's arctan(p_j)), which is what the velocity model moves.
-  std::vector<double> off(points.size());
+  std::vector<double>& off = workspace.offsets;
+  off.resize(points.size());
   for (std::size_t j = 0; j < points.size(); ++j) {
     off[j] = bearing_offset(bearing_of(points[j].position), a0);
   }
-  std::vector<std::size_t> order(points.size());
+  std::vector<std::size_t>& order = workspace.order;
+  order.resize(points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return off[a] < off[b]; });
+  sort_by_offset(order, off);
   // The gap point observed in each beam (the nearest, if several share one), see below.
-  std::vector<long> own(n, -1);
+  std::vector<long>& own = workspace.own;
+  own.assign(n, -1);
   for (std::size_t j = 0; j < points.size(); ++j) {
     const long b = scan.beam_at(bearing_of(points[j].position));
     if (b < 0) continue;
@@ -126,16 +143,19 @@ std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
   }
   // Which gap points say that their surface moves, and the nearest of them each way along
   // every surface (see the header).
-  const ScanSurfaces surfaces(scan, config.surface_jump);
-  std::vector<long> mark(n, -1);
+  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
+  std::vector<long>& mark = workspace.mark;
+  mark.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     if (own[i] >= 0 && returns_point(scan.kind(i)) &&
         is_motion_evidence(scan, surfaces, i, config.surface_jump)) {
       mark[i] = own[i];
     }
   }
-  const std::vector<Candidate> right = nearest_along(scan, surfaces, mark, true);
-  const std::vector<Candidate> left = nearest_along(scan, surfaces, mark, false);
+  nearest_along(scan, surfaces, mark, true, workspace.right);
+  nearest_along(scan, surfaces, mark, false, workspace.left);
+  const std::vector<Candidate>& right = workspace.right;
+  const std::vector<Candidate>& left = workspace.left;
   auto velocity_of = [&](long j) -> const Vec2& {
     return points[static_cast<std::size_t>(j)].velocity;
   };
@@ -194,7 +214,6 @@ std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
       d.bearing_rate = cross(p, d.velocity) / r2;
     }
   }
-  return out;
 }
 
 }  // namespace dynamic_gap

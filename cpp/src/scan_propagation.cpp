@@ -63,9 +63,18 @@ long PropagatedScans::beam_at(double b) const {
 std::vector<Background> vacated_background(const PolarScan& scan,
                                            const std::vector<BeamDynamics>& dyn,
                                            const ScanPropagationConfig& config) {
+  ScanPropagationWorkspace workspace;
+  std::vector<Background> out;
+  vacated_background(scan, dyn, config, workspace, out);
+  return out;
+}
+
+void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& dyn,
+                        const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
+                        std::vector<Background>& out) {
   const std::size_t n = scan.size();
-  std::vector<Background> out(n);
-  const ScanSurfaces surfaces(scan, config.surface_jump);
+  out.assign(n, Background{});
+  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
   auto is_static_return = [&](long b) {
     return b >= 0 && returns_point(scan.kind(static_cast<std::size_t>(b))) &&
            !dyn[static_cast<std::size_t>(b)].dynamic;
@@ -85,7 +94,8 @@ std::vector<Background> vacated_background(const PolarScan& scan,
     if (segment && (on < -1e-9 || on > 1.0 + 1e-9)) return -1.0;
     return cross(q, e) / den;
   };
-  std::vector<char> done(n, 0);
+  std::vector<char>& done = workspace.done;
+  done.assign(n, 0);
   for (std::size_t i0 = 0; i0 < n; ++i0) {
     if (!dyn[i0].dynamic || done[i0]) continue;
     // The run through i0: back to its first beam, then forward to its last.
@@ -136,13 +146,20 @@ std::vector<Background> vacated_background(const PolarScan& scan,
       i = static_cast<std::size_t>(surfaces.next(i));
     }
   }
-  return out;
 }
 
 PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
                                const ScanPropagationConfig& config) {
-  config.validate();
+  ScanPropagationWorkspace workspace;
   PropagatedScans out;
+  propagate_scan(scan, points, config, workspace, out);
+  return out;
+}
+
+void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
+                    const ScanPropagationConfig& config, ScanPropagationWorkspace& ws,
+                    PropagatedScans& out) {
+  config.validate();
   const std::size_t n = scan.size();
   out.beam_count_ = n;
   out.angle_min_ = scan.angle_min();
@@ -151,10 +168,11 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.full_circle_ = scan.full_circle();
   out.table_ = scan.table();
   out.step_ = config.step;
-  out.dynamics_ = assign_scan_dynamics(scan, points, config);
+  assign_scan_dynamics(scan, points, config, ws, out.dynamics_);
   const auto& dyn = out.dynamics_;
   // Track uncertainty (ScanPropagationConfig::uncertainty_gain): the reach rate of each beam.
   out.reach_rate_.assign(n, 0.0);
+  out.max_reach_rate_ = 0.0;
   out.reach_cap_ = config.max_uncertainty_reach;
   for (std::size_t i = 0; i < n; ++i) {
     const double excess = dyn[i].velocity_std - config.converged_velocity_std;
@@ -169,32 +187,38 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.times_.resize(steps);
   for (std::size_t k = 0; k < steps; ++k) out.times_[k] = static_cast<double>(k) * config.step;
 
-  // The static part of every L_k: static obstacle beams stay in their own beam. Built once
-  // and appended K + 1 times (no zero-fill of the blocks first: it cost as much as the copy).
-  std::vector<double> base_range(n, scan.range_max());
-  std::vector<Vec2> base_point(n, Vec2::Zero());
-  std::vector<std::int32_t> base_source(n, -1);
-  std::vector<std::size_t> moving;
+  // The static part of every L_k: static obstacle beams stay in their own beam. Written into
+  // L_0's block and copied to the others (the blocks are overwritten whole, so a reused
+  // output needs no clearing).
+  out.ranges_.resize(steps * n);
+  out.points_.resize(steps * n);
+  out.source_.resize(steps * n);
+  std::vector<std::int32_t>& base_source = ws.base_source;
+  base_source.assign(n, -1);
+  std::vector<std::size_t>& moving = ws.moving;
+  moving.clear();
   for (std::size_t i = 0; i < n; ++i) {
+    out.ranges_[i] = scan.range_max();
+    out.points_[i] = Vec2::Zero();
     if (!is_obstacle(scan.kind(i))) continue;
     if (dyn[i].dynamic) {
       moving.push_back(i);
       continue;
     }
-    base_range[i] = scan.range(i);
-    base_point[i] = scan.point(i);
+    out.ranges_[i] = scan.range(i);
+    out.points_[i] = scan.point(i);
     base_source[i] = static_cast<std::int32_t>(i);
   }
-  out.ranges_.reserve(steps * n);
-  out.points_.reserve(steps * n);
-  out.source_.reserve(steps * n);
-  for (std::size_t k = 0; k < steps; ++k) {
-    out.ranges_.insert(out.ranges_.end(), base_range.begin(), base_range.end());
-    out.points_.insert(out.points_.end(), base_point.begin(), base_point.end());
-    out.source_.insert(out.source_.end(), base_source.begin(), base_source.end());
+  std::copy(base_source.begin(), base_source.end(), out.source_.begin());
+  for (std::size_t k = 1; k < steps; ++k) {
+    std::copy(out.ranges_.begin(), out.ranges_.begin() + n, out.ranges_.begin() + k * n);
+    std::copy(out.points_.begin(), out.points_.begin() + n, out.points_.begin() + k * n);
+    std::copy(base_source.begin(), base_source.end(), out.source_.begin() + k * n);
   }
+  out.hidden_.clear();
   // Consecutive moving beams of one surface (see surface_jump): (i, j = i + 1 circularly).
-  std::vector<std::pair<std::size_t, std::size_t>> surfaces;
+  std::vector<std::pair<std::size_t, std::size_t>>& surfaces = ws.surfaces;
+  surfaces.clear();
   for (std::size_t i : moving) {
     if (i + 1 == n && !scan.full_circle()) continue;
     const std::size_t j = (i + 1) % n;
@@ -203,17 +227,16 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     if ((dyn[i].velocity - dyn[j].velocity).norm() > config.min_speed) continue;
     surfaces.emplace_back(i, j);
   }
-  std::vector<bool> in_surface(n, false);
-  for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = true;
-  const std::vector<Background> background = vacated_background(scan, dyn, config);
+  std::vector<char>& in_surface = ws.in_surface;
+  in_surface.assign(n, 0);
+  for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = 1;
+  vacated_background(scan, dyn, config, ws, ws.background);
+  const std::vector<Background>& background = ws.background;
   out.hidden_begin_.assign(steps + 1, 0);
 
   const long max_fill = std::max<long>(1, static_cast<long>(n) / 4);
-  struct Landing {
-    Vec2 at = Vec2::Zero();  // where a moving beam's point is at t_k
-    long beam = -1;          // the beam it lands in; -1 outside the field of view or range
-  };
-  std::vector<Landing> land(n);
+  std::vector<ScanPropagationWorkspace::Landing>& land = ws.land;
+  land.resize(n);  // only moving beams' entries are read, each after it is written
   for (std::size_t k = 0; k < steps; ++k) {
     double* const rng = out.ranges_.data() + k * n;
     Vec2* const pts = out.points_.data() + k * n;
@@ -292,7 +315,6 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     }
     out.hidden_begin_[k + 1] = out.hidden_.size();
   }
-  return out;
 }
 
 

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "dynamic_gap/gap.hpp"
@@ -105,6 +107,8 @@ std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
                                                const std::vector<GapPoint>& points,
                                                const ScanPropagationConfig& config);
 
+struct ScanPropagationWorkspace;
+
 /// @brief The propagated scans L_0 ... L_K on the beam geometry of the current scan, in
 ///        the robot frame at planning time (the frame trajectories are rolled out in).
 ///
@@ -184,8 +188,9 @@ class PropagatedScans {
   long beam_at(double bearing) const;
 
  private:
-  friend PropagatedScans propagate_scan(const PolarScan&, const std::vector<GapPoint>&,
-                                        const ScanPropagationConfig&);
+  friend void propagate_scan(const PolarScan&, const std::vector<GapPoint>&,
+                             const ScanPropagationConfig&, ScanPropagationWorkspace&,
+                             PropagatedScans&);
   std::size_t beam_count_ = 0;
   double angle_min_ = 0.0, angle_increment_ = 0.0, range_max_ = 0.0, step_ = 0.0;
   bool full_circle_ = false;
@@ -233,6 +238,48 @@ std::vector<Background> vacated_background(const PolarScan& scan,
                                            const std::vector<BeamDynamics>& dynamics,
                                            const ScanPropagationConfig& config);
 
+/// @brief Scratch buffers of scan propagation, owned by the caller and reused from cycle to
+///        cycle: with a warm workspace and output, propagate_scan allocates nothing.
+struct ScanPropagationWorkspace {
+  /// The nearest motion evidence along a surface, and the arc length to it.
+  struct Nearest {
+    long point = -1;
+    double arc = 0.0;
+  };
+  /// Where a moving beam's point is at t_k, and the beam it lands in (-1: outside the field
+  /// of view or the range).
+  struct Landing {
+    Vec2 at = Vec2::Zero();
+    long beam = -1;
+  };
+  // assign_scan_dynamics
+  std::vector<double> offsets;
+  std::vector<std::size_t> order;
+  std::vector<long> own, mark;
+  std::vector<Nearest> right, left;
+  std::vector<char> joined;  // ScanSurfaces
+  // vacated_background
+  std::vector<char> done;
+  // propagate_scan
+  std::vector<Background> background;
+  std::vector<std::int32_t> base_source;
+  std::vector<std::size_t> moving;
+  std::vector<std::pair<std::size_t, std::size_t>> surfaces;
+  std::vector<char> in_surface;
+  std::vector<Landing> land;
+};
+
+/// @brief assign_scan_dynamics into `out`, with the workspace's buffers (no allocation once
+///        they and `out` have grown to the scan's size).
+void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& points,
+                          const ScanPropagationConfig& config,
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
+
+/// @brief vacated_background into `out`, with the workspace's buffers.
+void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& dynamics,
+                        const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
+                        std::vector<Background>& out);
+
 /// @brief Algorithm 3: assign the scan dynamics, then make L_k for t_k = 0, step, ..., horizon.
 ///
 /// Deviations from the paper, on purpose:
@@ -271,5 +318,13 @@ std::vector<Background> vacated_background(const PolarScan& scan,
 /// their segments) on top of an O(beams) copy of the static part.
 PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
                                const ScanPropagationConfig& config);
+
+/// @brief propagate_scan into `out` (its buffers reused: the planner keeps one across
+///        cycles), with the workspace's scratch buffers; the same scans bit for bit. In steady
+///        state (same beams and horizon, no more moving beams or hidden points than before)
+///        it allocates nothing.
+void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
+                    const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
+                    PropagatedScans& out);
 
 }  // namespace dynamic_gap

@@ -25,7 +25,11 @@ inline bool returns_point(BeamKind k) { return k == BeamKind::Hit || k == BeamKi
 /// edge of a partial field of view) and whether two consecutive beams are one surface.
 class ScanSurfaces {
  public:
-  ScanSurfaces(const PolarScan& scan, double jump) : scan_(scan), joined_(scan.size(), 0) {
+  ScanSurfaces(const PolarScan& scan, double jump) : ScanSurfaces(scan, jump, own_) {}
+  /// @brief The adjacency kept in `storage` (a caller's buffer reused across scans).
+  ScanSurfaces(const PolarScan& scan, double jump, std::vector<char>& storage)
+      : scan_(scan), joined_(storage) {
+    joined_.assign(scan.size(), 0);
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const long j = next(i);
       if (j < 0) continue;
@@ -34,6 +38,8 @@ class ScanSurfaces {
                    std::abs(scan.range(i) - scan.range(u)) < jump;
     }
   }
+  ScanSurfaces(const ScanSurfaces&) = delete;
+  ScanSurfaces& operator=(const ScanSurfaces&) = delete;
   long next(std::size_t i) const {
     if (i + 1 < scan_.size()) return static_cast<long>(i + 1);
     return scan_.full_circle() ? 0 : -1;
@@ -52,7 +58,8 @@ class ScanSurfaces {
 
  private:
   const PolarScan& scan_;
-  std::vector<char> joined_;
+  std::vector<char> own_;  // declared before joined_: the one-argument constructor binds it
+  std::vector<char>& joined_;
 };
 
 }  // namespace dynamic_gap
