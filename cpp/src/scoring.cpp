@@ -317,9 +317,15 @@ TrajectoryCost TrajectoryScorer::score(const Trajectory& trajectory) const {
 std::vector<TrajectoryCost> TrajectoryScorer::score(
     const std::vector<Trajectory>& trajectories) const {
   std::vector<TrajectoryCost> out;
-  out.reserve(trajectories.size());
-  for (const Trajectory& t : trajectories) out.push_back(score(t));
+  score(trajectories, out);
   return out;
+}
+
+void TrajectoryScorer::score(const std::vector<Trajectory>& trajectories,
+                             std::vector<TrajectoryCost>& costs) const {
+  costs.clear();
+  costs.reserve(trajectories.size());
+  for (const Trajectory& t : trajectories) costs.push_back(score(t));
 }
 
 long TrajectoryScorer::best(const std::vector<TrajectoryCost>& costs) {

@@ -34,7 +34,9 @@ void bind_scan_propagation(py::module_& m) {
       .def_readonly("model_point", &BeamDynamics::model_point)
       .def_readonly("velocity_std", &BeamDynamics::velocity_std);
 
-  m.def("assign_scan_dynamics", &assign_scan_dynamics, py::arg("scan"), py::arg("points"),
+  m.def("assign_scan_dynamics",
+        py::overload_cast<const PolarScan&, const std::vector<GapPoint>&,
+                          const ScanPropagationConfig&>(&assign_scan_dynamics), py::arg("scan"), py::arg("points"),
         py::arg("config") = ScanPropagationConfig{});
 
   py::class_<PropagatedScans>(m, "PropagatedScans", "Future scans L_0..L_K on the scan's beams.")
@@ -104,7 +106,9 @@ void bind_scan_propagation(py::module_& m) {
       .def("bearing", &PropagatedScans::bearing)
       .def("beam_at", &PropagatedScans::beam_at);
 
-  m.def("propagate_scan", &propagate_scan, py::arg("scan"), py::arg("points"),
+  m.def("propagate_scan",
+        py::overload_cast<const PolarScan&, const std::vector<GapPoint>&,
+                          const ScanPropagationConfig&>(&propagate_scan), py::arg("scan"), py::arg("points"),
         py::arg("config") = ScanPropagationConfig{});
 }
 

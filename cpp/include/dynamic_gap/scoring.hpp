@@ -184,6 +184,9 @@ class TrajectoryScorer {
   void prepare(const PropagatedScans& scans, const Vec2& waypoint);
   TrajectoryCost score(const Trajectory& trajectory) const;
   std::vector<TrajectoryCost> score(const std::vector<Trajectory>& trajectories) const;
+  /// @brief The costs of trajectories into `costs` (its capacity reused across cycles).
+  void score(const std::vector<Trajectory>& trajectories,
+             std::vector<TrajectoryCost>& costs) const;
   /// @brief Index of the lowest finite total (first on ties), -1 when none is finite.
   static long best(const std::vector<TrajectoryCost>& costs);
   const ScoringConfig& config() const { return config_; }
