@@ -60,6 +60,54 @@ long PropagatedScans::beam_at(double b) const {
   return (i >= 0 && i < n) ? i : -1;
 }
 
+namespace {
+
+/// atan2(y, x) to about 1e-5 rad (an odd polynomial for atan on [0, 1], then the octant);
+/// 0 at the origin.
+double rough_bearing(const Vec2& p) {
+  const double ax = std::abs(p.x()), ay = std::abs(p.y());
+  const double hi = std::max(ax, ay);
+  if (!(hi > 0.0)) return 0.0;
+  const double z = std::min(ax, ay) / hi, z2 = z * z;
+  double a = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 +
+                   z2 * (0.05265332 + z2 * -0.01172120)))));
+  if (ay > ax) a = 0.5 * kPi - a;
+  if (p.x() < 0.0) a = kPi - a;
+  return p.y() < 0.0 ? -a : a;
+}
+
+}  // namespace
+
+long PropagatedScans::beam_of(const Vec2& p) const {
+  const long n = static_cast<long>(beam_count_);
+  if (table_ && full_circle_ && n > 2 && p.allFinite()) {
+    const double margin = 1e-9 * p.norm();  // |cross(unit, p)| = |p| sin(angle)
+    const double c = half_cos_, s = half_sin_;
+    // The guess needs no care: the walk below decides. rough_bearing - angle_min is within
+    // (-2 pi, 2 pi); no library rounding, modulo or division (they cost as much as the atan2).
+    double off = rough_bearing(p) - angle_min_;
+    if (off < 0.0) off += kTwoPi;
+    long j = static_cast<long>(off * inverse_increment_ + 0.5);
+    if (j >= n) j -= n;
+    for (int walk = 0; walk < 4 && j >= 1 && j + 1 < n; ++walk) {
+      const Vec2& u = table_->axis[static_cast<std::size_t>(j)];
+      if (!(u.dot(p) > margin)) break;  // the signs below mean small angles in this half-plane
+      const Vec2 lo(c * u.x() + s * u.y(), c * u.y() - s * u.x());  // u turned by -half a beam
+      const Vec2 hi(c * u.x() - s * u.y(), c * u.y() + s * u.x());  // and by +half a beam
+      const double above_lo = cross(lo, p), above_hi = cross(hi, p);
+      if (above_lo > margin && above_hi < -margin) return j;
+      if (above_hi > margin) {
+        ++j;
+      } else if (above_lo < -margin) {
+        --j;
+      } else {
+        break;  // on a bisector, within the margin
+      }
+    }
+  }
+  return beam_at(bearing_of(p));
+}
+
 std::vector<Background> vacated_background(const PolarScan& scan,
                                            const std::vector<BeamDynamics>& dyn,
                                            const ScanPropagationConfig& config) {
@@ -168,6 +216,9 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
   out.full_circle_ = scan.full_circle();
   out.table_ = scan.table();
   out.step_ = config.step;
+  out.half_cos_ = std::cos(0.5 * scan.angle_increment());
+  out.half_sin_ = std::sin(0.5 * scan.angle_increment());
+  out.inverse_increment_ = 1.0 / scan.angle_increment();
   assign_scan_dynamics(scan, points, config, ws, out.dynamics_);
   const auto& dyn = out.dynamics_;
   // Track uncertainty (ScanPropagationConfig::uncertainty_gain): the reach rate of each beam.
@@ -263,7 +314,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
     }
     for (std::size_t i : moving) {
       land[i].at = scan.point(i) + dyn[i].velocity * t;
-      land[i].beam = land[i].at.norm() < out.range_max_ ? out.beam_at(bearing_of(land[i].at)) : -1;
+      land[i].beam = land[i].at.norm() < out.range_max_ ? out.beam_of(land[i].at) : -1;
     }
     // Surfaces first: every beam whose axis crosses a segment between two propagated
     // neighbours gets the crossing point, so ranges are read on the beam's axis (an off-axis

@@ -2,6 +2,8 @@
 // bit as the value-returning function, and no heap allocation once both are warm.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -140,4 +142,32 @@ TEST(ScanPropagationWorkspace, WarmWorkspaceAllocatesNothing) {
   EXPECT_EQ(count, 0);
   EXPECT_GT(out.dynamic_beams(), 0u);
   expect_same(out, propagate_scan(first.scan, first.points, config));
+}
+
+TEST(ScanPropagationWorkspace, BeamOfIsBeamAtOfTheBearing) {
+  // Seeded property: random points, points within 1e-12 .. 1e-6 rad of a bisector (some
+  // tiny or huge); full circles (also one whose last beam overlaps the first) and
+  // a partial field of view (always the atan2).
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), r01(0.0, 1.0);
+  const Scene scene{{}, {{{-3.0, 2.0}, {3.0, 2.0}}}};
+  const PolarScan scans[] = {PolarScan(scene.full_scan(512)), PolarScan(scene.full_scan(360)),
+                             PolarScan(scene.scan(180, -1.0, 0.01)),
+                             PolarScan(scene.scan(400, -kPi, kTwoPi / 399.5))};
+  for (const PolarScan& scan : scans) {
+    const PropagatedScans s = propagate_scan(scan, {}, ScanPropagationConfig{});
+    const long n = static_cast<long>(s.beams());
+    for (int trial = 0; trial < 20000; ++trial) {
+      Vec2 p(4.0 * u(rng), 4.0 * u(rng));
+      if (trial % 2 == 1) {  // near a bisector
+        const double j = std::floor(r01(rng) * n) + 0.5;
+        const double off = std::pow(10.0, -12.0 + 6.0 * r01(rng)) * (u(rng) > 0 ? 1 : -1);
+        p = (trial % 10 == 1 ? 1e-6 : trial % 10 == 3 ? 1e6 : 0.2 + 4.0 * r01(rng)) *
+            Vec2(std::cos(s.angle_min() + j * s.angle_increment() + off),
+                 std::sin(s.angle_min() + j * s.angle_increment() + off));
+      }
+      const long want = s.beam_at(bearing_of(p));
+      ASSERT_EQ(s.beam_of(p), want) << "trial " << trial;
+    }
+  }
 }

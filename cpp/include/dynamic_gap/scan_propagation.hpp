@@ -186,6 +186,14 @@ class PropagatedScans {
   }
   /// @brief Beam nearest to a bearing; -1 outside a partial field of view.
   long beam_at(double bearing) const;
+  /// @brief beam_at(bearing_of(p)) bit for bit, found without an atan2 where that is certain:
+  ///        a polynomial bearing (good to 1e-5 rad) guesses the beam, cross products with the
+  ///        bisectors between beams confirm it or walk on. p's side of a bisector is certain
+  ///        more than 1e-9 rad from it (the atan2 and the beam geometry are good to 1e-15);
+  ///        nearer, at the first and last beams (where beam_at wraps), on a partial field of
+  ///        view and after a few beams of walking, the atan2 decides. An atan2 per moving beam
+  ///        and step was a third of propagate_scan with six people in view.
+  long beam_of(const Vec2& p) const;
 
  private:
   friend void propagate_scan(const PolarScan&, const std::vector<GapPoint>&,
@@ -193,6 +201,8 @@ class PropagatedScans {
                              PropagatedScans&);
   std::size_t beam_count_ = 0;
   double angle_min_ = 0.0, angle_increment_ = 0.0, range_max_ = 0.0, step_ = 0.0;
+  double half_cos_ = 1.0, half_sin_ = 0.0;  // of half a beam: the bisectors of beam_of
+  double inverse_increment_ = 0.0;          // beam_of's guess
   bool full_circle_ = false;
   std::vector<double> times_;
   // L_k beam b at [k * beams() + b]: one block per quantity, not a vector per scan (the
