@@ -168,8 +168,13 @@ const std::vector<std::size_t>& NearBeams::beams(std::size_t k) const {
   if (built_[k]) return out;
   // A margin far above rounding: a beam left out must be clearly out of reach.
   const double r2 = (radius_ + 1e-6) * (radius_ + 1e-6);
+  // A beam's range is its point's norm (to a few ulp): the ranges, one contiguous block,
+  // rule out most beams before their points are read.
+  const double* range = scans_->ranges(k);
+  const double beyond = radius_ + 1e-5;
   out.clear();
   for (std::size_t b = 0; b < scans_->beams(); ++b) {
+    if (range[b] > beyond) continue;
     if (scans_->occupied(k, b) && scans_->point(k, b).squaredNorm() <= r2) out.push_back(b);
   }
   built_[k] = true;
