@@ -196,10 +196,11 @@ void BlockRanges::build(std::size_t k) const {
   const double* range = scans_->ranges(k);
   for (std::size_t j = 0; j < blocks_; ++j) {
     double lo = kInf, hi = -kInf;
+    // Without a branch per beam (selects instead): this loop was half of scoring.
     for (std::size_t b = j * kBlock, end = std::min(n, b + kBlock); b < end; ++b) {
-      if (!scans_->occupied(k, b)) continue;
-      lo = std::min(lo, range[b]);
-      hi = std::max(hi, range[b]);
+      const bool occupied = scans_->occupied(k, b);
+      lo = std::min(lo, occupied ? range[b] : kInf);
+      hi = std::max(hi, occupied ? range[b] : -kInf);
     }
     lo_[k * blocks_ + j] = lo - kMargin;
     hi_[k * blocks_ + j] = hi + kMargin;
