@@ -60,12 +60,69 @@ long PropagatedScans::beam_at(double b) const {
   return (i >= 0 && i < n) ? i : -1;
 }
 
+namespace {
+
+/// atan2(y, x) to about 1e-5 rad (an odd polynomial for atan on [0, 1], then the octant);
+/// 0 at the origin.
+double rough_bearing(const Vec2& p) {
+  const double ax = std::abs(p.x()), ay = std::abs(p.y());
+  const double hi = std::max(ax, ay);
+  if (!(hi > 0.0)) return 0.0;
+  const double z = std::min(ax, ay) / hi, z2 = z * z;
+  double a = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 +
+                   z2 * (0.05265332 + z2 * -0.01172120)))));
+  if (ay > ax) a = 0.5 * kPi - a;
+  if (p.x() < 0.0) a = kPi - a;
+  return p.y() < 0.0 ? -a : a;
+}
+
+}  // namespace
+
+long PropagatedScans::beam_of(const Vec2& p) const {
+  const long n = static_cast<long>(beam_count_);
+  if (table_ && full_circle_ && n > 2 && p.allFinite()) {
+    const double margin = 1e-9 * p.norm();  // |cross(unit, p)| = |p| sin(angle)
+    const double c = half_cos_, s = half_sin_;
+    // The guess needs no care: the walk below decides. rough_bearing - angle_min is within
+    // (-2 pi, 2 pi); no library rounding, modulo or division (they cost as much as the atan2).
+    double off = rough_bearing(p) - angle_min_;
+    if (off < 0.0) off += kTwoPi;
+    long j = static_cast<long>(off * inverse_increment_ + 0.5);
+    if (j >= n) j -= n;
+    for (int walk = 0; walk < 4 && j >= 1 && j + 1 < n; ++walk) {
+      const Vec2& u = table_->axis[static_cast<std::size_t>(j)];
+      if (!(u.dot(p) > margin)) break;  // the signs below mean small angles in this half-plane
+      const Vec2 lo(c * u.x() + s * u.y(), c * u.y() - s * u.x());  // u turned by -half a beam
+      const Vec2 hi(c * u.x() - s * u.y(), c * u.y() + s * u.x());  // and by +half a beam
+      const double above_lo = cross(lo, p), above_hi = cross(hi, p);
+      if (above_lo > margin && above_hi < -margin) return j;
+      if (above_hi > margin) {
+        ++j;
+      } else if (above_lo < -margin) {
+        --j;
+      } else {
+        break;  // on a bisector, within the margin
+      }
+    }
+  }
+  return beam_at(bearing_of(p));
+}
+
 std::vector<Background> vacated_background(const PolarScan& scan,
                                            const std::vector<BeamDynamics>& dyn,
                                            const ScanPropagationConfig& config) {
+  ScanPropagationWorkspace workspace;
+  std::vector<Background> out;
+  vacated_background(scan, dyn, config, workspace, out);
+  return out;
+}
+
+void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& dyn,
+                        const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
+                        std::vector<Background>& out) {
   const std::size_t n = scan.size();
-  std::vector<Background> out(n);
-  const ScanSurfaces surfaces(scan, config.surface_jump);
+  out.assign(n, Background{});
+  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
   auto is_static_return = [&](long b) {
     return b >= 0 && returns_point(scan.kind(static_cast<std::size_t>(b))) &&
            !dyn[static_cast<std::size_t>(b)].dynamic;
@@ -85,7 +142,8 @@ std::vector<Background> vacated_background(const PolarScan& scan,
     if (segment && (on < -1e-9 || on > 1.0 + 1e-9)) return -1.0;
     return cross(q, e) / den;
   };
-  std::vector<char> done(n, 0);
+  std::vector<char>& done = workspace.done;
+  done.assign(n, 0);
   for (std::size_t i0 = 0; i0 < n; ++i0) {
     if (!dyn[i0].dynamic || done[i0]) continue;
     // The run through i0: back to its first beam, then forward to its last.
@@ -136,13 +194,20 @@ std::vector<Background> vacated_background(const PolarScan& scan,
       i = static_cast<std::size_t>(surfaces.next(i));
     }
   }
-  return out;
 }
 
 PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
                                const ScanPropagationConfig& config) {
-  config.validate();
+  ScanPropagationWorkspace workspace;
   PropagatedScans out;
+  propagate_scan(scan, points, config, workspace, out);
+  return out;
+}
+
+void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
+                    const ScanPropagationConfig& config, ScanPropagationWorkspace& ws,
+                    PropagatedScans& out) {
+  config.validate();
   const std::size_t n = scan.size();
   out.beam_count_ = n;
   out.angle_min_ = scan.angle_min();
@@ -151,10 +216,14 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.full_circle_ = scan.full_circle();
   out.table_ = scan.table();
   out.step_ = config.step;
-  out.dynamics_ = assign_scan_dynamics(scan, points, config);
+  out.half_cos_ = std::cos(0.5 * scan.angle_increment());
+  out.half_sin_ = std::sin(0.5 * scan.angle_increment());
+  out.inverse_increment_ = 1.0 / scan.angle_increment();
+  assign_scan_dynamics(scan, points, config, ws, out.dynamics_);
   const auto& dyn = out.dynamics_;
   // Track uncertainty (ScanPropagationConfig::uncertainty_gain): the reach rate of each beam.
   out.reach_rate_.assign(n, 0.0);
+  out.max_reach_rate_ = 0.0;
   out.reach_cap_ = config.max_uncertainty_reach;
   for (std::size_t i = 0; i < n; ++i) {
     const double excess = dyn[i].velocity_std - config.converged_velocity_std;
@@ -169,32 +238,38 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
   out.times_.resize(steps);
   for (std::size_t k = 0; k < steps; ++k) out.times_[k] = static_cast<double>(k) * config.step;
 
-  // The static part of every L_k: static obstacle beams stay in their own beam. Built once
-  // and appended K + 1 times (no zero-fill of the blocks first: it cost as much as the copy).
-  std::vector<double> base_range(n, scan.range_max());
-  std::vector<Vec2> base_point(n, Vec2::Zero());
-  std::vector<std::int32_t> base_source(n, -1);
-  std::vector<std::size_t> moving;
+  // The static part of every L_k: static obstacle beams stay in their own beam. Written into
+  // L_0's block and copied to the others (the blocks are overwritten whole, so a reused
+  // output needs no clearing).
+  out.ranges_.resize(steps * n);
+  out.points_.resize(steps * n);
+  out.source_.resize(steps * n);
+  std::vector<std::int32_t>& base_source = ws.base_source;
+  base_source.assign(n, -1);
+  std::vector<std::size_t>& moving = ws.moving;
+  moving.clear();
   for (std::size_t i = 0; i < n; ++i) {
+    out.ranges_[i] = scan.range_max();
+    out.points_[i] = Vec2::Zero();
     if (!is_obstacle(scan.kind(i))) continue;
     if (dyn[i].dynamic) {
       moving.push_back(i);
       continue;
     }
-    base_range[i] = scan.range(i);
-    base_point[i] = scan.point(i);
+    out.ranges_[i] = scan.range(i);
+    out.points_[i] = scan.point(i);
     base_source[i] = static_cast<std::int32_t>(i);
   }
-  out.ranges_.reserve(steps * n);
-  out.points_.reserve(steps * n);
-  out.source_.reserve(steps * n);
-  for (std::size_t k = 0; k < steps; ++k) {
-    out.ranges_.insert(out.ranges_.end(), base_range.begin(), base_range.end());
-    out.points_.insert(out.points_.end(), base_point.begin(), base_point.end());
-    out.source_.insert(out.source_.end(), base_source.begin(), base_source.end());
+  std::copy(base_source.begin(), base_source.end(), out.source_.begin());
+  for (std::size_t k = 1; k < steps; ++k) {
+    std::copy(out.ranges_.begin(), out.ranges_.begin() + n, out.ranges_.begin() + k * n);
+    std::copy(out.points_.begin(), out.points_.begin() + n, out.points_.begin() + k * n);
+    std::copy(base_source.begin(), base_source.end(), out.source_.begin() + k * n);
   }
+  out.hidden_.clear();
   // Consecutive moving beams of one surface (see surface_jump): (i, j = i + 1 circularly).
-  std::vector<std::pair<std::size_t, std::size_t>> surfaces;
+  std::vector<std::pair<std::size_t, std::size_t>>& surfaces = ws.surfaces;
+  surfaces.clear();
   for (std::size_t i : moving) {
     if (i + 1 == n && !scan.full_circle()) continue;
     const std::size_t j = (i + 1) % n;
@@ -203,17 +278,16 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     if ((dyn[i].velocity - dyn[j].velocity).norm() > config.min_speed) continue;
     surfaces.emplace_back(i, j);
   }
-  std::vector<bool> in_surface(n, false);
-  for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = true;
-  const std::vector<Background> background = vacated_background(scan, dyn, config);
+  std::vector<char>& in_surface = ws.in_surface;
+  in_surface.assign(n, 0);
+  for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = 1;
+  vacated_background(scan, dyn, config, ws, ws.background);
+  const std::vector<Background>& background = ws.background;
   out.hidden_begin_.assign(steps + 1, 0);
 
   const long max_fill = std::max<long>(1, static_cast<long>(n) / 4);
-  struct Landing {
-    Vec2 at = Vec2::Zero();  // where a moving beam's point is at t_k
-    long beam = -1;          // the beam it lands in; -1 outside the field of view or range
-  };
-  std::vector<Landing> land(n);
+  std::vector<ScanPropagationWorkspace::Landing>& land = ws.land;
+  land.resize(n);  // only moving beams' entries are read, each after it is written
   for (std::size_t k = 0; k < steps; ++k) {
     double* const rng = out.ranges_.data() + k * n;
     Vec2* const pts = out.points_.data() + k * n;
@@ -240,7 +314,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     }
     for (std::size_t i : moving) {
       land[i].at = scan.point(i) + dyn[i].velocity * t;
-      land[i].beam = land[i].at.norm() < out.range_max_ ? out.beam_at(bearing_of(land[i].at)) : -1;
+      land[i].beam = land[i].at.norm() < out.range_max_ ? out.beam_of(land[i].at) : -1;
     }
     // Surfaces first: every beam whose axis crosses a segment between two propagated
     // neighbours gets the crossing point, so ranges are read on the beam's axis (an off-axis
@@ -292,7 +366,6 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
     }
     out.hidden_begin_[k + 1] = out.hidden_.size();
   }
-  return out;
 }
 
 
