@@ -291,7 +291,10 @@ void evaluate_tubes(const std::vector<GapTube>& tubes, const RolloutConfig& robo
                     const StartMotion& start, std::optional<Vec2> waypoint,
                     const FeasibilityConfig& config, FeasibilityWorkspace& workspace,
                     std::vector<FeasibilityResult>& out) {
-  out.resize(tubes.size());
+  workspace.spare_results.resize(out, tubes.size());
+  for (FeasibilityResult& r : out) {
+    if (r.reason.capacity() < FeasibilityWorkspace::kReasonCapacity) r.reason.reserve(FeasibilityWorkspace::kReasonCapacity);
+  }
   if (workspace.goals.size() < tubes.size()) workspace.goals.resize(tubes.size());
   for (std::size_t i = 0; i < tubes.size(); ++i) {
     workspace.goals[i].clear();

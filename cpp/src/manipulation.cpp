@@ -206,13 +206,17 @@ bool on_an_ungap(const std::vector<Ungap>& ungaps, std::size_t gap, Side side) {
 void manipulate_gaps(const std::vector<Gap>& gaps, const std::vector<Ungap>& ungaps,
                      const ManipulationConfig& config, const PolarScan* scan,
                      std::optional<Vec2> waypoint, std::vector<ManipulatedGap>& manipulated,
-                     std::vector<DroppedGap>& dropped) {
+                     std::vector<DroppedGap>& dropped, SparePool<DroppedGap>* spares) {
   config.validate();
   std::optional<double> preferred;
   if (waypoint && waypoint->allFinite() && waypoint->norm() > 0.0) preferred = bearing_of(*waypoint);
 
   manipulated.clear();
-  std::size_t drops = 0;  // dropped keeps its elements (and their detail strings) for reuse
+  if (spares != nullptr) {
+    spares->reclaim(dropped);
+  } else {
+    dropped.clear();
+  }
   for (std::size_t i = 0; i < gaps.size(); ++i) {
     Gap g = gaps[i];
     bool converted = false;
@@ -226,8 +230,7 @@ void manipulate_gaps(const std::vector<Gap>& gaps, const std::vector<Ungap>& ung
     ManipulatedGap m;
     const std::optional<DropReason> why = inflate_gap(g, config, m, preferred);
     if (why) {
-      if (drops == dropped.size()) dropped.emplace_back();
-      DroppedGap& d = dropped[drops++];
+      DroppedGap& d = spares != nullptr ? spares->append(dropped) : dropped.emplace_back();
       d.source = i;
       d.reason = *why;
       describe_drop(d.detail, i, *why, config.inflated_radius(), g);
@@ -237,7 +240,6 @@ void manipulate_gaps(const std::vector<Gap>& gaps, const std::vector<Ungap>& ung
     m.converted = converted;
     manipulated.push_back(std::move(m));
   }
-  dropped.resize(drops);
 }
 
 }  // namespace dynamic_gap

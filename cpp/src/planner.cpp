@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/goals.hpp"
@@ -20,6 +23,9 @@ constexpr long kEvasiveTrack = -3;
 constexpr int kEvasiveDirections = 16;
 /// Where an escape stops, as fractions of the free run in its direction.
 constexpr double kEvasiveStops[] = {0.25, 0.5, 1.0};
+/// Candidate trajectories prepared at construction (tubes, receding ungaps, the waypoint and
+/// the escapes a cycle takes on; more are made when a cycle needs them).
+constexpr std::size_t kPreparedCandidates = 64;
 /// Escapes shorter than this (m) are not worth a candidate.
 constexpr double kMinEvasiveRun = 0.1;
 /// Farther than this a path point is a corrupt value, not a place (m): distances to it
@@ -106,6 +112,18 @@ void freeze(const std::vector<Gap>& gaps, std::vector<Gap>& out) {
 void stop(PlannerOutput& out, Status status, const std::string& reason) {
   out.status = status;
   out.reason = reason;
+  out.command = Command{};
+}
+
+/// stop() with a printf-formatted reason written into out.reason's own buffer: for the
+/// outcomes that recur cycle after cycle (nothing safe, the goal reached), which must not
+/// allocate.
+template <typename... Args>
+void stop_formatted(PlannerOutput& out, Status status, const char* format, Args... args) {
+  char text[512];
+  const int n = std::snprintf(text, sizeof text, format, args...);
+  out.status = status;
+  out.reason.assign(text, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof text) - 1)));
   out.command = Command{};
 }
 
@@ -200,7 +218,19 @@ void PlannerConfig::validate() const {
 Planner::Planner(const PlannerConfig& config)
     : config_((config.validate(), config.resolved())),
       perception_(config_.perception),
-      scorer_(config_.scoring) {}
+      scorer_(config_.scoring) {
+  // The trajectory pools filled up front, as a real-time loop preallocates: the escapes are
+  // at most kEvasiveDirections x kEvasiveStops and appear only in some cycles, so a pool
+  // grown on demand allocated whenever a cycle needed more escapes than any before it.
+  // Room per trajectory: four samples per horizon step (rollouts add event points).
+  longest_trajectory_ = 4 * (static_cast<std::size_t>(std::ceil(config_.horizon.horizon / config_.horizon.step)) + 1);
+  const std::size_t escapes = kEvasiveDirections * std::size(kEvasiveStops);
+  for (auto [pool, count] : {std::pair{&evasive_pool_, escapes}, std::pair{&trajectories_, kPreparedCandidates}}) {
+    std::vector<Trajectory> prepared(count);
+    for (Trajectory& t : prepared) t.points.reserve(longest_trajectory_);
+    pool->reclaim(prepared);
+  }
+}
 
 void Planner::retune(const PlannerConfig& config) {
   PlannerConfig next = config;
@@ -212,7 +242,7 @@ void Planner::retune(const PlannerConfig& config) {
 
 void Planner::reset() {
   perception_.reset();
-  current_.reset();
+  drop_tracked();
   perceived_.reset();
   last_plan_time_.reset();
   motion_.reset();
@@ -222,6 +252,7 @@ void Planner::reset() {
 void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& out,
                               const Vec2& waypoint, bool waypoint_is_goal, const StartMotion& start) {
   Stopwatch watch;
+  stages_written_ = true;
   const bool dynamic = config_.mode != PlannerMode::StaticGap;
   const bool with_ungaps = config_.mode == PlannerMode::DynamicGapPlus;
   if (!dynamic) freeze(perceived.gaps, scratch_.frozen);
@@ -230,7 +261,7 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
   const std::vector<Ungap>& ungaps = with_ungaps ? perceived.ungaps : no_ungaps;
 
   manipulate_gaps(gaps, ungaps, config_.manipulation, &*perceived.scan, waypoint, out.manipulated,
-                  out.dropped);
+                  out.dropped, &dropped_pool_);
   std::vector<Gap>& manipulated = scratch_.manipulated;
   manipulated.clear();
   for (const ManipulatedGap& m : out.manipulated) manipulated.push_back(m.gap);
@@ -251,7 +282,7 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
     if (!out.feasibility[i].feasible) continue;
     // A feasible tube has its goals placed (a later segment without a goal on its chord,
     // span >= pi, makes it infeasible), so its rollout cannot fail.
-    Trajectory& t = trajectories_.append(out.candidates);
+    Trajectory& t = slot(trajectories_, out.candidates);
     rollout_tube_into(out.tubes[i], scratch_.feasibility.goals[i], config_.rollout, t);
     t.source = TrajectorySource::GapTube;
     t.index = static_cast<long>(i);
@@ -270,7 +301,7 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
     if (!goal) continue;
     // The same kinematic check as for tubes: reached from the present motion in the horizon.
     if (!ungap_arrival(*goal, config_.rollout, start).by(config_.horizon.horizon)) continue;
-    Trajectory& t = trajectories_.append(out.candidates);
+    Trajectory& t = slot(trajectories_, out.candidates);
     rollout_ungap_into(*goal, config_.rollout, t);
     t.source = TrajectorySource::Ungap;
     t.index = static_cast<long>(u);
@@ -285,7 +316,7 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
   // trajectory passes its gap, ran a goal 0.7 m before a dead end's wall into the wall, so
   // the candidate was never safe (test_trajectory_to_a_goal_near_a_wall_stops_at_the_goal).
   if (corridor_clear(*perceived.scan, waypoint, config_.manipulation.inflated_radius())) {
-    Trajectory& t = trajectories_.append(out.candidates);
+    Trajectory& t = slot(trajectories_, out.candidates);
     if (waypoint_is_goal) {
       rollout_to_rest_into(waypoint, config_.rollout, t);
     } else {
@@ -295,6 +326,7 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
     t.index = -1;
     ids.push_back({kWaypointTrack, kWaypointTrack});
   }
+  for (const Trajectory& t : out.candidates) longest_trajectory_ = std::max(longest_trajectory_, t.points.size());
   out.timings.rollout = watch.lap();
 }
 
@@ -339,18 +371,19 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       if (d < kMinEvasiveRun) continue;
       // Reached (at rest) from the present motion within the horizon, as for tubes.
       if (!rest_arrival(d * u, config_.rollout, start).by(config_.horizon.horizon)) continue;
-      Trajectory& t = evasive_pool_.append(evasive);
+      Trajectory& t = slot(evasive_pool_, evasive);
       rollout_to_rest_into(d * u, config_.rollout, t);
       t.index = k;
     }
   }
+  for (const Trajectory& t : evasive) longest_trajectory_ = std::max(longest_trajectory_, t.points.size());
   std::vector<TrajectoryCost>& costs = scratch_.evasive_costs;
   scored(evasive, costs);
   long best = -1;
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (!costs[k].safe()) continue;
     const long index = static_cast<long>(out.candidates.size());
-    trajectories_.append(out.candidates) = evasive[k];  // copy-assigned into a spare's storage
+    slot(trajectories_, out.candidates) = evasive[k];  // copy-assigned into a spare's storage
     out.costs.push_back(costs[k]);
     ids.push_back({kEvasiveTrack, kEvasiveTrack});
     if (best < 0 || costs[k].total < out.costs[static_cast<std::size_t>(best)].total) best = index;
@@ -476,6 +509,7 @@ TrajectoryCost Planner::scored(const Trajectory& t) const {
 }
 
 void Planner::scored(const std::vector<Trajectory>& ts, std::vector<TrajectoryCost>& costs) const {
+  if (remembered_->empty()) return scorer_.score(ts, costs);
   costs.clear();
   for (const Trajectory& t : ts) costs.push_back(scored(t));
 }
@@ -493,7 +527,7 @@ const PerceptionOutput& Planner::perceive(const LaserScan& scan, const EgoMotion
   perception_ms_ = watch.lap();
   perceived_ego_ = ego;
   perceived_time_ = time;
-  if (perceived_->status != Status::Ok) current_.reset();
+  if (perceived_->status != Status::Ok) drop_tracked();
   return *perceived_;
 }
 
@@ -501,6 +535,20 @@ PlannerOutput Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& pat
   PlannerOutput out;
   plan(odom_pose, path, time, out);
   return out;
+}
+
+Trajectory& Planner::slot(SparePool<Trajectory>& pool, std::vector<Trajectory>& list) {
+  Trajectory& t = pool.append(list);
+  // Spares come back in another order than they left, so each gets room for the longest
+  // trajectory so far once: a longer one in a shorter spare would reallocate every cycle.
+  t.points.reserve(longest_trajectory_);
+  return t;
+}
+
+void Planner::drop_tracked() {
+  if (!current_) return;
+  tracked_spare_ = std::move(current_->trajectory.points);
+  current_.reset();
 }
 
 void Planner::begin_cycle(PlannerOutput& out) {
@@ -519,10 +567,10 @@ void Planner::begin_cycle(PlannerOutput& out) {
   out.raw_gaps.clear();
   out.gaps.clear();
   out.ungaps.clear();
-  out.manipulated.clear();
-  out.dropped.clear();
-  out.tubes.clear();
-  out.feasibility.clear();
+  // manipulated, dropped, tubes and feasibility keep their elements (and the buffers in them:
+  // segments, reasons) for make_candidates to overwrite; a cycle that does not reach it
+  // empties them at its end (plan()).
+  stages_written_ = false;
   out.waypoint = Vec2::Zero();
   out.projection_active = false;
   out.odometry_jump = false;
@@ -557,11 +605,17 @@ void Planner::plan(const Pose2& odom_pose, const std::vector<Vec2>& path, double
   } catch (const InvalidInput& e) {
     // A stage refused data that passed the checks above (degenerate geometry): stop rather
     // than act on it, and say which check fired.
-    current_.reset();
+    drop_tracked();
     begin_cycle(out);
     stop(out, Status::NoSafeTrajectory, std::string("a planning stage rejected its input: ") + e.what());
   }
   remembered_ = nullptr;  // this cycle's: not kept past it
+  if (!stages_written_) {
+    out.manipulated.clear();
+    out.dropped.clear();
+    out.tubes.clear();
+    out.feasibility.clear();
+  }
   motion_.commanded(out.command);
   out.timings.perception = perception_ms_;
   out.timings.total = perception_ms_ + total.lap();
@@ -571,14 +625,14 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
                       const std::vector<Vec2>& path, double time, double period, PlannerOutput& out) {
   Stopwatch watch;
   if (perceived.status != Status::Ok) {
-    current_.reset();
+    drop_tracked();
     return stop(out, perceived.status, perceived.reason);
   }
   out.raw_gaps = perceived.raw_gaps;
   out.gaps = perceived.gaps;
   out.ungaps = perceived.ungaps;
   if (!odom_pose.position.allFinite() || !std::isfinite(odom_pose.yaw)) {
-    current_.reset();
+    drop_tracked();
     return stop(out, Status::InvalidEgoMotion, detail::describe("odom_pose", "finite", odom_pose.position.transpose()));
   }
   // A jump of the odometry pose is not a tracking error: re-anchor the tracked plan so the
@@ -598,11 +652,9 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
     }
   }
   if (path.back().norm() <= config_.goal.xy_tolerance) {
-    current_.reset();
-    std::ostringstream os;
-    os << "goal " << path.back().norm() << " m away, within goal.xy_tolerance = "
-       << config_.goal.xy_tolerance << " m";
-    return stop(out, Status::GoalReached, os.str());
+    drop_tracked();
+    return stop_formatted(out, Status::GoalReached, "goal %g m away, within goal.xy_tolerance = %g m",
+                          path.back().norm(), config_.goal.xy_tolerance);
   }
   out.waypoint = local_waypoint(path, config_.goal.waypoint_distance);
   const Vec2 goal_in_odom = odom_pose.position + rotation(odom_pose.yaw) * path.back();
@@ -619,7 +671,8 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   for (const Gap& g : config_.mode == PlannerMode::StaticGap ? scratch_.frozen : out.gaps) {
     for (Side s : kSides) points.push_back(g.point(s));
   }
-  const PropagatedScans scans = propagate_scan(*perceived.scan, points, config_.scan_propagation);
+  PropagatedScans& scans = scratch_.scans;
+  propagate_scan(*perceived.scan, points, config_.scan_propagation, scratch_.scan_propagation, scans);
   out.timings.scan_propagation = watch.lap();
 
   scorer_.prepare(scans, out.waypoint);
@@ -677,15 +730,17 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   }
   if (out.switch_decision.switch_trajectory) {
     if (chosen < 0) {
-      current_.reset();
-      std::ostringstream os;
-      os << out.candidates.size() << " candidate trajectories, none without collision ("
-         << out.tubes.size() << " gap tubes, " << out.ungaps.size() << " ungaps); "
-         << out.switch_decision.detail;
-      return stop(out, Status::NoSafeTrajectory, os.str());
+      drop_tracked();
+      return stop_formatted(out, Status::NoSafeTrajectory,
+                            "%zu candidate trajectories, none without collision (%zu gap tubes, %zu ungaps); %s",
+                            out.candidates.size(), out.tubes.size(), out.ungaps.size(),
+                            out.switch_decision.detail.c_str());
     }
     const std::size_t b = static_cast<std::size_t>(chosen);
-    if (!current_) current_.emplace();
+    if (!current_) {
+      current_.emplace();
+      current_->trajectory.points = std::move(tracked_spare_);  // the last dropped plan's buffer
+    }
     current_->trajectory = out.candidates[b];  // into the tracked trajectory's own buffer
     current_->origin = odom_pose;
     current_->planned_at = time;

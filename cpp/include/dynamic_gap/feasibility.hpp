@@ -42,6 +42,7 @@
 #include "dynamic_gap/goals.hpp"
 #include "dynamic_gap/pursuit_guidance.hpp"
 #include "dynamic_gap/rollout.hpp"
+#include "dynamic_gap/spare_pool.hpp"
 #include "dynamic_gap/trajectory.hpp"
 
 namespace dynamic_gap {
@@ -155,6 +156,12 @@ struct FeasibilityWorkspace {
   /// arrival beyond the horizon is allowed there (beyond_horizon_allowed). The verdicts are
   /// the same; reach_time is then left empty ("not checked"). Off: every reach_time is set.
   bool skip_decided_rollouts = false;
+  /// Verdicts beyond the last call's count, kept with their reason strings (a call with more
+  /// tubes than the last takes them back instead of allocating).
+  SparePool<FeasibilityResult> spare_results;
+  /// Capacity every verdict's reason gets once: a failure's text then fits without growing,
+  /// whichever verdict it lands in.
+  static constexpr std::size_t kReasonCapacity = 384;
 };
 
 /// @brief The kinematic evaluate_tubes into `out` (one verdict per tube; its strings'

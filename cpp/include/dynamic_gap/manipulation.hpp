@@ -12,6 +12,7 @@
 
 #include "dynamic_gap/gap.hpp"
 #include "dynamic_gap/scan.hpp"
+#include "dynamic_gap/spare_pool.hpp"
 #include "dynamic_gap/ungap.hpp"
 
 namespace dynamic_gap {
@@ -131,11 +132,12 @@ ManipulationResult manipulate_gaps(const std::vector<Gap>& gaps,
                                    const ManipulationConfig& config,
                                    const PolarScan* scan = nullptr,
                                    std::optional<Vec2> waypoint = std::nullopt);
-/// @brief manipulate_gaps() into `manipulated` and `dropped`, their capacity reused (no heap
-///        allocation once warm, but for a drop detail longer than any before it).
+/// @brief manipulate_gaps() into `manipulated` and `dropped`, their capacity reused; with
+///        `spares`, dropped gaps (and their detail strings) come from and go back to it, so a
+///        cycle with more drops than the last allocates nothing either once warm.
 void manipulate_gaps(const std::vector<Gap>& gaps, const std::vector<Ungap>& ungaps,
                      const ManipulationConfig& config, const PolarScan* scan,
                      std::optional<Vec2> waypoint, std::vector<ManipulatedGap>& manipulated,
-                     std::vector<DroppedGap>& dropped);
+                     std::vector<DroppedGap>& dropped, SparePool<DroppedGap>* spares = nullptr);
 
 }  // namespace dynamic_gap

@@ -251,14 +251,24 @@ class Planner {
     std::optional<CurrentTrajectory> current;   ///< its re-evaluation for the switching rules
     PropagationWorkspace propagation;
     FeasibilityWorkspace feasibility;
+    ScanPropagationWorkspace scan_propagation;
+    PropagatedScans scans;                      ///< L_0..L_K of this cycle (scoring reads them)
     Trajectory idle, continued;                 ///< standing still; the tracked plan continued
     std::vector<Trajectory> evasive;            ///< straight escapes (evasive_pool_'s)
     std::vector<TrajectoryCost> evasive_costs;
   };
   Scratch scratch_;
   const std::vector<Vec2>* remembered_ = nullptr;  ///< during plan(): its remembered obstacles
+  bool stages_written_ = false;  ///< this cycle's make_candidates wrote manipulated .. feasibility
+  std::vector<TrajectoryPoint> tracked_spare_;  ///< a dropped tracked plan's points, for the next
+  /// Forgets the tracked trajectory, keeping its buffer for the next one.
+  void drop_tracked();
+  /// A trajectory appended to `list` from `pool`, with room for the longest so far.
+  Trajectory& slot(SparePool<Trajectory>& pool, std::vector<Trajectory>& list);
+  std::size_t longest_trajectory_ = 0;  ///< points of the longest candidate or escape so far
   SparePool<Trajectory> trajectories_;  ///< spare candidate trajectories, with their buffers
   SparePool<Trajectory> evasive_pool_;  ///< spare escapes
+  SparePool<DroppedGap> dropped_pool_;  ///< spare dropped gaps, with their detail strings
 };
 
 }  // namespace dynamic_gap

@@ -4,6 +4,7 @@
 ///        of allocating new ones.
 #pragma once
 
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -18,6 +19,15 @@ class SparePool {
   void reclaim(std::vector<T>& v) {
     for (T& x : v) spare_.push_back(std::move(x));
     v.clear();
+  }
+  /// `v` resized to `n`: its first elements stay in place, extras go to the pool, missing ones
+  /// come from it (contents unspecified, buffers kept) or are default-constructed.
+  void resize(std::vector<T>& v, std::size_t n) {
+    while (v.size() > n) {
+      spare_.push_back(std::move(v.back()));
+      v.pop_back();
+    }
+    while (v.size() < n) append(v);
   }
   /// Appends an element to `v` (a spare one when there is one: its contents are the caller's to
   /// overwrite, its buffers' capacity is kept) and returns it.
