@@ -14,6 +14,12 @@ set(DYNAMIC_GAP_ROS_COMPONENTS roscpp sensor_msgs nav_msgs geometry_msgs visuali
 find_package(catkin REQUIRED COMPONENTS ${DYNAMIC_GAP_ROS_COMPONENTS})
 catkin_python_setup()
 generate_dynamic_reconfigure_options(cfg/DynamicGap.cfg)
+# cfg/DynamicGap.cfg reads the parameter table: regenerate when the table changes too (the
+# macro's command depends on the .cfg alone, so an incremental build kept a stale list of
+# tunables and ros_test_reconfigure failed until a clean build).
+add_custom_command(OUTPUT ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_INCLUDE_DESTINATION}/DynamicGapConfig.h APPEND
+  DEPENDS ${PROJECT_SOURCE_DIR}/python/dynamic_gap/parameters.yaml
+          ${PROJECT_SOURCE_DIR}/python/dynamic_gap/parameter_table.py)
 catkin_package(CATKIN_DEPENDS ${DYNAMIC_GAP_ROS_COMPONENTS})
 
 # sim_node (the simulator as a ROS node) and the launch files: `rosrun dynamic_gap sim_node`,
