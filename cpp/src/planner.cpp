@@ -219,6 +219,9 @@ Planner::Planner(const PlannerConfig& config)
     : config_((config.validate(), config.resolved())),
       perception_(config_.perception),
       scorer_(config_.scoring) {
+  // Rollouts that cannot change a feasibility verdict are skipped (FeasibilityWorkspace): the
+  // verdicts are the same, and such a tube's reach_time is left empty ("not checked").
+  scratch_.feasibility.skip_decided_rollouts = true;
   // The trajectory pools filled up front, as a real-time loop preallocates: the escapes are
   // at most kEvasiveDirections x kEvasiveStops and appear only in some cycles, so a pool
   // grown on demand allocated whenever a cycle needed more escapes than any before it.
@@ -270,9 +273,6 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
   propagate_gaps(manipulated, perceived.full_circle, config_.propagation, scratch_.propagation, out.tubes);
   out.timings.propagation = watch.lap();
 
-  // Rollouts that cannot change a verdict are skipped (FeasibilityWorkspace): the verdicts are
-  // the same, and such a tube's reach_time is left empty ("not checked").
-  scratch_.feasibility.skip_decided_rollouts = true;
   evaluate_tubes(out.tubes, config_.rollout, start, waypoint, config_.feasibility, scratch_.feasibility,
                  out.feasibility);
   out.timings.feasibility = watch.lap();
