@@ -179,7 +179,7 @@ void PolarScan::resolve_long_run(std::size_t i, const ScanConfig& config, double
 
 void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
   const std::size_t n = scan.ranges.size();
-  thread_local std::vector<bool> invalid;  // scratch, reused (see replace_isolated_returns)
+  thread_local std::vector<bool> invalid;  // scratch, kept per thread: no allocation once warm
   classify(scan, config, invalid);
   replace_isolated_returns(config, invalid);
   smooth_surfaces(config);
