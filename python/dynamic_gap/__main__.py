@@ -65,6 +65,8 @@ BENCHMARKS = {
     "timing": ("stage times of the core's timers: Factory, scenarios, sweeps of beams/gaps/horizon/agents",
                "dynamic_gap.bench_timing"),
     "faults": ("faults in simulation (dropped/delayed scans, odometry jumps, noise, ...)", "dynamic_gap.bench_faults"),
+    "headon": ("a person walking straight at the robot (open room, corridor, doorway) against the physical bound",
+               "dynamic_gap.bench_headon"),
     "soak": ("long run: >= 1,000 short trials in one process; crashes, memory, outcomes", "dynamic_gap.bench_soak"),
 }
 

@@ -130,6 +130,14 @@ class Scenario:
                 raise ScenarioError(f"{self.name}: agent {i} path leaves the free space at {bad}")
 
 
+def scenario_from_data(data: dict) -> Scenario:
+    """A scenario from the mapping a scenario file holds (built in code, e.g. by
+    dynamic_gap.head_on), validated as a loaded one."""
+    scenario = _parse(data, None)
+    scenario.validate()
+    return scenario
+
+
 def list_scenarios() -> list[str]:
     """Names of the scenario files shipped with the package."""
     return sorted(p.stem for p in DATA_DIR.glob("*.yaml"))
