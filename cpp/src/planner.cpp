@@ -372,7 +372,10 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       // Reached (at rest) from the present motion within the horizon, as for tubes.
       if (!rest_arrival(d * u, config_.rollout, start).by(config_.horizon.horizon)) continue;
       Trajectory& t = slot(evasive_pool_, evasive);
-      rollout_to_rest_into(d * u, config_.rollout, t);
+      // From the present motion within the acceleration limits, as the robot will drive it:
+      // rolled out from rest at full speed at once, an escape looked safe that the robot,
+      // still driving toward the person, could not make (head-on cases, bench headon).
+      rollout_to_rest_into(d * u, config_.rollout, t, start);
       t.index = k;
     }
   }
@@ -380,15 +383,37 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   std::vector<TrajectoryCost>& costs = scratch_.evasive_costs;
   scored(evasive, costs);
   long best = -1;
-  for (std::size_t k = 0; k < evasive.size(); ++k) {
-    if (!costs[k].safe()) continue;
+  const auto take = [&](std::size_t k) {
     const long index = static_cast<long>(out.candidates.size());
     slot(trajectories_, out.candidates) = evasive[k];  // copy-assigned into a spare's storage
     out.costs.push_back(costs[k]);
     ids.push_back({kEvasiveTrack, kEvasiveTrack});
+    return index;
+  };
+  for (std::size_t k = 0; k < evasive.size(); ++k) {
+    if (!costs[k].safe()) continue;
+    const long index = take(k);
     if (best < 0 || costs[k].total < out.costs[static_cast<std::size_t>(best)].total) best = index;
   }
-  return best;
+  if (best >= 0 || boxed_in) return best;
+  // Standing still collides and no escape is free of collision: the escape that collides
+  // latest, and of those the one that comes least near, rather than a stop. A stopped robot
+  // is walked into for certain (bench headon: the differential drive stood for 2.4 s while a
+  // person walked into it); the escape gains time for the next cycle to find a free one.
+  long worst_best = -1;
+  for (std::size_t k = 0; k < evasive.size(); ++k) {
+    if (worst_best < 0) {
+      worst_best = static_cast<long>(k);
+      continue;
+    }
+    const TrajectoryCost& a = costs[k];
+    const TrajectoryCost& b = costs[static_cast<std::size_t>(worst_best)];
+    if (a.first_collision > b.first_collision ||
+        (a.first_collision == b.first_collision && a.min_distance > b.min_distance)) {
+      worst_best = static_cast<long>(k);
+    }
+  }
+  return worst_best < 0 ? -1 : take(static_cast<std::size_t>(worst_best));
 }
 
 namespace {
@@ -712,8 +737,10 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
     // was left for a retreat along the person's path (corridor_approaching: a gap tube back
     // down the corridor, costlier than the sideways escape, then a contact).
     c.goal_moved = (goal_in_odom - current_->goal).norm();
+    // A least-bad escape (one that collides, taken when nothing was free) is re-planned every
+    // cycle: a free escape may have appeared.
     c.feasible = current_->track_ids[0] == kEvasiveTrack
-                     ? !best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total
+                     ? std::isfinite(c.cost) && (!best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total)
                      : still_feasible(*current_, out);
   }
   decide_switch(current_ ? current : none, config_.switching, out.switch_decision);

@@ -97,3 +97,26 @@ def test_bench_headon_writes_its_table_and_json(tmp_path, capsys):
     row, = data["results"]
     assert (row["setting"], row["robot"], row["trials"]) == ("corridor", "holonomic", 18)
     assert len(data["trials"]) == 18 and "corridor" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_robot_about_to_be_walked_into_does_not_stand_still(seed):
+    """A person walks at the differential drive from 1.5 m at 0.5 m/s. Standing still is
+    predicted to collide, and no escape is free of collision while the robot turns: the
+    planner must then take the escape that collides latest, not stop (before the fix it
+    stopped in 13-18 of the cycles before the contact, and was walked into standing).
+    Allowed: the first cycles, while the person's track has no velocity yet (0.3 s)."""
+    from dynamic_gap._core import Status
+    from dynamic_gap.trial import run_trial
+
+    case = HeadOnCase("open_room", 0.0, 0.5, 1.5)
+    stops, cycles = [], [0]
+
+    def observe(obs, out):
+        if obs.agent_contacts == 0:
+            cycles[0] += 1
+            if out.status == Status.NO_SAFE_TRAJECTORY:
+                stops.append(round(obs.time, 1))
+
+    run_trial(case.scenario(), 0, 0, "dgap+", "diffdrive", seed, observer=observe)
+    assert len(stops) <= 3, f"stopped in {len(stops)} of {cycles[0]} cycles before any contact, at {stops}"

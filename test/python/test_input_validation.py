@@ -243,9 +243,11 @@ def test_command_safety_filter_may_brake_harder_than_the_acceleration_limit():
     p = dg.Planner()
     limits = p.config.control
     r = room_ranges()
-    # Something 0.6 m ahead of a robot driving at full speed: close enough for the projection
-    # operator, far enough that a trajectory remains (at 0.3 m the planner refuses and stops).
-    r[170:191] = 0.6
+    # Something 0.75 m ahead of a robot driving at full speed: close enough for the projection
+    # operator, far enough that a trajectory remains. Nearer than 0.7 m nothing remains: every
+    # escape, rolled out from the present 0.4 m/s toward it, comes within the reach of the new
+    # object's unconverged tracks, and the planner refuses and stops.
+    r[170:191] = 0.75
     step(p, 0.0)
     dt = 0.1  # the acceleration step uses the measured time between the two cycles
     out = step(p, dt, scan(r), v=(limits.max_linear_velocity, 0.0), path=[(2.5, 0.0)])
