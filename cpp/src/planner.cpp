@@ -354,7 +354,8 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       });
   const bool boxed_in = every_candidate_starts_in_collision || too_near_to_inflate;
   idle_trajectory_into(config_.rollout, scratch_.idle);
-  if (!boxed_in && scored(scratch_.idle).safe()) return -1;
+  const bool idle_safe = scored(scratch_.idle).safe();
+  if (!boxed_in && idle_safe) return -1;
   // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
   // ended in a wall in a corridor, so none was safe and the robot stood in front of a
   // person walking down the corridor (corridor_approaching, holonomic: an agent contact);
@@ -390,12 +391,25 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     ids.push_back({kEvasiveTrack, kEvasiveTrack});
     return index;
   };
+  // Of the free escapes, the one that keeps farthest from everything (up to r_max, beyond
+  // which every clearance is as good), then the cheapest: by cost alone the escape toward
+  // the waypoint won, and with a person coming from there it ran toward the person
+  // (Hospital, differential drive: forward at 0.5 m/s into a person walking at it).
+  const double enough = config_.scoring.max_distance;
+  const auto kept_clear = [&](const TrajectoryCost& c) { return std::min(c.min_distance, enough); };
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (!costs[k].safe()) continue;
     const long index = take(k);
-    if (best < 0 || costs[k].total < out.costs[static_cast<std::size_t>(best)].total) best = index;
+    if (best < 0) {
+      best = index;
+      continue;
+    }
+    const TrajectoryCost& b = out.costs[static_cast<std::size_t>(best)];
+    if (kept_clear(costs[k]) > kept_clear(b) || (kept_clear(costs[k]) == kept_clear(b) && costs[k].total < b.total)) {
+      best = index;
+    }
   }
-  if (best >= 0 || boxed_in) return best;
+  if (best >= 0 || idle_safe) return best;
   // Standing still collides and no escape is free of collision: the escape that collides
   // latest, and of those the one that comes least near, rather than a stop. A stopped robot
   // is walked into for certain (bench headon: the differential drive stood for 2.4 s while a
