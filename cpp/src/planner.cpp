@@ -332,7 +332,7 @@ void Planner::make_candidates(const PerceptionOutput& perceived, PlannerOutput& 
 
 long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
                                      const StartMotion& start,
-                                     std::vector<std::array<long, 2>>& ids) {
+                                     std::vector<std::array<long, 2>>& ids, bool early) {
   // When staying put is itself unsafe, or when the robot is boxed in: every candidate
   // collides at its first pose, i.e. the robot stands so close to something (a table
   // corner, inside r_infl of its inflated edge) that no trajectory can start, and would
@@ -355,7 +355,7 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   const bool boxed_in = every_candidate_starts_in_collision || too_near_to_inflate;
   idle_trajectory_into(config_.rollout, scratch_.idle);
   const bool idle_safe = scored(scratch_.idle).safe();
-  if (!boxed_in && idle_safe) return -1;
+  if (!early && !boxed_in && idle_safe) return -1;
   // Escapes drive straight and stop, short of the walls: straight runs to the horizon all
   // ended in a wall in a corridor, so none was safe and the robot stood in front of a
   // person walking down the corridor (corridor_approaching, holonomic: an agent contact);
@@ -409,7 +409,7 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       best = index;
     }
   }
-  if (best >= 0 || idle_safe) return best;
+  if (best >= 0 || idle_safe || early) return best;
   // Standing still collides and no escape is free of collision: the escape that collides
   // latest, and of those the one that comes least near, rather than a stop. A stopped robot
   // is walked into for certain (bench headon: the differential drive stood for 2.4 s while a
@@ -723,6 +723,16 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   // seeds 0-1: 20 vs 18 of 50.
   const long best = TrajectoryScorer::best(out.costs);
   const bool best_safe = best >= 0 && out.costs[static_cast<std::size_t>(best)].safe();
+  // Early evasion: how near the best candidate (and below, the tracked trajectory) passes
+  // moving obstacles. See SwitchingConfig::evasion_clearance.
+  const double wanted_clearance = config_.switching.evasion_clearance;
+  const double lookahead = config_.switching.evasion_lookahead;
+  MovingObstacles& moving = scratch_.moving;
+  moving.gather(scans, config_.scan_propagation.min_speed);
+  const bool evasion_on = wanted_clearance > 0.0 && moving.any();
+  const double best_clearance = evasion_on && best_safe
+                                    ? moving.clearance(out.candidates[static_cast<std::size_t>(best)], lookahead)
+                                    : std::numeric_limits<double>::infinity();
 
   // Event-based switching [paper: Gap Trajectory Comparison]: the tracked trajectory is
   // re-scored against this cycle's propagated scans and re-checked for feasibility.
@@ -753,15 +763,40 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
     c.goal_moved = (goal_in_odom - current_->goal).norm();
     // A least-bad escape (one that collides, taken when nothing was free) is re-planned every
     // cycle: a free escape may have appeared.
+    // An escape also stays while the cheaper best passes a moving obstacle too near: else
+    // the robot left its escape for the plan it had just fled.
     c.feasible = current_->track_ids[0] == kEvasiveTrack
-                     ? std::isfinite(c.cost) && (!best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total)
+                     ? std::isfinite(c.cost) && (!best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total ||
+                                                 best_clearance < wanted_clearance)
                      : still_feasible(*current_, out);
+    c.moving_clearance = evasion_on && current_now.points.size() > 1 ? moving.clearance(scratch_.continued, lookahead)
+                                                                     : std::numeric_limits<double>::infinity();
+    c.alternative_clearance = std::numeric_limits<double>::infinity();
+  }
+  // Threatened (the tracked plan, or with none the best candidate, passes a moving obstacle
+  // nearer than wanted): escapes join the candidates, and the clearest safe candidate (its
+  // clearance counted up to the wanted one), then the cheapest, is the alternative.
+  long clearest = -1;
+  const double threat = current_ ? current->moving_clearance : best_clearance;
+  if (evasion_on && threat < wanted_clearance) {
+    add_evasive_candidates(*perceived.scan, out, start, ids, true);
+    double clearest_kept = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+      if (!out.costs[i].safe()) continue;
+      const double kept = std::min(moving.clearance(out.candidates[i], lookahead), wanted_clearance);
+      if (clearest < 0 || kept > clearest_kept ||
+          (kept == clearest_kept && out.costs[i].total < out.costs[static_cast<std::size_t>(clearest)].total)) {
+        clearest = static_cast<long>(i);
+        clearest_kept = kept;
+      }
+    }
+    if (current_ && clearest >= 0) current->alternative_clearance = clearest_kept;
   }
   decide_switch(current_ ? current : none, config_.switching, out.switch_decision);
   out.timings.scoring = watch.lap();
 
-  long chosen = best_safe ? best : -1;
-  if (out.switch_decision.switch_trajectory && !best_safe) {
+  long chosen = clearest >= 0 ? clearest : best_safe ? best : -1;
+  if (out.switch_decision.switch_trajectory && chosen < 0) {
     // No gap, ungap or waypoint trajectory is safe. Standing still is not safe among moving
     // people who do not give way (they walk into a stopped robot: many agent contacts of the
     // first benchmark run happened that way), so when the propagated scans say standing

@@ -16,6 +16,10 @@ void SwitchingConfig::validate() const {
   require_config(std::isfinite(rescore_lookahead) && rescore_lookahead >= 0.0,
                  "switching.rescore_lookahead", "finite and >= 0", rescore_lookahead);
   require_config(new_goal_distance > 0.0, "switching.new_goal_distance", "> 0", new_goal_distance);
+  require_config(std::isfinite(evasion_clearance) && evasion_clearance >= 0.0, "switching.evasion_clearance",
+                 "finite and >= 0", evasion_clearance);
+  require_config(std::isfinite(evasion_lookahead) && evasion_lookahead > 0.0, "switching.evasion_lookahead",
+                 "finite and > 0", evasion_lookahead);
 }
 
 namespace {
@@ -26,6 +30,7 @@ const char* reason_text(SwitchReason r) {
     case SwitchReason::FinishedTime: return "finished_time";
     case SwitchReason::FinishedDistance: return "finished_distance";
     case SwitchReason::CollisionCourse: return "collision_course";
+    case SwitchReason::Evade: return "evade";
     case SwitchReason::Infeasible: return "infeasible";
     case SwitchReason::Keep: return "keep";
   }
@@ -79,6 +84,10 @@ void decide_switch(const std::optional<CurrentTrajectory>& current, const Switch
                   config.finish_distance);
   }
   if (!std::isfinite(c.cost)) return decide(out, true, SwitchReason::CollisionCourse, "re-scored cost %g", c.cost);
+  if (c.moving_clearance < config.evasion_clearance && c.alternative_clearance > c.moving_clearance) {
+    return decide(out, true, SwitchReason::Evade, "%g m from a moving obstacle < %g m; an alternative keeps %g m",
+                  c.moving_clearance, config.evasion_clearance, c.alternative_clearance);
+  }
   if (!c.feasible) return decide(out, true, SwitchReason::Infeasible, "%s", "its gap is no longer feasible");
   return decide(out, false, SwitchReason::Keep);
 }

@@ -15,6 +15,8 @@ void bind_switching(py::module_& m) {
       .def_readwrite("finish_time_margin", &SwitchingConfig::finish_time_margin)
       .def_readwrite("finish_distance", &SwitchingConfig::finish_distance)
       .def_readwrite("new_goal_distance", &SwitchingConfig::new_goal_distance)
+      .def_readwrite("evasion_clearance", &SwitchingConfig::evasion_clearance)
+      .def_readwrite("evasion_lookahead", &SwitchingConfig::evasion_lookahead)
       .def_readwrite("rescore_lookahead", &SwitchingConfig::rescore_lookahead)
       .def("validate", &SwitchingConfig::validate);
 
@@ -24,6 +26,7 @@ void bind_switching(py::module_& m) {
       .value("FINISHED_TIME", SwitchReason::FinishedTime)
       .value("FINISHED_DISTANCE", SwitchReason::FinishedDistance)
       .value("COLLISION_COURSE", SwitchReason::CollisionCourse)
+      .value("EVADE", SwitchReason::Evade)
       .value("INFEASIBLE", SwitchReason::Infeasible)
       .value("KEEP", SwitchReason::Keep);
   m.def("switch_reason_name", &switch_reason_name, py::arg("reason"));
@@ -35,7 +38,9 @@ void bind_switching(py::module_& m) {
       .def_readwrite("robot_position", &CurrentTrajectory::robot_position)
       .def_readwrite("cost", &CurrentTrajectory::cost)
       .def_readwrite("feasible", &CurrentTrajectory::feasible)
-      .def_readwrite("goal_moved", &CurrentTrajectory::goal_moved);
+      .def_readwrite("goal_moved", &CurrentTrajectory::goal_moved)
+      .def_readwrite("moving_clearance", &CurrentTrajectory::moving_clearance)
+      .def_readwrite("alternative_clearance", &CurrentTrajectory::alternative_clearance);
 
   py::class_<SwitchDecision>(m, "SwitchDecision")
       .def_readonly("switch_trajectory", &SwitchDecision::switch_trajectory)

@@ -144,6 +144,42 @@ TEST(Switching, ReasonNames) {
   EXPECT_EQ(switch_reason_name(SwitchReason::FinishedTime), "finished_time");
   EXPECT_EQ(switch_reason_name(SwitchReason::FinishedDistance), "finished_distance");
   EXPECT_EQ(switch_reason_name(SwitchReason::CollisionCourse), "collision_course");
+  EXPECT_EQ(switch_reason_name(SwitchReason::Evade), "evade");
   EXPECT_EQ(switch_reason_name(SwitchReason::Infeasible), "infeasible");
   EXPECT_EQ(switch_reason_name(SwitchReason::Keep), "keep");
+}
+
+TEST(Switching, EvadesWhenAMovingObstacleComesTooNearAndAnAlternativeKeepsClearer) {
+  // Default evasion_clearance 0.6 m. Passing 0.4 m from a moving point with an alternative
+  // that keeps 0.6 m: replaced; an alternative no clearer (0.4 m), or none measured beside a
+  // clear plan (+inf, +inf), keeps it; a collision course still comes first.
+  CurrentTrajectory c = tracking(1.0);
+  c.moving_clearance = 0.4;
+  c.alternative_clearance = 0.6;
+  SwitchDecision d = decide_switch(c, {});
+  EXPECT_TRUE(d.switch_trajectory);
+  EXPECT_EQ(d.reason, SwitchReason::Evade);
+  EXPECT_EQ(d.detail, "evade: 0.4 m from a moving obstacle < 0.6 m; an alternative keeps 0.6 m");
+  c.alternative_clearance = 0.4;
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Keep);
+  c.moving_clearance = std::numeric_limits<double>::infinity();
+  c.alternative_clearance = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Keep);
+  c.moving_clearance = 0.4;
+  c.alternative_clearance = 0.6;
+  c.cost = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::CollisionCourse);
+  // 0 turns evasion off; a negative clearance is refused, naming the parameter.
+  c.cost = 1.0;
+  SwitchingConfig off;
+  off.evasion_clearance = 0.0;
+  EXPECT_EQ(decide_switch(c, off).reason, SwitchReason::Keep);
+  SwitchingConfig bad;
+  bad.evasion_clearance = -0.1;
+  try {
+    bad.validate();
+    FAIL() << "no throw";
+  } catch (const InvalidConfig& e) {
+    EXPECT_STREQ(e.what(), "switching.evasion_clearance must be finite and >= 0 (got -0.1)");
+  }
 }

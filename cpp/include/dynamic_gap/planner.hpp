@@ -21,6 +21,7 @@
 #include "dynamic_gap/propagation.hpp"
 #include "dynamic_gap/rollout.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
+#include "dynamic_gap/moving_clearance.hpp"
 #include "dynamic_gap/scoring.hpp"
 #include "dynamic_gap/spare_pool.hpp"
 #include "dynamic_gap/switching.hpp"
@@ -214,8 +215,10 @@ class Planner {
   /// returns of `scan` in every direction, appends
   /// the safe ones to the candidates and returns the index of the best; -1 otherwise.
   /// Escapes the robot cannot reach from `start` within the horizon are not candidates.
+  /// With `early` (a moving obstacle comes nearer than switching.evasion_clearance), the
+  /// safe escapes are added whether or not standing still would collide.
   long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out, const StartMotion& start,
-                              std::vector<std::array<long, 2>>& ids);
+                              std::vector<std::array<long, 2>>& ids, bool early = false);
   void in_current_frame(const Tracked& t, const Pose2& now, double time, Trajectory& out) const;
   /// The propagated scans' cost (scorer_), with a pose within r_infl of a remembered obstacle
   /// (this cycle's PlannerInput::remembered) a collision there, as with a scan return.
@@ -256,6 +259,7 @@ class Planner {
     Trajectory idle, continued;                 ///< standing still; the tracked plan continued
     std::vector<Trajectory> evasive;            ///< straight escapes (evasive_pool_'s)
     std::vector<TrajectoryCost> evasive_costs;
+    MovingObstacles moving;                     ///< this cycle's moving points (early evasion)
   };
   Scratch scratch_;
   const std::vector<Vec2>* remembered_ = nullptr;  ///< during plan(): its remembered obstacles

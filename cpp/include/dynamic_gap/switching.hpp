@@ -3,6 +3,7 @@
 ///        trajectory being tracked unless an event says it must be replaced.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,16 @@ struct SwitchingConfig {
   /// A goal (the path's last point) farther than this (m) from the one the current
   /// trajectory was planned for is a new goal: the trajectory is replaced at once.
   double new_goal_distance = 0.25;
+  /// Early evasion (m; 0: off): while the tracked trajectory passes a moving obstacle point
+  /// nearer than this (robot centre to point, over its remaining poses), it is replaced by
+  /// a candidate or an escape that keeps more clearance, and a new choice prefers clearance
+  /// up to this over cost. Waiting until nothing else was safe, the robot was walked into
+  /// (bench envs: most contacts were the robot struck; see docs/design.md, "Evasion").
+  double evasion_clearance = 0.6;
+  /// How far ahead that clearance is measured (s): a threat later than this is left to the
+  /// next cycles. Over the whole 5 s horizon, every plan in a busy corridor passed someone
+  /// too near and the robot waited on escapes until it timed out (bench envs, Hospital).
+  double evasion_lookahead = 2.0;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -38,6 +49,7 @@ enum class SwitchReason {
   FinishedTime,     ///< the current trajectory's time is up
   FinishedDistance, ///< the robot reached the current trajectory's end
   CollisionCourse,  ///< re-scored under the current propagated scans, its cost is not finite
+  Evade,            ///< it passes a moving obstacle nearer than evasion_clearance, and another keeps clearer
   Infeasible,       ///< its gap tube / ungap is no longer feasible (pursuit guidance)
   Keep,             ///< none of the above: keep tracking it
 };
@@ -58,6 +70,10 @@ struct CurrentTrajectory {
   bool feasible = true;
   /// How far the goal has moved since it was planned (m, odometry frame).
   double goal_moved = 0.0;
+  /// Its clearance to moving obstacle points (m, see MovingObstacles), and that of the
+  /// clearest alternative the planner has (+inf: no moving obstacle, or not measured).
+  double moving_clearance = std::numeric_limits<double>::infinity();
+  double alternative_clearance = std::numeric_limits<double>::infinity();
 };
 
 struct SwitchDecision {

@@ -1,0 +1,48 @@
+#include "dynamic_gap/moving_clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dynamic_gap {
+
+void MovingObstacles::gather(const PropagatedScans& scans, double min_speed) {
+  scans_ = &scans;
+  min_speed_ = min_speed;
+  points_.clear();
+  reach_.clear();
+  velocity_.clear();
+  begin_.clear();
+  const double min2 = min_speed * min_speed;
+  for (std::size_t k = 0; k < scans.steps(); ++k) {
+    begin_.push_back(points_.size());
+    for (std::size_t b = 0; b < scans.beams(); ++b) {
+      if (!scans.occupied(k, b) || scans.background(k, b)) continue;
+      const Vec2 v = scans.velocity(k, b);
+      if (v.squaredNorm() <= min2) continue;
+      points_.push_back(scans.point(k, b));
+      reach_.push_back(scans.reach(k, b));
+      velocity_.push_back(v);
+    }
+  }
+  begin_.push_back(points_.size());
+}
+
+double MovingObstacles::clearance(const Trajectory& trajectory, double until) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  if (scans_ == nullptr || points_.empty()) return nearest;
+  const auto& pts = trajectory.points;
+  for (std::size_t k = 1; k < pts.size() && pts[k].time <= until; ++k) {
+    const std::size_t at = scans_->index_at(pts[k].time);
+    const Vec2& p = pts[k].position;
+    for (std::size_t j = begin_[at]; j < begin_[at + 1]; ++j) {
+      const Vec2 to_pose = p - points_[j];
+      const double d = to_pose.norm();
+      // Walking toward the pose: v . (p - q) / |p - q| > min_speed (a point on the pose counts).
+      if (d > 0.0 && velocity_[j].dot(to_pose) <= min_speed_ * d) continue;
+      nearest = std::min(nearest, d - reach_[j]);
+    }
+  }
+  return nearest;
+}
+
+}  // namespace dynamic_gap

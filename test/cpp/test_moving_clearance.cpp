@@ -1,0 +1,110 @@
+// MovingObstacles: the clearance of a trajectory to the moving points of the propagated
+// scans (early evasion). Expected values are derived by hand from the scene.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "dynamic_gap/moving_clearance.hpp"
+#include "dynamic_gap/scan.hpp"
+#include "dynamic_gap/scan_propagation.hpp"
+#include "gap_factories.hpp"
+
+using namespace dynamic_gap;
+using dynamic_gap::testing::at_beam;
+
+namespace {
+constexpr double kDeg = kPi / 180.0;
+
+/// 360 one-degree beams from -180 deg; an obstacle at 2 m over beams 175..185 (ahead,
+/// bearings -5..+5 deg) and a wall at 3 m over beams 260..280 (to the left).
+PolarScan scene() {
+  std::vector<double> r(360, std::numeric_limits<double>::infinity());
+  for (int i = 175; i <= 185; ++i) r[static_cast<std::size_t>(i)] = 2.0;
+  for (int i = 260; i <= 280; ++i) r[static_cast<std::size_t>(i)] = 3.0;
+  return PolarScan(LaserScan{-kPi, kDeg, 0.05, 5.0, r});
+}
+
+ScanPropagationConfig one_second_steps() {
+  ScanPropagationConfig c;
+  c.step = 1.0;
+  c.horizon = 2.0;
+  return c;
+}
+
+/// The robot standing at `p` for 2 s, one pose a second.
+Trajectory standing_at(const Vec2& p) {
+  Trajectory t;
+  for (double time : {0.0, 1.0, 2.0}) t.points.push_back({time, p, 0.0, Vec2::Zero()});
+  return t;
+}
+}  // namespace
+
+TEST(MovingObstacles, OnlyPointsFasterThanTheThresholdCount) {
+  const PolarScan scan = scene();
+  const Vec2 toward(-0.5, 0.0);  // the obstacle walks at the robot
+  const PropagatedScans scans =
+      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  MovingObstacles moving;
+  moving.gather(scans, 0.1);
+  ASSERT_TRUE(moving.any());
+  // The edge points 2 (cos 5 deg, +-sin 5 deg) move by (-0.5 t, 0): at bearings +-6.66 deg at
+  // t = 1 s and +-9.96 deg at t = 2 s, the beams between filled from the segment joining
+  // them: beams -5..5, -7..7 and -10..10 deg. The wall never counts.
+  const std::size_t expected[] = {11, 15, 21};
+  for (std::size_t k = 0; k < scans.steps(); ++k) EXPECT_EQ(moving.count(k), expected[k]) << k;
+  moving.gather(scans, 0.6);  // faster than the obstacle: nothing moves
+  EXPECT_FALSE(moving.any());
+  EXPECT_EQ(moving.clearance(standing_at(Vec2::Zero())), std::numeric_limits<double>::infinity());
+}
+
+TEST(MovingObstacles, ClearanceIsTheNearestMovingPointOverPosesAfterTheFirst) {
+  const PolarScan scan = scene();
+  const Vec2 toward(-0.5, 0.0);
+  const PropagatedScans scans =
+      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  MovingObstacles moving;
+  moving.gather(scans, 0.1);
+  // Standing at the origin: the obstacle's nearest point (beam 180, straight ahead) is at
+  // 2 - 0.5 t: 1.5 m at t = 1 s, 1.0 m at t = 2 s. Pose 0 (t = 0, 2 m) does not count.
+  EXPECT_NEAR(moving.clearance(standing_at(Vec2::Zero())), 1.0, 1e-9);
+  // Standing 1 m to the right of the origin, the nearest is the right edge point at t = 2 s,
+  // 2 (cos 5 deg, -sin 5 deg) + (-1, 0) = (0.9924, -0.1743).
+  const Vec2 edge = 2.0 * Vec2(std::cos(5.0 * kDeg), -std::sin(5.0 * kDeg)) + Vec2(-1.0, 0.0);
+  EXPECT_NEAR(moving.clearance(standing_at(Vec2(0.0, -1.0))), (edge - Vec2(0.0, -1.0)).norm(), 1e-9);
+  // A trajectory of one pose has no pose after the first.
+  Trajectory now;
+  now.points.push_back({0.0, Vec2::Zero(), 0.0, Vec2::Zero()});
+  EXPECT_EQ(moving.clearance(now), std::numeric_limits<double>::infinity());
+}
+
+TEST(MovingObstacles, AStaticSceneHasNoMovingPoints) {
+  const PolarScan scan = scene();
+  const PropagatedScans scans = propagate_scan(scan, {}, one_second_steps());
+  MovingObstacles moving;
+  moving.gather(scans, 0.1);
+  EXPECT_FALSE(moving.any());
+}
+
+TEST(MovingObstacles, SomeoneWalkingAwayOrAlongsideIsNoThreat) {
+  const PolarScan scan = scene();
+  MovingObstacles moving;
+  // Walking away at 0.5 m/s: never nearer than 2 m, and not toward the robot: no clearance.
+  const Vec2 away(0.5, 0.0);
+  const PropagatedScans receding =
+      propagate_scan(scan, {at_beam(scan, 175, away), at_beam(scan, 185, away)}, one_second_steps());
+  moving.gather(receding, 0.1);
+  ASSERT_TRUE(moving.any());
+  EXPECT_EQ(moving.clearance(standing_at(Vec2::Zero())), std::numeric_limits<double>::infinity());
+  // Crossing to the left at 0.5 m/s (across the line of sight): toward the origin at
+  // 0.5 sin(angle of the point right of the line) < 0.1 m/s for all its points, no threat;
+  // seen from a pose 1 m to its left, the crossing points walk at it.
+  const Vec2 left(0.0, 0.5);
+  const PropagatedScans crossing =
+      propagate_scan(scan, {at_beam(scan, 175, left), at_beam(scan, 185, left)}, one_second_steps());
+  moving.gather(crossing, 0.1);
+  ASSERT_TRUE(moving.any());
+  EXPECT_EQ(moving.clearance(standing_at(Vec2::Zero())), std::numeric_limits<double>::infinity());
+  EXPECT_LT(moving.clearance(standing_at(Vec2(2.0, 2.0))), 2.0);
+}
