@@ -20,6 +20,8 @@ void SwitchingConfig::validate() const {
                  "finite and >= 0", evasion_clearance);
   require_config(std::isfinite(evasion_lookahead) && evasion_lookahead > 0.0, "switching.evasion_lookahead",
                  "finite and > 0", evasion_lookahead);
+  require_config(std::isfinite(evasion_speed) && evasion_speed >= 0.0, "switching.evasion_speed",
+                 "finite and >= 0", evasion_speed);
 }
 
 namespace {

@@ -17,6 +17,7 @@ void bind_switching(py::module_& m) {
       .def_readwrite("new_goal_distance", &SwitchingConfig::new_goal_distance)
       .def_readwrite("evasion_clearance", &SwitchingConfig::evasion_clearance)
       .def_readwrite("evasion_lookahead", &SwitchingConfig::evasion_lookahead)
+      .def_readwrite("evasion_speed", &SwitchingConfig::evasion_speed)
       .def_readwrite("rescore_lookahead", &SwitchingConfig::rescore_lookahead)
       .def("validate", &SwitchingConfig::validate);
 

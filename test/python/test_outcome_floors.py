@@ -65,3 +65,29 @@ def test_floor_is_two_standard_deviations_below():
     assert floor(15, 16) == 13    # sqrt(16 * 15/16 * 1/16) = 0.97 < 1 -> 15 - 2
     assert floor(16, 18) == 13    # sqrt(18 * 16/18 * 2/18) = 1.33 -> 16 - 2.67 = 13.33
     assert floor(10, 18) == 5     # sqrt(18 * 10/18 * 8/18) = 2.11 -> 10 - 4.22 = 5.78
+
+
+# bench headon at seed 0 (dynamic_gap.head_on's 135 cases per robot, 80 of them escapable),
+# the release that landed issue 12's evasion: escapable cases in which the robot was touched,
+# 3 (holonomic) and 15 (diffdrive); the release before (19a25cd) had 3 and 20. The test's
+# ceilings are these plus two binomial standard deviations: 7 and 22.
+HEADON_TOUCHED = {"holonomic": 3, "diffdrive": 15}
+
+
+def ceiling(achieved: int, trials: int) -> int:
+    """``achieved`` plus two binomial standard deviations at the achieved rate (at least 1)."""
+    p = achieved / trials
+    return math.ceil(achieved + 2.0 * max(1.0, math.sqrt(trials * p * (1.0 - p))))
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_head_on_cases_the_robot_could_escape(robot):
+    from dynamic_gap.bench_backend import Backend, map_ordered
+    from dynamic_gap.bench_headon import _run
+    from dynamic_gap.head_on import default_cases, escape_exists
+
+    tasks = [(c, robot, 0, "dgap+", escape_exists(c, robot)) for c in default_cases()]
+    results = map_ordered(_run, tasks, Backend("local", 2))
+    escapable = [r for r in results if r.escapable]
+    touched = [r.case.name for r in escapable if r.touched]
+    assert len(touched) <= ceiling(HEADON_TOUCHED[robot], len(escapable)), touched

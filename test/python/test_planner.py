@@ -363,12 +363,16 @@ def test_gap_width_and_pass_distance_follow_the_robot_radius_unless_set(tmp_path
 def test_simulator_executes_the_planners_commands_unclipped(robot, rate):
     """The simulator limits acceleration over its step 1/rate as the planner does over the
     measured time between its cycles, so from the second cycle on the executed twist is the
-    commanded one (with the fixed 0.2 s period, the simulator at 10 Hz clipped every ramp)."""
+    commanded one (with the fixed 0.2 s period, the simulator at 10 Hz clipped every ramp).
+    The safety filter is off here: it may brake (and turn the velocity) harder than the
+    limits, by design (test_input_validation); at 20 Hz an escape taken beside a table made
+    it do so, and the simulator clipped that one command."""
     from dynamic_gap.scenarios import load_scenario
     from dynamic_gap.trial import run_trial
 
     seen = []
     run_trial(load_scenario("factory", 0), 1, 0, "dgap+", robot, seed=0, time_limit=6.0, rate=rate,
+              overrides=(("projection.enabled", False),),
               observer=lambda obs, out: seen.append((np.array(obs.odom_twist.linear_velocity, dtype=float),
                                                      obs.odom_twist.angular_velocity, out)))
     clipped = []

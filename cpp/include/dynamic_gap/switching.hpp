@@ -38,6 +38,12 @@ struct SwitchingConfig {
   /// next cycles. Over the whole 5 s horizon, every plan in a busy corridor passed someone
   /// too near and the robot waited on escapes until it timed out (bench envs, Hospital).
   double evasion_lookahead = 2.0;
+  /// A moving obstacle point counts for evasion only while it walks toward the trajectory's
+  /// pose faster than this (m/s): people walk at 0.5-1 m/s, while the velocity noise on
+  /// static structure seen from a moving robot reached the 0.1 m/s of scan propagation's
+  /// threshold and set off evasions in an empty Factory, the robot flipping between an
+  /// escape and its plan every cycle.
+  double evasion_speed = 0.3;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
