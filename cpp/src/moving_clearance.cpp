@@ -12,16 +12,25 @@ void MovingObstacles::gather(const PropagatedScans& scans, double min_speed) {
   reach_.clear();
   velocity_.clear();
   begin_.clear();
+  // Which beams of L_0 move fast enough: every point of every L_k carries the model of the
+  // beam it came from, so the steps need only look up their points' sources. Most cycles
+  // of a static scene end here.
+  const std::vector<BeamDynamics>& dynamics = scans.dynamics();
   const double min2 = min_speed * min_speed;
+  fast_.assign(dynamics.size(), 0);
+  bool any = false;
+  for (std::size_t b = 0; b < dynamics.size(); ++b) {
+    if (dynamics[b].velocity.squaredNorm() > min2) fast_[b] = 1, any = true;
+  }
   for (std::size_t k = 0; k < scans.steps(); ++k) {
     begin_.push_back(points_.size());
+    if (!any) continue;
     for (std::size_t b = 0; b < scans.beams(); ++b) {
-      if (!scans.occupied(k, b) || scans.background(k, b)) continue;
-      const Vec2 v = scans.velocity(k, b);
-      if (v.squaredNorm() <= min2) continue;
+      const long src = scans.source(k, b);
+      if (src < 0 || !fast_[static_cast<std::size_t>(src)]) continue;  // free, background or slow
       points_.push_back(scans.point(k, b));
       reach_.push_back(scans.reach(k, b));
-      velocity_.push_back(v);
+      velocity_.push_back(dynamics[static_cast<std::size_t>(src)].velocity);
     }
   }
   begin_.push_back(points_.size());
