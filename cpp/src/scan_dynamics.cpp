@@ -38,27 +38,47 @@ using Candidate = ScanPropagationWorkspace::Nearest;
 
 /// For every beam, the nearest marked point of its surface at or before it in the sweep's
 /// direction (forward: increasing index, i.e. clockwise of the beam). A full circle is swept
-/// twice so that surfaces across the scan's start (or all round) are seen whole.
+/// from a beam where a surface starts (in the sweep's direction), so one pass sees every
+/// surface whole, including one across the scan's start; only a single surface all round
+/// (no such beam) needs two passes. The candidate at a beam depends only on the beams since
+/// the last surface start, so this is the two-pass sweep's result bit for bit (the arcs are
+/// the same sums in the same order) at half the cost.
 void nearest_along(const PolarScan& scan, const ScanSurfaces& surfaces,
                    const std::vector<long>& mark, bool forward, std::vector<Candidate>& out) {
   const std::size_t n = scan.size();
-  out.assign(n, Candidate{});
-  const std::size_t passes = scan.full_circle() ? 2 : 1;
+  out.resize(n);  // every entry is written by the (last) pass
+  if (n == 0) return;
+  std::size_t start = forward ? 0 : n - 1, passes = 1;
+  if (scan.full_circle()) {
+    // Beams j and j + 1 on two surfaces: the forward sweep starts a surface at j + 1, the
+    // backward one at j.
+    std::size_t j = 0;
+    while (j < n && surfaces.joined_next(j)) ++j;
+    if (j == n) {
+      passes = 2;
+    } else {
+      start = forward ? static_cast<std::size_t>(surfaces.next(j)) : j;
+    }
+  }
   Candidate cur;
-  long prev = -1;
+  std::size_t i = start, prev = start;
   for (std::size_t s = 0; s < passes * n; ++s) {
-    const std::size_t i = forward ? s % n : n - 1 - s % n;
-    if (prev >= 0) {
+    if (s > 0) {
       const bool joined = forward ? surfaces.joined_prev(i) : surfaces.joined_next(i);
       if (!joined) {
         cur = Candidate{};
       } else if (cur.point >= 0) {
-        cur.arc += (scan.point(i) - scan.point(static_cast<std::size_t>(prev))).norm();
+        cur.arc += (scan.point(i) - scan.point(prev)).norm();
       }
     }
     if (mark[i] >= 0) cur = Candidate{mark[i], 0.0};
     if (s + n >= passes * n) out[i] = cur;
-    prev = static_cast<long>(i);
+    prev = i;
+    if (forward) {
+      i = i + 1 == n ? 0 : i + 1;
+    } else {
+      i = i == 0 ? n - 1 : i - 1;
+    }
   }
 }
 
