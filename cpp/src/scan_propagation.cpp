@@ -76,6 +76,16 @@ double rough_bearing(const Vec2& p) {
   return p.y() < 0.0 ? -a : a;
 }
 
+/// ((span % n) + n + n / 2) % n - n / 2 for a span in (-n, n), without the two divisions
+/// (per surface segment and step they were a tenth of propagate_scan's own time): the
+/// index difference the short way round a full circle, in [-n / 2, n - n / 2).
+long short_way(long span, long n) {
+  long x = span + n + n / 2;  // in [n / 2 + 1, 2 n + n / 2): at most two turns too many
+  if (x >= n) x -= n;
+  if (x >= n) x -= n;
+  return x - n / 2;
+}
+
 }  // namespace
 
 long PropagatedScans::beam_of(const Vec2& p) const {
@@ -261,9 +271,14 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
     base_source[i] = static_cast<std::int32_t>(i);
   }
   std::copy(base_source.begin(), base_source.end(), out.source_.begin());
+  // The points copied as the doubles they are made of: std::copy of Eigen vectors (not
+  // trivially copyable) is an element loop, a memmove of doubles is not, and this copy of
+  // the static part into every step was a third of propagate_scan's own time.
+  static_assert(sizeof(Vec2) == 2 * sizeof(double), "Vec2 is two packed doubles");
+  const double* const base_points = out.points_.data()->data();
   for (std::size_t k = 1; k < steps; ++k) {
     std::copy(out.ranges_.begin(), out.ranges_.begin() + n, out.ranges_.begin() + k * n);
-    std::copy(out.points_.begin(), out.points_.begin() + n, out.points_.begin() + k * n);
+    std::copy(base_points, base_points + 2 * n, out.points_[k * n].data());
     std::copy(base_source.begin(), base_source.end(), out.source_.begin() + k * n);
   }
   out.hidden_.clear();
@@ -325,7 +340,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
       const long bi = land[i].beam, bj = land[j].beam;
       if (bi < 0 || bj < 0) continue;
       long span = bj - bi;  // the short way round
-      if (out.full_circle_) span = ((span % nn) + nn + nn / 2) % nn - nn / 2;
+      if (out.full_circle_) span = short_way(span, nn);
       if (std::abs(span) > max_fill) continue;
       const long dir = span >= 0 ? 1 : -1;
       const Vec2& a = land[i].at;
