@@ -80,36 +80,44 @@ std::size_t PolarScan::count(BeamKind k) const {
   return static_cast<std::size_t>(std::count(kinds_.begin(), kinds_.end(), k));
 }
 
-void PolarScan::classify(const LaserScan& scan, const ScanConfig& config, std::vector<bool>& invalid) {
+std::size_t PolarScan::classify(const LaserScan& scan, const ScanConfig& config,
+                                std::vector<char>& invalid) {
   const std::size_t n = scan.ranges.size();
-  ranges_.assign(n, 0.0);
-  kinds_.assign(n, BeamKind::Hit);
-  invalid.assign(n, false);
+  // Every entry is written below (no fill first: the three fills were a pass each).
+  ranges_.resize(n);
+  kinds_.resize(n);
+  invalid.resize(n);
+  std::size_t invalid_count = 0;
   const double no_return_from = range_max_ - config.no_return_margin;
-  auto no_return = [&](std::size_t i) {
-    kinds_[i] = BeamKind::NoReturn;
-    ranges_[i] = range_max_;
-  };
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
+    BeamKind kind = BeamKind::Hit;
+    double range = r;
+    char bad = 0;
     if (r == 0.0 && config.zero_means_no_return) {
-      no_return(i);
+      kind = BeamKind::NoReturn;
+      range = range_max_;
     } else if (std::isnan(r) || (std::isfinite(r) && r < range_min_)) {
       // REP 117: NaN is an erroneous reading; drivers also used finite values below
       // range_min for errors. Both are resolved from the neighbours below.
-      invalid[i] = true;
+      range = 0.0;
+      bad = 1;
+      ++invalid_count;
     } else if (r == -std::numeric_limits<double>::infinity()) {
-      kinds_[i] = BeamKind::TooClose;
-      ranges_[i] = range_min_;
+      kind = BeamKind::TooClose;
+      range = range_min_;
     } else if (r >= no_return_from) {  // includes +inf: nothing within range
-      no_return(i);
-    } else {
-      ranges_[i] = r;
+      kind = BeamKind::NoReturn;
+      range = range_max_;
     }
+    ranges_[i] = range;
+    kinds_[i] = kind;
+    invalid[i] = bad;
   }
+  return invalid_count;
 }
 
-void PolarScan::replace_isolated_returns(const ScanConfig& config, const std::vector<bool>& invalid) {
+void PolarScan::replace_isolated_returns(const ScanConfig& config, const std::vector<char>& invalid) {
   if (config.isolated_jump <= 0.0) return;
   const std::size_t n = ranges_.size();
   // Decided on the classification as it came from the driver, so that removing one return
@@ -179,13 +187,15 @@ void PolarScan::resolve_long_run(std::size_t i, const ScanConfig& config, double
 
 void PolarScan::clean(const LaserScan& scan, const ScanConfig& config) {
   const std::size_t n = scan.ranges.size();
-  thread_local std::vector<bool> invalid;  // scratch, kept per thread: no allocation once warm
-  classify(scan, config, invalid);
+  // Scratch, kept per thread: no allocation once warm. A byte per beam, not vector<bool>:
+  // its bit operations made the mask the slowest part of the cleaning.
+  thread_local std::vector<char> invalid;
+  const std::size_t invalid_count = classify(scan, config, invalid);
   replace_isolated_returns(config, invalid);
   smooth_surfaces(config);
+  if (invalid_count == 0) return;  // no run to resolve (most scans)
   // Resolve each maximal run of invalid beams (circularly for a full scan).
-  const auto valid_count = static_cast<std::size_t>(std::count(invalid.begin(), invalid.end(), false));
-  if (valid_count == 0) {
+  if (invalid_count == n) {
     for (std::size_t i = 0; i < n; ++i) resolve_long_run(i, config, 0.0);
     return;
   }

@@ -133,8 +133,10 @@ class PolarScan {
 
  private:
   void clean(const LaserScan& scan, const ScanConfig& config);
-  void classify(const LaserScan& scan, const ScanConfig& config, std::vector<bool>& invalid);
-  void replace_isolated_returns(const ScanConfig& config, const std::vector<bool>& invalid);
+  /// Ranges and kinds from the raw readings; `invalid` marks the readings resolved later
+  /// (1 per invalid beam). Returns how many there are.
+  std::size_t classify(const LaserScan& scan, const ScanConfig& config, std::vector<char>& invalid);
+  void replace_isolated_returns(const ScanConfig& config, const std::vector<char>& invalid);
   void smooth_surfaces(const ScanConfig& config);
   /// `neighbour`: the nearer range of the run's neighbouring returns (0 if there are none).
   void resolve_long_run(std::size_t i, const ScanConfig& config, double neighbour);
