@@ -55,13 +55,20 @@ bool is_near_edge(const Gap& g, Side s) {
   return g.kind == GapKind::Swept || g.near_side() == s;
 }
 
+/// (i + 1) % n, dividing only past the end (a merge test walks the beams between two gap
+/// points, and a division per beam was most of its time).
+std::size_t next_beam(std::size_t i, std::size_t n) {
+  const std::size_t j = i + 1;
+  return j < n ? j : j % n;
+}
+
 /// True when every beam strictly between a and b (counter-clockwise) ends at least as far as
 /// the farther of the two: what lies between is beyond both ends.
 bool beyond_both_ends(const PolarScan& scan, const GapPoint& a, const GapPoint& b) {
   const std::size_t n = scan.size();
   const double radius = std::max(a.range, b.range);
-  for (std::size_t i = (a.beam + 1) % n, steps = 0; i != b.beam && steps < n;
-       i = (i + 1) % n, ++steps) {
+  for (std::size_t i = next_beam(a.beam, n), steps = 0; i != b.beam && steps < n;
+       i = next_beam(i, n), ++steps) {
     if (scan.range(i) < radius) return false;
   }
   return true;
@@ -155,8 +162,8 @@ bool segment_is_free(const PolarScan& scan, const GapPoint& a, const GapPoint& b
   const std::size_t n = scan.size();
   const Vec2 d = b.position - a.position;
   const double num = cross(a.position, d);
-  std::size_t i = (a.beam + 1) % n;
-  for (std::size_t steps = 0; i != b.beam && steps < n; i = (i + 1) % n, ++steps) {
+  std::size_t i = next_beam(a.beam, n);
+  for (std::size_t steps = 0; i != b.beam && steps < n; i = next_beam(i, n), ++steps) {
     const Vec2& u = scan.axis(i);
     const double den = cross(u, d);
     if (den <= 0.0) return false;  // the ray misses the segment: not between a and b
