@@ -109,9 +109,22 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
                           const ScanPropagationConfig& config,
                           ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
   config.validate();
+  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
+  assign_scan_dynamics(scan, surfaces, points, config, workspace, out);
+}
+
+void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
+                          const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
+  config.validate();
   const std::size_t n = scan.size();
-  out.assign(n, BeamDynamics{});
-  if (points.empty()) return;
+  if (points.empty()) {
+    out.assign(n, BeamDynamics{});
+    return;
+  }
+  // Every entry is written whole by the last loop below: the dynamics are 72 bytes a beam,
+  // and each pass over them (a fill, a separate loop for the neighbours) cost a microsecond.
+  out.resize(n);
   const double a0 = scan.angle_min();
   // Gap points in counter-clockwise order from the scan's first beam. The bearing is taken
   // from the position (the paper's arctan(p_j)), which is what the velocity model moves.
@@ -148,22 +161,8 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
       o = static_cast<long>(j);
     }
   }
-  const std::size_t m = order.size();
-  std::size_t next = 0;  // first sorted point with offset > the beam's
-  for (std::size_t i = 0; i < n; ++i) {
-    const double oi = static_cast<double>(i) * scan.angle_increment();
-    while (next < m && off[order[next]] <= oi) ++next;
-    long rhs = -1, lhs = -1;
-    if (next > 0) rhs = static_cast<long>(order[next - 1]);
-    else if (scan.full_circle()) rhs = static_cast<long>(order[m - 1]);
-    if (next < m) lhs = static_cast<long>(order[next]);
-    else if (scan.full_circle()) lhs = static_cast<long>(order[0]);
-    out[i].right_neighbour = rhs;
-    out[i].left_neighbour = lhs;
-  }
   // Which gap points say that their surface moves, and the nearest of them each way along
   // every surface (see the header).
-  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
   std::vector<long>& mark = workspace.mark;
   mark.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -189,9 +188,22 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
     const double s = velocity_of(j).norm();
     return s >= config.min_speed && s > 0.0;
   };
+  const std::size_t m = order.size();
+  std::size_t next = 0;  // first sorted point with offset > the beam's
   for (std::size_t i = 0; i < n; ++i) {
-    if (!returns_point(scan.kind(i))) continue;
+    // The gap points either side of the beam's bearing.
+    const double oi = static_cast<double>(i) * scan.angle_increment();
+    while (next < m && off[order[next]] <= oi) ++next;
+    long rhs = -1, lhs = -1;
+    if (next > 0) rhs = static_cast<long>(order[next - 1]);
+    else if (scan.full_circle()) rhs = static_cast<long>(order[m - 1]);
+    if (next < m) lhs = static_cast<long>(order[next]);
+    else if (scan.full_circle()) lhs = static_cast<long>(order[0]);
     BeamDynamics& d = out[i];
+    d = BeamDynamics{};
+    d.right_neighbour = rhs;
+    d.left_neighbour = lhs;
+    if (!returns_point(scan.kind(i))) continue;
     const Candidate& r = right[i];
     const Candidate& l = left[i];
     if (r.point >= 0 && l.point >= 0 && r.point != l.point &&

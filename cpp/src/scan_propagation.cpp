@@ -127,12 +127,17 @@ std::vector<Background> vacated_background(const PolarScan& scan,
   return out;
 }
 
-void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& dyn,
-                        const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
-                        std::vector<Background>& out) {
+namespace {
+
+/// vacated_background on the scan's surfaces (built with config.surface_jump), for the
+/// dynamic beams listed in increasing order: writes out[i] of those only (the caller sizes
+/// `out`; propagate_scan reads no other entry, so it skips the fill).
+void vacated_background_of(const PolarScan& scan, const ScanSurfaces& surfaces,
+                           const std::vector<BeamDynamics>& dyn,
+                           const std::vector<std::size_t>& dynamic_beams,
+                           const ScanPropagationConfig& config, std::vector<char>& done,
+                           std::vector<Background>& out) {
   const std::size_t n = scan.size();
-  out.assign(n, Background{});
-  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
   auto is_static_return = [&](long b) {
     return b >= 0 && returns_point(scan.kind(static_cast<std::size_t>(b))) &&
            !dyn[static_cast<std::size_t>(b)].dynamic;
@@ -152,10 +157,9 @@ void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& 
     if (segment && (on < -1e-9 || on > 1.0 + 1e-9)) return -1.0;
     return cross(q, e) / den;
   };
-  std::vector<char>& done = workspace.done;
   done.assign(n, 0);
-  for (std::size_t i0 = 0; i0 < n; ++i0) {
-    if (!dyn[i0].dynamic || done[i0]) continue;
+  for (std::size_t i0 : dynamic_beams) {
+    if (done[i0]) continue;
     // The run through i0: back to its first beam, then forward to its last.
     std::size_t a = i0, b = i0, len = 1;
     auto dynamic_at = [&](long j) { return j >= 0 && dyn[static_cast<std::size_t>(j)].dynamic; };
@@ -182,6 +186,7 @@ void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& 
       done[i] = 1;
       const double old = scan.range(i);
       Background& g = out[i];
+      g = Background{};
       g.range = old + config.unknown_depth;  // unknown: behind where the moving surface was
       if (right >= 0 && left >= 0) {
         const auto r = static_cast<std::size_t>(right), l = static_cast<std::size_t>(left);
@@ -204,6 +209,22 @@ void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& 
       i = static_cast<std::size_t>(surfaces.next(i));
     }
   }
+}
+
+}  // namespace
+
+void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& dyn,
+                        const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
+                        std::vector<Background>& out) {
+  const std::size_t n = scan.size();
+  out.assign(n, Background{});
+  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
+  std::vector<std::size_t>& dynamic = workspace.moving;
+  dynamic.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dyn[i].dynamic) dynamic.push_back(i);
+  }
+  vacated_background_of(scan, surfaces, dyn, dynamic, config, workspace.done, out);
 }
 
 PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
@@ -229,38 +250,41 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
   out.half_cos_ = std::cos(0.5 * scan.angle_increment());
   out.half_sin_ = std::sin(0.5 * scan.angle_increment());
   out.inverse_increment_ = 1.0 / scan.angle_increment();
-  assign_scan_dynamics(scan, points, config, ws, out.dynamics_);
+  // The scan's surfaces, built once for the assignment and the background.
+  const ScanSurfaces surfaces(scan, config.surface_jump, ws.joined);
+  assign_scan_dynamics(scan, surfaces, points, config, ws, out.dynamics_);
   const auto& dyn = out.dynamics_;
-  // Track uncertainty (ScanPropagationConfig::uncertainty_gain): the reach rate of each beam.
-  out.reach_rate_.assign(n, 0.0);
-  out.max_reach_rate_ = 0.0;
-  out.reach_cap_ = config.max_uncertainty_reach;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double excess = dyn[i].velocity_std - config.converged_velocity_std;
-    if (excess > 0.0 && config.uncertainty_gain > 0.0) {
-      out.reach_rate_[i] = std::min(kUnknownVelocityStd, config.uncertainty_gain * excess);
-      out.max_reach_rate_ = std::max(out.max_reach_rate_, out.reach_rate_[i]);
-    }
-  }
-
   const std::size_t steps =
       static_cast<std::size_t>(std::floor(config.horizon / config.step + 1e-9)) + 1;
   out.times_.resize(steps);
   for (std::size_t k = 0; k < steps; ++k) out.times_[k] = static_cast<double>(k) * config.step;
 
-  // The static part of every L_k: static obstacle beams stay in their own beam. Written into
-  // L_0's block and copied to the others (the blocks are overwritten whole, so a reused
-  // output needs no clearing).
+  // One pass over the beams for the reach rates and the static part of every L_k (each pass
+  // over the dynamics, 72 bytes a beam, costs about a microsecond).
+  //  - Track uncertainty (ScanPropagationConfig::uncertainty_gain): each beam's reach rate.
+  //  - Static obstacle beams stay in their own beam: written into L_0's block and copied to
+  //    the others below (the blocks are overwritten whole, so a reused output needs no
+  //    clearing).
+  out.reach_rate_.resize(n);
+  out.max_reach_rate_ = 0.0;
+  out.reach_cap_ = config.max_uncertainty_reach;
   out.ranges_.resize(steps * n);
   out.points_.resize(steps * n);
   out.source_.resize(steps * n);
   std::vector<std::int32_t>& base_source = ws.base_source;
-  base_source.assign(n, -1);
+  base_source.resize(n);
   std::vector<std::size_t>& moving = ws.moving;
   moving.clear();
   for (std::size_t i = 0; i < n; ++i) {
+    out.reach_rate_[i] = 0.0;
+    const double excess = dyn[i].velocity_std - config.converged_velocity_std;
+    if (excess > 0.0 && config.uncertainty_gain > 0.0) {
+      out.reach_rate_[i] = std::min(kUnknownVelocityStd, config.uncertainty_gain * excess);
+      out.max_reach_rate_ = std::max(out.max_reach_rate_, out.reach_rate_[i]);
+    }
     out.ranges_[i] = scan.range_max();
     out.points_[i] = Vec2::Zero();
+    base_source[i] = -1;
     if (!is_obstacle(scan.kind(i))) continue;
     if (dyn[i].dynamic) {
       moving.push_back(i);
@@ -283,20 +307,21 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
   }
   out.hidden_.clear();
   // Consecutive moving beams of one surface (see surface_jump): (i, j = i + 1 circularly).
-  std::vector<std::pair<std::size_t, std::size_t>>& surfaces = ws.surfaces;
-  surfaces.clear();
+  std::vector<std::pair<std::size_t, std::size_t>>& pairs = ws.surfaces;
+  pairs.clear();
   for (std::size_t i : moving) {
     if (i + 1 == n && !scan.full_circle()) continue;
     const std::size_t j = (i + 1) % n;
     if (j == i || !dyn[j].dynamic) continue;
     if (std::abs(scan.range(i) - scan.range(j)) >= config.surface_jump) continue;
     if ((dyn[i].velocity - dyn[j].velocity).norm() > config.min_speed) continue;
-    surfaces.emplace_back(i, j);
+    pairs.emplace_back(i, j);
   }
   std::vector<char>& in_surface = ws.in_surface;
   in_surface.assign(n, 0);
-  for (const auto& [i, j] : surfaces) in_surface[i] = in_surface[j] = 1;
-  vacated_background(scan, dyn, config, ws, ws.background);
+  for (const auto& [i, j] : pairs) in_surface[i] = in_surface[j] = 1;
+  ws.background.resize(n);  // only the moving beams' entries are written and read
+  vacated_background_of(scan, surfaces, dyn, moving, config, ws.done, ws.background);
   const std::vector<Background>& background = ws.background;
   out.hidden_begin_.assign(steps + 1, 0);
 
@@ -336,7 +361,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
     // point near a disc's limb is centimetres off the ray-cast) and spread-out points leave
     // no holes.
     const long nn = static_cast<long>(n);
-    for (const auto& [i, j] : surfaces) {
+    for (const auto& [i, j] : pairs) {
       const long bi = land[i].beam, bj = land[j].beam;
       if (bi < 0 || bj < 0) continue;
       long span = bj - bi;  // the short way round

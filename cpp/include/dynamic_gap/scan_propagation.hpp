@@ -285,6 +285,15 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
                           const ScanPropagationConfig& config,
                           ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
 
+class ScanSurfaces;
+
+/// @brief assign_scan_dynamics on the surfaces of the scan already built with
+///        config.surface_jump (propagate_scan builds them once, for the assignment and the
+///        background); `workspace.joined` may be their storage.
+void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
+                          const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
+
 /// @brief vacated_background into `out`, with the workspace's buffers.
 void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& dynamics,
                         const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
