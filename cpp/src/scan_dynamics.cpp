@@ -64,7 +64,8 @@ void nearest_along(const PolarScan& scan, const ScanSurfaces& surfaces,
   std::size_t i = start, prev = start;
   for (std::size_t s = 0; s < passes * n; ++s) {
     if (s > 0) {
-      const bool joined = forward ? surfaces.joined_prev(i) : surfaces.joined_next(i);
+      // joined_prev(i) is joined_next(prev) here (prev is the beam before i), and cheaper.
+      const bool joined = surfaces.joined_next(forward ? prev : i);
       if (!joined) {
         cur = Candidate{};
       } else if (cur.point >= 0) {
