@@ -88,10 +88,10 @@ long short_way(long span, long n) {
 
 }  // namespace
 
-long PropagatedScans::beam_of(const Vec2& p) const {
+long PropagatedScans::beam_of(const Vec2& p, double norm) const {
   const long n = static_cast<long>(beam_count_);
   if (table_ && full_circle_ && n > 2 && p.allFinite()) {
-    const double margin = 1e-9 * p.norm();  // |cross(unit, p)| = |p| sin(angle)
+    const double margin = 1e-9 * norm;  // |cross(unit, p)| = |p| sin(angle)
     const double c = half_cos_, s = half_sin_;
     // The guess needs no care: the walk below decides. rough_bearing - angle_min is within
     // (-2 pi, 2 pi); no library rounding, modulo or division (they cost as much as the atan2).
@@ -354,7 +354,8 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
     }
     for (std::size_t i : moving) {
       land[i].at = scan.point(i) + dyn[i].velocity * t;
-      land[i].beam = land[i].at.norm() < out.range_max_ ? out.beam_of(land[i].at) : -1;
+      land[i].range = land[i].at.norm();
+      land[i].beam = land[i].range < out.range_max_ ? out.beam_of(land[i].at, land[i].range) : -1;
     }
     // Surfaces first: every beam whose axis crosses a segment between two propagated
     // neighbours gets the crossing point, so ranges are read on the beam's axis (an off-axis
@@ -390,7 +391,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
       if (land[i].beam < 0) continue;  // left the field of view or the range
       const auto b = static_cast<std::size_t>(land[i].beam);
       if (in_surface[i] && src[b] != base_source[b]) continue;
-      deposit(land[i].beam, land[i].at, land[i].at.norm(), static_cast<long>(i));
+      deposit(land[i].beam, land[i].at, land[i].range, static_cast<long>(i));
     }
     // Last, the beams the moving surfaces vacated: their background (vacated_background).
     for (std::size_t i : moving) {

@@ -193,12 +193,14 @@ class PropagatedScans {
   ///        nearer, at the first and last beams (where beam_at wraps), on a partial field of
   ///        view and after a few beams of walking, the atan2 decides. An atan2 per moving beam
   ///        and step was a third of propagate_scan with six people in view.
-  long beam_of(const Vec2& p) const;
+  long beam_of(const Vec2& p) const { return beam_of(p, p.norm()); }
 
  private:
   friend void propagate_scan(const PolarScan&, const std::vector<GapPoint>&,
                              const ScanPropagationConfig&, ScanPropagationWorkspace&,
                              PropagatedScans&);
+  /// beam_of with norm = |p| known (propagate_scan has it: one square root, not three).
+  long beam_of(const Vec2& p, double norm) const;
   std::size_t beam_count_ = 0;
   double angle_min_ = 0.0, angle_increment_ = 0.0, range_max_ = 0.0, step_ = 0.0;
   double half_cos_ = 1.0, half_sin_ = 0.0;  // of half a beam: the bisectors of beam_of
@@ -260,6 +262,7 @@ struct ScanPropagationWorkspace {
   /// of view or the range).
   struct Landing {
     Vec2 at = Vec2::Zero();
+    double range = 0.0;  // |at|
     long beam = -1;
   };
   // assign_scan_dynamics
