@@ -10,9 +10,9 @@ namespace dynamic_gap {
 
 namespace {
 
-/// eq. isSimilar.
-bool are_similar(const Vec2& vl, const Vec2& vr, double v_min) {
-  return vl.norm() >= v_min && vr.norm() >= v_min && vl.dot(vr) > 0.0;
+/// eq. isSimilar, on the speeds |vl|, |vr| taken once per gap point.
+bool are_similar(const Vec2& vl, double speed_l, const Vec2& vr, double speed_r, double v_min) {
+  return speed_l >= v_min && speed_r >= v_min && vl.dot(vr) > 0.0;
 }
 
 /// A gap point in beam b is evidence of its surface's motion unless b is an occlusion edge
@@ -179,14 +179,23 @@ void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
   auto velocity_of = [&](long j) -> const Vec2& {
     return points[static_cast<std::size_t>(j)].velocity;
   };
-  auto std_of = [&](long j) {
-    const Vec2& sd = points[static_cast<std::size_t>(j)].velocity_std;
+  // Each gap point's speed and sigma_v, once: the loop over the beams took them per beam (up
+  // to five square roots a beam on a surface with tracked points).
+  std::vector<double>& speed = workspace.speed;
+  std::vector<double>& sigma_v = workspace.sigma_v;
+  speed.resize(points.size());
+  sigma_v.resize(points.size());
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    speed[j] = points[j].velocity.norm();
+    const Vec2& sd = points[j].velocity_std;
     // A NaN or negative sigma (a broken input) counts as unknown: the initial 1 m/s is not
     // known here, so the largest finite reach is taken through the cap.
-    return sd.allFinite() && sd.minCoeff() >= 0.0 ? sd.maxCoeff() : kUnknownVelocityStd;
-  };
+    sigma_v[j] = sd.allFinite() && sd.minCoeff() >= 0.0 ? sd.maxCoeff() : kUnknownVelocityStd;
+  }
+  auto speed_of = [&](long j) { return speed[static_cast<std::size_t>(j)]; };
+  auto std_of = [&](long j) { return sigma_v[static_cast<std::size_t>(j)]; };
   auto is_moving = [&](long j) {
-    const double s = velocity_of(j).norm();
+    const double s = speed_of(j);
     return s >= config.min_speed && s > 0.0;
   };
   const std::size_t m = order.size();
@@ -208,7 +217,8 @@ void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
     const Candidate& r = right[i];
     const Candidate& l = left[i];
     if (r.point >= 0 && l.point >= 0 && r.point != l.point &&
-        are_similar(velocity_of(l.point), velocity_of(r.point), config.min_speed)) {
+        are_similar(velocity_of(l.point), speed_of(l.point), velocity_of(r.point),
+                    speed_of(r.point), config.min_speed)) {
       d.model_point = r.arc <= l.arc ? r.point : l.point;  // diagnostics only
       d.velocity_std = std::max(std_of(r.point), std_of(l.point));
       d.dynamic = true;
@@ -223,7 +233,7 @@ void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
       double sigma = c.point >= 0 ? std_of(c.point) : 0.0;
       bool still = false;
       if (r.point >= 0 && l.point >= 0 && r.point != l.point) {
-        const double sr = velocity_of(r.point).norm(), sl = velocity_of(l.point).norm();
+        const double sr = speed_of(r.point), sl = speed_of(l.point);
         if (l.arc < r.arc - 1e-6) {
           c = l;
           sigma = std_of(l.point);

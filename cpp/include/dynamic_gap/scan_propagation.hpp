@@ -270,6 +270,7 @@ struct ScanPropagationWorkspace {
   std::vector<std::size_t> order;
   std::vector<long> own, mark;
   std::vector<Nearest> right, left;
+  std::vector<double> speed, sigma_v;  // per gap point: |velocity|, larger velocity sigma
   std::vector<char> joined;  // ScanSurfaces
   // vacated_background
   std::vector<char> done;
