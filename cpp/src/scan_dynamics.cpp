@@ -10,9 +10,9 @@ namespace dynamic_gap {
 
 namespace {
 
-/// eq. isSimilar.
-bool are_similar(const Vec2& vl, const Vec2& vr, double v_min) {
-  return vl.norm() >= v_min && vr.norm() >= v_min && vl.dot(vr) > 0.0;
+/// eq. isSimilar, on the speeds |vl|, |vr| taken once per gap point.
+bool are_similar(const Vec2& vl, double speed_l, const Vec2& vr, double speed_r, double v_min) {
+  return speed_l >= v_min && speed_r >= v_min && vl.dot(vr) > 0.0;
 }
 
 /// A gap point in beam b is evidence of its surface's motion unless b is an occlusion edge
@@ -38,27 +38,48 @@ using Candidate = ScanPropagationWorkspace::Nearest;
 
 /// For every beam, the nearest marked point of its surface at or before it in the sweep's
 /// direction (forward: increasing index, i.e. clockwise of the beam). A full circle is swept
-/// twice so that surfaces across the scan's start (or all round) are seen whole.
+/// from a beam where a surface starts (in the sweep's direction), so one pass sees every
+/// surface whole, including one across the scan's start; only a single surface all round
+/// (no such beam) needs two passes. The candidate at a beam depends only on the beams since
+/// the last surface start, so this is the two-pass sweep's result bit for bit (the arcs are
+/// the same sums in the same order) at half the cost.
 void nearest_along(const PolarScan& scan, const ScanSurfaces& surfaces,
                    const std::vector<long>& mark, bool forward, std::vector<Candidate>& out) {
   const std::size_t n = scan.size();
-  out.assign(n, Candidate{});
-  const std::size_t passes = scan.full_circle() ? 2 : 1;
+  out.resize(n);  // every entry is written by the (last) pass
+  if (n == 0) return;
+  std::size_t start = forward ? 0 : n - 1, passes = 1;
+  if (scan.full_circle()) {
+    // Beams j and j + 1 on two surfaces: the forward sweep starts a surface at j + 1, the
+    // backward one at j.
+    std::size_t j = 0;
+    while (j < n && surfaces.joined_next(j)) ++j;
+    if (j == n) {
+      passes = 2;
+    } else {
+      start = forward ? static_cast<std::size_t>(surfaces.next(j)) : j;
+    }
+  }
   Candidate cur;
-  long prev = -1;
+  std::size_t i = start, prev = start;
   for (std::size_t s = 0; s < passes * n; ++s) {
-    const std::size_t i = forward ? s % n : n - 1 - s % n;
-    if (prev >= 0) {
-      const bool joined = forward ? surfaces.joined_prev(i) : surfaces.joined_next(i);
+    if (s > 0) {
+      // joined_prev(i) is joined_next(prev) here (prev is the beam before i), and cheaper.
+      const bool joined = surfaces.joined_next(forward ? prev : i);
       if (!joined) {
         cur = Candidate{};
       } else if (cur.point >= 0) {
-        cur.arc += (scan.point(i) - scan.point(static_cast<std::size_t>(prev))).norm();
+        cur.arc += (scan.point(i) - scan.point(prev)).norm();
       }
     }
     if (mark[i] >= 0) cur = Candidate{mark[i], 0.0};
     if (s + n >= passes * n) out[i] = cur;
-    prev = static_cast<long>(i);
+    prev = i;
+    if (forward) {
+      i = i + 1 == n ? 0 : i + 1;
+    } else {
+      i = i == 0 ? n - 1 : i - 1;
+    }
   }
 }
 
@@ -89,9 +110,22 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
                           const ScanPropagationConfig& config,
                           ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
   config.validate();
+  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
+  assign_scan_dynamics(scan, surfaces, points, config, workspace, out);
+}
+
+void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
+                          const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
+  config.validate();
   const std::size_t n = scan.size();
-  out.assign(n, BeamDynamics{});
-  if (points.empty()) return;
+  if (points.empty()) {
+    out.assign(n, BeamDynamics{});
+    return;
+  }
+  // Every entry is written whole by the last loop below: the dynamics are 72 bytes a beam,
+  // and each pass over them (a fill, a separate loop for the neighbours) cost a microsecond.
+  out.resize(n);
   const double a0 = scan.angle_min();
   // Gap points in counter-clockwise order from the scan's first beam. The bearing is taken
   // from the position (the paper's arctan(p_j)), which is what the velocity model moves.
@@ -128,22 +162,8 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
       o = static_cast<long>(j);
     }
   }
-  const std::size_t m = order.size();
-  std::size_t next = 0;  // first sorted point with offset > the beam's
-  for (std::size_t i = 0; i < n; ++i) {
-    const double oi = static_cast<double>(i) * scan.angle_increment();
-    while (next < m && off[order[next]] <= oi) ++next;
-    long rhs = -1, lhs = -1;
-    if (next > 0) rhs = static_cast<long>(order[next - 1]);
-    else if (scan.full_circle()) rhs = static_cast<long>(order[m - 1]);
-    if (next < m) lhs = static_cast<long>(order[next]);
-    else if (scan.full_circle()) lhs = static_cast<long>(order[0]);
-    out[i].right_neighbour = rhs;
-    out[i].left_neighbour = lhs;
-  }
   // Which gap points say that their surface moves, and the nearest of them each way along
   // every surface (see the header).
-  const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
   std::vector<long>& mark = workspace.mark;
   mark.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -159,23 +179,46 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
   auto velocity_of = [&](long j) -> const Vec2& {
     return points[static_cast<std::size_t>(j)].velocity;
   };
-  auto std_of = [&](long j) {
-    const Vec2& sd = points[static_cast<std::size_t>(j)].velocity_std;
+  // Each gap point's speed and sigma_v, once: the loop over the beams took them per beam (up
+  // to five square roots a beam on a surface with tracked points).
+  std::vector<double>& speed = workspace.speed;
+  std::vector<double>& sigma_v = workspace.sigma_v;
+  speed.resize(points.size());
+  sigma_v.resize(points.size());
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    speed[j] = points[j].velocity.norm();
+    const Vec2& sd = points[j].velocity_std;
     // A NaN or negative sigma (a broken input) counts as unknown: the initial 1 m/s is not
     // known here, so the largest finite reach is taken through the cap.
-    return sd.allFinite() && sd.minCoeff() >= 0.0 ? sd.maxCoeff() : kUnknownVelocityStd;
-  };
+    sigma_v[j] = sd.allFinite() && sd.minCoeff() >= 0.0 ? sd.maxCoeff() : kUnknownVelocityStd;
+  }
+  auto speed_of = [&](long j) { return speed[static_cast<std::size_t>(j)]; };
+  auto std_of = [&](long j) { return sigma_v[static_cast<std::size_t>(j)]; };
   auto is_moving = [&](long j) {
-    const double s = velocity_of(j).norm();
+    const double s = speed_of(j);
     return s >= config.min_speed && s > 0.0;
   };
+  const std::size_t m = order.size();
+  std::size_t next = 0;  // first sorted point with offset > the beam's
   for (std::size_t i = 0; i < n; ++i) {
-    if (!returns_point(scan.kind(i))) continue;
+    // The gap points either side of the beam's bearing.
+    const double oi = static_cast<double>(i) * scan.angle_increment();
+    while (next < m && off[order[next]] <= oi) ++next;
+    long rhs = -1, lhs = -1;
+    if (next > 0) rhs = static_cast<long>(order[next - 1]);
+    else if (scan.full_circle()) rhs = static_cast<long>(order[m - 1]);
+    if (next < m) lhs = static_cast<long>(order[next]);
+    else if (scan.full_circle()) lhs = static_cast<long>(order[0]);
     BeamDynamics& d = out[i];
+    d = BeamDynamics{};
+    d.right_neighbour = rhs;
+    d.left_neighbour = lhs;
+    if (!returns_point(scan.kind(i))) continue;
     const Candidate& r = right[i];
     const Candidate& l = left[i];
     if (r.point >= 0 && l.point >= 0 && r.point != l.point &&
-        are_similar(velocity_of(l.point), velocity_of(r.point), config.min_speed)) {
+        are_similar(velocity_of(l.point), speed_of(l.point), velocity_of(r.point),
+                    speed_of(r.point), config.min_speed)) {
       d.model_point = r.arc <= l.arc ? r.point : l.point;  // diagnostics only
       d.velocity_std = std::max(std_of(r.point), std_of(l.point));
       d.dynamic = true;
@@ -190,7 +233,7 @@ void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& po
       double sigma = c.point >= 0 ? std_of(c.point) : 0.0;
       bool still = false;
       if (r.point >= 0 && l.point >= 0 && r.point != l.point) {
-        const double sr = velocity_of(r.point).norm(), sl = velocity_of(l.point).norm();
+        const double sr = speed_of(r.point), sl = speed_of(l.point);
         if (l.arc < r.arc - 1e-6) {
           c = l;
           sigma = std_of(l.point);

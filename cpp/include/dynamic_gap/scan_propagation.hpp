@@ -193,12 +193,14 @@ class PropagatedScans {
   ///        nearer, at the first and last beams (where beam_at wraps), on a partial field of
   ///        view and after a few beams of walking, the atan2 decides. An atan2 per moving beam
   ///        and step was a third of propagate_scan with six people in view.
-  long beam_of(const Vec2& p) const;
+  long beam_of(const Vec2& p) const { return beam_of(p, p.norm()); }
 
  private:
   friend void propagate_scan(const PolarScan&, const std::vector<GapPoint>&,
                              const ScanPropagationConfig&, ScanPropagationWorkspace&,
                              PropagatedScans&);
+  /// beam_of with norm = |p| known (propagate_scan has it: one square root, not three).
+  long beam_of(const Vec2& p, double norm) const;
   std::size_t beam_count_ = 0;
   double angle_min_ = 0.0, angle_increment_ = 0.0, range_max_ = 0.0, step_ = 0.0;
   double half_cos_ = 1.0, half_sin_ = 0.0;  // of half a beam: the bisectors of beam_of
@@ -260,6 +262,7 @@ struct ScanPropagationWorkspace {
   /// of view or the range).
   struct Landing {
     Vec2 at = Vec2::Zero();
+    double range = 0.0;  // |at|
     long beam = -1;
   };
   // assign_scan_dynamics
@@ -267,6 +270,7 @@ struct ScanPropagationWorkspace {
   std::vector<std::size_t> order;
   std::vector<long> own, mark;
   std::vector<Nearest> right, left;
+  std::vector<double> speed, sigma_v;  // per gap point: |velocity|, larger velocity sigma
   std::vector<char> joined;  // ScanSurfaces
   // vacated_background
   std::vector<char> done;
@@ -283,6 +287,15 @@ struct ScanPropagationWorkspace {
 ///        they and `out` have grown to the scan's size).
 void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& points,
                           const ScanPropagationConfig& config,
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
+
+class ScanSurfaces;
+
+/// @brief assign_scan_dynamics on the surfaces of the scan already built with
+///        config.surface_jump (propagate_scan builds them once, for the assignment and the
+///        background); `workspace.joined` may be their storage.
+void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
+                          const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
                           ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
 
 /// @brief vacated_background into `out`, with the workspace's buffers.
