@@ -410,10 +410,14 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     }
   }
   if (best >= 0 || idle_safe || early) return best;
-  // Standing still collides and no escape is free of collision: the escape that collides
-  // latest, and of those the one that comes least near, rather than a stop. A stopped robot
-  // is walked into for certain (bench headon: the differential drive stood for 2.4 s while a
-  // person walked into it); the escape gains time for the next cycle to find a free one.
+  // Standing still collides with someone walking in and no escape is free of collision: the
+  // escape that collides latest, and of those the one that comes least near, rather than a
+  // stop. A stopped robot is walked into for certain (bench headon: the differential drive
+  // stood for 2.4 s while a person walked into it); the escape gains time for the next cycle
+  // to find a free one. Not when only static structure (or what a scan of unknown ranges
+  // stands for) makes standing still collide: moving then is moving blind (the node drove
+  // on a NaN-only scan, rostest node_bad_input).
+  if (!(scratch_.moving.clearance(scratch_.idle) <= config_.scoring.inflated_radius)) return -1;
   long worst_best = -1;
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (worst_best < 0) {
