@@ -35,6 +35,12 @@ constexpr double kMaxPathDistance = 1e6;
 /// How far the tracking reference may run ahead of the robot's progress along the plan (s).
 constexpr double kMaxReferenceLead = 0.2;
 
+/// Whether a candidate keeping `kept` clearance at `cost` beats the best so far: clearer
+/// first, then cheaper (the ranking of escapes and of early-evasion alternatives).
+bool clearer_then_cheaper(double kept, double cost, double best_kept, double best_cost) {
+  return kept > best_kept || (kept == best_kept && cost < best_cost);
+}
+
 /// Milliseconds since a start point; diagnostics only.
 class Stopwatch {
  public:
@@ -405,9 +411,7 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       continue;
     }
     const TrajectoryCost& b = out.costs[static_cast<std::size_t>(best)];
-    if (kept_clear(costs[k]) > kept_clear(b) || (kept_clear(costs[k]) == kept_clear(b) && costs[k].total < b.total)) {
-      best = index;
-    }
+    if (clearer_then_cheaper(kept_clear(costs[k]), costs[k].total, kept_clear(b), b.total)) best = index;
   }
   if (best >= 0 || idle_safe || early) return best;
   // Standing still collides with someone walking in and no escape is free of collision: the
@@ -788,8 +792,9 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
     for (std::size_t i = 0; i < out.candidates.size(); ++i) {
       if (!out.costs[i].safe()) continue;
       const double kept = std::min(moving.clearance(out.candidates[i], lookahead), wanted_clearance);
-      if (clearest < 0 || kept > clearest_kept ||
-          (kept == clearest_kept && out.costs[i].total < out.costs[static_cast<std::size_t>(clearest)].total)) {
+      if (clearest < 0 ||
+          clearer_then_cheaper(kept, out.costs[i].total, clearest_kept,
+                               out.costs[static_cast<std::size_t>(clearest)].total)) {
         clearest = static_cast<long>(i);
         clearest_kept = kept;
       }

@@ -212,8 +212,9 @@ class Planner {
   void make_candidates(const PerceptionOutput& perceived, PlannerOutput& out, const Vec2& waypoint,
                        bool waypoint_is_goal, const StartMotion& start);
   /// When standing still would collide, scores straight escapes that stop short of the
-  /// returns of `scan` in every direction, appends
-  /// the safe ones to the candidates and returns the index of the best; -1 otherwise.
+  /// returns of `scan` in every direction, appends the safe ones to the candidates and
+  /// returns the index of the clearest (then cheapest); with none safe and someone walking
+  /// in, appends and returns the one that collides latest; -1 otherwise.
   /// Escapes the robot cannot reach from `start` within the horizon are not candidates.
   /// With `early` (a moving obstacle comes nearer than switching.evasion_clearance), the
   /// safe escapes are added whether or not standing still would collide.
