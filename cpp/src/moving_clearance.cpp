@@ -8,6 +8,12 @@ namespace dynamic_gap {
 void MovingObstacles::gather(const PropagatedScans& scans, double min_speed) {
   scans_ = &scans;
   min_speed_ = min_speed;
+  // Every beam of every L_k holds at most one point: room for that bound once per scan size,
+  // so that a cycle with more people in view than any before allocates nothing.
+  const std::size_t bound = scans.beams() * scans.steps();
+  points_.reserve(bound);
+  reach_.reserve(bound);
+  velocity_.reserve(bound);
   points_.clear();
   reach_.clear();
   velocity_.clear();

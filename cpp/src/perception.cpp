@@ -14,12 +14,13 @@ void PerceptionConfig::validate() const {
   association.validate();
   estimation.validate();
   ego_acceleration.validate();
+  surfaces.validate();
   require_config(std::isfinite(max_scan_interval) && max_scan_interval > 0.0,
                  "perception.max_scan_interval", "finite and > 0", max_scan_interval);
 }
 
 GapPerception::GapPerception(const PerceptionConfig& config)
-    : config_(config), acceleration_(config.ego_acceleration) {
+    : config_(config), acceleration_(config.ego_acceleration), surfaces_(config.surfaces) {
   config_.validate();
 }
 
@@ -27,6 +28,7 @@ void GapPerception::reset() {
   tracks_.clear();
   has_previous_ = false;
   acceleration_.reset();
+  surfaces_.reset();
 }
 
 PerceptionOutput GapPerception::update(const PerceptionInput& in) {
@@ -46,6 +48,8 @@ void clear_output(PerceptionOutput& out) {
   out.ego_acceleration = Vec2::Zero();
   out.tracks_reset = false;
   out.full_circle = false;
+  out.surface_motion.clear();
+  out.surfaces.clear();
 }
 }  // namespace
 
@@ -143,10 +147,12 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
     }
   }
   PointAssociation& assoc = w.association;
+  // Held inputs over the step: midpoint of the previous and current twist.
+  const Vec2 v_mid = 0.5 * (previous_ego_.linear_velocity + ego.linear_velocity);
+  const double w_mid = 0.5 * (previous_ego_.angular_velocity + ego.angular_velocity);
+  surfaces_.track(scan, carry ? integrate_twist(v_mid, w_mid, dt) : Displacement{}, dt, carry,
+                  out.surface_motion);
   if (carry) {
-    // Held inputs over the step: midpoint of the previous and current twist.
-    const Vec2 v_mid = 0.5 * (previous_ego_.linear_velocity + ego.linear_velocity);
-    const double w_mid = 0.5 * (previous_ego_.angular_velocity + ego.angular_velocity);
     w.previous.clear();
     for (const Track& t : tracks) w.previous.push_back(t.filter.position());
     AssociationConfig gated = config_.association;
@@ -182,6 +188,12 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
       const Vec4 sd = t.filter.covariance().diagonal().cwiseSqrt();
       p.position_std = sd.head<2>();
       p.velocity_std = sd.tail<2>();
+      const SurfaceMotion& surface = out.surface_motion[p.beam];
+      if (surface.moving && surface.velocity_std < p.velocity_std.maxCoeff()) {
+        p.velocity = surface.velocity;
+        p.relative_velocity = surface.velocity - ego.linear_velocity;
+        p.velocity_std = Vec2::Constant(surface.velocity_std);
+      }
       require_input(p.velocity.allFinite() && sd.allFinite(), "gap point estimate", "finite",
                     p.velocity.transpose());
     }
@@ -194,7 +206,10 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
     }
   }
 
+  out.surfaces.reserve(scan.size() / static_cast<std::size_t>(config_.surfaces.min_beams) + 1);
+  out.surfaces = surfaces_.surfaces();
   acceleration_ = acceleration;
+  surfaces_.commit();
   tracks_.swap(next);  // the successors become the tracks; the old buffer is reused next scan
   next_id_ = next_id;
   has_previous_ = true;

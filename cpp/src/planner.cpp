@@ -610,10 +610,15 @@ void Planner::begin_cycle(PlannerOutput& out) {
   out.switch_decision.switch_trajectory = false;
   out.switch_decision.detail.clear();
   trajectories_.reclaim(out.candidates);
+  // The list itself as prepared as the pool: a cycle that first adds the escapes to more gap
+  // candidates than any before would otherwise grow it.
+  out.candidates.reserve(kPreparedCandidates);
+  out.costs.reserve(kPreparedCandidates);
   out.costs.clear();
   out.raw_gaps.clear();
   out.gaps.clear();
   out.ungaps.clear();
+  out.surfaces.clear();
   // manipulated, dropped, tubes and feasibility keep their elements (and the buffers in them:
   // segments, reasons) for make_candidates to overwrite; a cycle that does not reach it
   // empties them at its end (plan()).
@@ -622,6 +627,7 @@ void Planner::begin_cycle(PlannerOutput& out) {
   out.projection_active = false;
   out.odometry_jump = false;
   out.timings = StageTimings{};
+  scratch_.ids.reserve(kPreparedCandidates);
   scratch_.ids.clear();
 }
 
@@ -678,6 +684,8 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   out.raw_gaps = perceived.raw_gaps;
   out.gaps = perceived.gaps;
   out.ungaps = perceived.ungaps;
+  out.surfaces.reserve(perceived.surfaces.capacity());
+  out.surfaces = perceived.surfaces;
   if (!odom_pose.position.allFinite() || !std::isfinite(odom_pose.yaw)) {
     drop_tracked();
     return stop(out, Status::InvalidEgoMotion, detail::describe("odom_pose", "finite", odom_pose.position.transpose()));
@@ -719,7 +727,11 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
     for (Side s : kSides) points.push_back(g.point(s));
   }
   PropagatedScans& scans = scratch_.scans;
-  propagate_scan(*perceived.scan, points, config_.scan_propagation, scratch_.scan_propagation, scans);
+  // Surface motion (issue 12): every return of a moving surface moves, not only those near a
+  // moving gap point; the static-gap mode plans a frozen world.
+  const bool surfaces_move = config_.mode != PlannerMode::StaticGap && !perceived.surface_motion.empty();
+  propagate_scan(*perceived.scan, points, config_.scan_propagation, scratch_.scan_propagation, scans,
+                 surfaces_move ? &perceived.surface_motion : nullptr);
   out.timings.scan_propagation = watch.lap();
 
   scorer_.prepare(scans, out.waypoint);

@@ -366,7 +366,8 @@ bool identity_assignment(PropagationWorkspace& w) {
 /// n tubes, each with no segment, buffers kept: tubes beyond n are parked in `spare`, and
 /// new ones taken from it, so that a call with fewer gaps does not cost the next one its
 /// segment buffers.
-void reset_tubes(std::size_t n, std::vector<GapTube>& tubes, std::vector<GapTube>& spare) {
+void reset_tubes(std::size_t n, std::size_t most_segments, std::vector<GapTube>& tubes,
+                 std::vector<GapTube>& spare) {
   while (tubes.size() > n) {
     spare.push_back(std::move(tubes.back()));
     tubes.pop_back();
@@ -379,7 +380,10 @@ void reset_tubes(std::size_t n, std::vector<GapTube>& tubes, std::vector<GapTube
       spare.pop_back();
     }
   }
+  // A tube changes at most once per step: room for that once, so that a gap that changes
+  // more often than any before allocates nothing.
   for (std::size_t g = 0; g < n; ++g) {
+    tubes[g].segments.reserve(most_segments);
     tubes[g].segments.clear();
     tubes[g].source = g;
     tubes[g].truncated = false;
@@ -424,7 +428,8 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
   }
   const Points pts(gaps);
   const std::size_t n = gaps.size();
-  reset_tubes(n, tubes, w.spare_tubes);
+  // A tube changes at most once per step.
+  reset_tubes(n, static_cast<std::size_t>(std::ceil(config.horizon / config.step)) + 2, tubes, w.spare_tubes);
   w.state.assign(n, TubeState{});
   w.prev.resize(n);  // G_{k-1}; at t = 0 the manipulated gaps themselves
   for (std::size_t g = 0; g < n; ++g) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
 #include "dynamic_gap/scan_surfaces.hpp"
 
@@ -95,6 +96,29 @@ void sort_by_offset(std::vector<std::size_t>& order, const std::vector<double>& 
   }
 }
 
+void assign_gap_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
+                         const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
+                         ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
+
+/// A return of a moving surface takes its surface's motion where the gap-point model is static
+/// or less certain (see assign_scan_dynamics). Its velocity_std is the surface filter's.
+void add_surface_motion(const PolarScan& scan, const std::vector<SurfaceMotion>& motion,
+                        std::vector<BeamDynamics>& out) {
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const SurfaceMotion& m = motion[i];
+    BeamDynamics& d = out[i];
+    if (!m.moving || !returns_point(scan.kind(i))) continue;
+    if (d.dynamic && !(m.velocity_std < d.velocity_std)) continue;
+    d.dynamic = true;
+    d.velocity = m.velocity;
+    d.velocity_std = m.velocity_std;
+    const Vec2 p = scan.point(i);
+    const double r2 = p.squaredNorm();
+    d.range_rate = r2 > 0.0 ? p.dot(d.velocity) / std::sqrt(r2) : 0.0;
+    d.bearing_rate = r2 > 0.0 ? cross(p, d.velocity) / r2 : 0.0;
+  }
+}
+
 }  // namespace
 
 std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
@@ -108,21 +132,35 @@ std::vector<BeamDynamics> assign_scan_dynamics(const PolarScan& scan,
 
 void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& points,
                           const ScanPropagationConfig& config,
-                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out,
+                          const std::vector<SurfaceMotion>* surface_motion) {
   config.validate();
   const ScanSurfaces surfaces(scan, config.surface_jump, workspace.joined);
-  assign_scan_dynamics(scan, surfaces, points, config, workspace, out);
+  assign_scan_dynamics(scan, surfaces, points, config, workspace, out, surface_motion);
 }
 
 void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
                           const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
-                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out,
+                          const std::vector<SurfaceMotion>* surface_motion) {
   config.validate();
   const std::size_t n = scan.size();
+  require_input(surface_motion == nullptr || surface_motion->size() == n, "surface motion",
+                "one entry per beam of the scan", surface_motion ? surface_motion->size() : 0);
   if (points.empty()) {
     out.assign(n, BeamDynamics{});
-    return;
+  } else {
+    assign_gap_dynamics(scan, surfaces, points, config, workspace, out);
   }
+  if (surface_motion) add_surface_motion(scan, *surface_motion, out);
+}
+
+namespace {
+
+void assign_gap_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
+                         const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
+                         ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out) {
+  const std::size_t n = scan.size();
   // Every entry is written whole by the last loop below: the dynamics are 72 bytes a beam,
   // and each pass over them (a fill, a separate loop for the neighbours) cost a microsecond.
   out.resize(n);
@@ -258,5 +296,7 @@ void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
     }
   }
 }
+
+}  // namespace
 
 }  // namespace dynamic_gap

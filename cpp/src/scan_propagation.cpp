@@ -237,7 +237,7 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
 
 void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
                     const ScanPropagationConfig& config, ScanPropagationWorkspace& ws,
-                    PropagatedScans& out) {
+                    PropagatedScans& out, const std::vector<SurfaceMotion>* surface_motion) {
   config.validate();
   const std::size_t n = scan.size();
   out.beam_count_ = n;
@@ -252,7 +252,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
   out.inverse_increment_ = 1.0 / scan.angle_increment();
   // The scan's surfaces, built once for the assignment and the background.
   const ScanSurfaces surfaces(scan, config.surface_jump, ws.joined);
-  assign_scan_dynamics(scan, surfaces, points, config, ws, out.dynamics_);
+  assign_scan_dynamics(scan, surfaces, points, config, ws, out.dynamics_, surface_motion);
   const auto& dyn = out.dynamics_;
   const std::size_t steps =
       static_cast<std::size_t>(std::floor(config.horizon / config.step + 1e-9)) + 1;

@@ -18,6 +18,7 @@ void bind_perception(py::module_& m) {
       .def_readwrite("association", &PerceptionConfig::association)
       .def_readwrite("estimation", &PerceptionConfig::estimation)
       .def_readwrite("ego_acceleration", &PerceptionConfig::ego_acceleration)
+      .def_readwrite("surfaces", &PerceptionConfig::surfaces)
       .def_readwrite("max_scan_interval", &PerceptionConfig::max_scan_interval)
       .def("validate", &PerceptionConfig::validate);
   py::class_<PerceptionInput>(m, "PerceptionInput")
@@ -36,7 +37,9 @@ void bind_perception(py::module_& m) {
       .def_readonly("ungaps", &PerceptionOutput::ungaps)
       .def_readonly("ego_acceleration", &PerceptionOutput::ego_acceleration)
       .def_readonly("tracks_reset", &PerceptionOutput::tracks_reset)
-      .def_readonly("full_circle", &PerceptionOutput::full_circle);
+      .def_readonly("full_circle", &PerceptionOutput::full_circle)
+      .def_readonly("surface_motion", &PerceptionOutput::surface_motion)
+      .def_readonly("surfaces", &PerceptionOutput::surfaces);
   py::class_<GapPerception>(m, "GapPerception", "The scan half: gaps, tracking, ungaps.")
       .def(py::init<const PerceptionConfig&>(), py::arg("config") = PerceptionConfig{})
       .def("update", py::overload_cast<const PerceptionInput&>(&GapPerception::update), py::arg("input"))

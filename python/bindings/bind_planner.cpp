@@ -99,6 +99,7 @@ void bind_planner(py::module_& m) {
       .def_readonly("raw_gaps", &PlannerOutput::raw_gaps)
       .def_readonly("gaps", &PlannerOutput::gaps)
       .def_readonly("ungaps", &PlannerOutput::ungaps)
+      .def_readonly("surfaces", &PlannerOutput::surfaces)
       .def_readonly("manipulated", &PlannerOutput::manipulated)
       .def_readonly("dropped", &PlannerOutput::dropped)
       .def_readonly("tubes", &PlannerOutput::tubes)

@@ -13,6 +13,7 @@ void bind_assignment(pybind11::module_& m);
 void bind_association(pybind11::module_& m);
 void bind_ego_motion(pybind11::module_& m);
 void bind_estimation(pybind11::module_& m);
+void bind_surface_tracking(pybind11::module_& m);
 void bind_perception(pybind11::module_& m);
 void bind_manipulation(pybind11::module_& m);
 void bind_goals(pybind11::module_& m);

@@ -13,6 +13,7 @@ PYBIND11_MODULE(_core, m) {
   bind_association(m);
   bind_ego_motion(m);
   bind_estimation(m);
+  bind_surface_tracking(m);
   bind_perception(m);
   bind_manipulation(m);
   bind_goals(m);

@@ -72,6 +72,16 @@ core:
   perception.estimation.initial_position_std: {type: double, default: 0.1, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new filter's position"}
   perception.estimation.initial_velocity_std: {type: double, default: 1.0, unit: m/s, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new filter's velocity about the static prior"}
   perception.ego_acceleration.filter_time_constant: {type: double, default: 0.1, unit: s, range: "[0, inf)", run_time: restarts_tracks, description: "low-pass on the acceleration derived from odometry (0 = none)"}
+  perception.surfaces.enabled: {type: bool, default: true, run_time: restarts_tracks, description: "estimate the motion of every scan surface (beyond the paper: a person filling a doorway has no gap point); false = gap points only"}
+  perception.surfaces.surface_jump: {type: double, default: 0.3, unit: m, range: "[0, inf)", run_time: restarts_tracks, description: "neighbouring returns closer in range than this are one tracked surface"}
+  perception.surfaces.min_beams: {type: int, default: 3, unit: beams, range: "[2, inf)", run_time: restarts_tracks, description: "surfaces of fewer returns are not tracked"}
+  perception.surfaces.gate: {type: double, default: 0.25, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "a return matches the predicted surface in its beam within this range difference"}
+  perception.surfaces.process_noise: {type: double, default: 0.1, unit: m^2/s^3, range: "[0, inf)", run_time: restarts_tracks, description: "white-acceleration spectral density of a surface's velocity filter"}
+  perception.surfaces.range_noise: {type: double, default: 0.03, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "std of one return's range in the surface filter"}
+  perception.surfaces.max_independent_beams: {type: int, default: 30, unit: beams, range: "[1, inf)", run_time: restarts_tracks, description: "at most this many returns of one surface count as independent measurements per scan"}
+  perception.surfaces.initial_velocity_std: {type: double, default: 1.0, unit: m/s, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new surface's velocity about the static prior (and the bound on an unobservable direction)"}
+  perception.surfaces.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "a surface moves only at this speed or more ..."}
+  perception.surfaces.significance: {type: double, default: 9.21, range: "[0, inf)", run_time: restarts_tracks, description: "... and when v' P^-1 v reaches this (chi-square, 2 dof; 9.21 = 99 %)"}
   perception.max_scan_interval: {type: double, default: 0.5, unit: s, range: "(0, inf)", run_time: restarts_tracks, description: "tracks are restarted after a longer silence between scans"}
   manipulation.robot_radius: {type: double, default: 0.2, unit: m, range: "(0, inf)", derived_from: robot.radius, run_time: startup, description: "copy of robot.radius"}
   manipulation.inflation_ratio: {type: double, default: 1.5, range: "[1, inf)", derived_from: robot.inflation_ratio, run_time: startup, description: "copy of robot.inflation_ratio"}

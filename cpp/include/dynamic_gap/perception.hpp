@@ -14,6 +14,7 @@
 #include "dynamic_gap/estimation.hpp"
 #include "dynamic_gap/scan.hpp"
 #include "dynamic_gap/status.hpp"
+#include "dynamic_gap/surface_tracking.hpp"
 #include "dynamic_gap/ungap.hpp"
 
 namespace dynamic_gap {
@@ -26,6 +27,7 @@ struct PerceptionConfig {
   AssociationConfig association;
   EstimationConfig estimation;
   EgoAccelerationConfig ego_acceleration;
+  SurfaceTrackingConfig surfaces;
   /// Longest time between two scans over which tracks are carried (s); after a longer
   /// silence every point starts a new filter, since a constant-velocity guess that old is
   /// worth less than none.
@@ -52,6 +54,11 @@ struct PerceptionOutput {
   bool tracks_reset = false;       ///< every point started a new filter this scan
   bool full_circle = false;        ///< the scan covered 360 degrees
   std::optional<PolarScan> scan;   ///< the clean scan, when status is Ok (later stages use it)
+  /// Per beam of `scan`, the motion of its surface (SurfaceTracker). A gap point whose
+  /// surface moves takes the surface's estimate while that is more certain than its own
+  /// track's (a young track: a person stepping out from behind an obstacle).
+  std::vector<SurfaceMotion> surface_motion;
+  std::vector<TrackedSurface> surfaces;  ///< the scan's tracked surfaces (diagnostics)
 };
 
 /// @brief Keeps the gap-point filters across scans. Single-threaded and deterministic;
@@ -69,6 +76,7 @@ class GapPerception {
   const PerceptionConfig& config() const { return config_; }
   /// @brief Number of gap points currently tracked (a return ending two gaps counts once).
   std::size_t track_count() const { return tracks_.size(); }
+  const SurfaceTracker& surface_tracker() const { return surfaces_; }
 
  private:
   struct Track {
@@ -81,6 +89,7 @@ class GapPerception {
   void commit(const EgoMotion& ego, double time, double dt, PerceptionOutput& out);
   PerceptionConfig config_;
   EgoAccelerationEstimator acceleration_;
+  SurfaceTracker surfaces_;
   bool has_previous_ = false;
   double previous_time_ = 0.0;
   EgoMotion previous_ego_;

@@ -137,6 +137,9 @@ struct PlannerOutput {
   std::vector<Gap> raw_gaps;          ///< detected before simplification (untracked)
   std::vector<Gap> gaps;              ///< simplified, tracked gaps
   std::vector<Ungap> ungaps;
+  /// The scan's tracked surfaces (perception's, copied for display: the run GIF draws the
+  /// moving ones with their velocity).
+  std::vector<TrackedSurface> surfaces;
   std::vector<ManipulatedGap> manipulated;
   std::vector<DroppedGap> dropped;    ///< gaps manipulation could not inflate, with why
   std::vector<GapTube> tubes;

@@ -14,6 +14,7 @@
 #include "dynamic_gap/gap.hpp"
 #include "dynamic_gap/geometry.hpp"
 #include "dynamic_gap/scan.hpp"
+#include "dynamic_gap/surface_tracking.hpp"
 
 namespace dynamic_gap {
 
@@ -198,7 +199,7 @@ class PropagatedScans {
  private:
   friend void propagate_scan(const PolarScan&, const std::vector<GapPoint>&,
                              const ScanPropagationConfig&, ScanPropagationWorkspace&,
-                             PropagatedScans&);
+                             PropagatedScans&, const std::vector<SurfaceMotion>*);
   /// beam_of with norm = |p| known (propagate_scan has it: one square root, not three).
   long beam_of(const Vec2& p, double norm) const;
   std::size_t beam_count_ = 0;
@@ -285,9 +286,14 @@ struct ScanPropagationWorkspace {
 
 /// @brief assign_scan_dynamics into `out`, with the workspace's buffers (no allocation once
 ///        they and `out` have grown to the scan's size).
+/// With `surface_motion` (one entry per beam, from SurfaceTracker), a return of a moving
+/// surface takes the surface's velocity when its gap-point model is static, or moving but
+/// less certain (larger sigma_v) than the surface's filter: a person filling a doorway, with
+/// no gap point of its own, moves. It only adds motion; static surfaces keep the gap model.
 void assign_scan_dynamics(const PolarScan& scan, const std::vector<GapPoint>& points,
                           const ScanPropagationConfig& config,
-                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out,
+                          const std::vector<SurfaceMotion>* surface_motion = nullptr);
 
 class ScanSurfaces;
 
@@ -296,7 +302,8 @@ class ScanSurfaces;
 ///        background); `workspace.joined` may be their storage.
 void assign_scan_dynamics(const PolarScan& scan, const ScanSurfaces& surfaces,
                           const std::vector<GapPoint>& points, const ScanPropagationConfig& config,
-                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out);
+                          ScanPropagationWorkspace& workspace, std::vector<BeamDynamics>& out,
+                          const std::vector<SurfaceMotion>* surface_motion = nullptr);
 
 /// @brief vacated_background into `out`, with the workspace's buffers.
 void vacated_background(const PolarScan& scan, const std::vector<BeamDynamics>& dynamics,
@@ -346,8 +353,10 @@ PropagatedScans propagate_scan(const PolarScan& scan, const std::vector<GapPoint
 ///        cycles), with the workspace's scratch buffers; the same scans bit for bit. In steady
 ///        state (same beams and horizon, no more moving beams or hidden points than before)
 ///        it allocates nothing.
+///        `surface_motion`: see assign_scan_dynamics.
 void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
                     const ScanPropagationConfig& config, ScanPropagationWorkspace& workspace,
-                    PropagatedScans& out);
+                    PropagatedScans& out,
+                    const std::vector<SurfaceMotion>* surface_motion = nullptr);
 
 }  // namespace dynamic_gap

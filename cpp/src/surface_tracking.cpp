@@ -1,0 +1,382 @@
+// Per-surface motion estimation (see surface_tracking.hpp).
+#include "dynamic_gap/surface_tracking.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "dynamic_gap/errors.hpp"
+#include "dynamic_gap/scan_surfaces.hpp"
+
+namespace dynamic_gap {
+
+void SurfaceTrackingConfig::validate() const {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  require_config(std::isfinite(surface_jump) && surface_jump >= 0.0, "perception.surfaces.surface_jump",
+                 "finite and >= 0", surface_jump);
+  require_config(min_beams >= 2, "perception.surfaces.min_beams", ">= 2", min_beams);
+  require_config(positive(gate), "perception.surfaces.gate", "finite and > 0", gate);
+  require_config(std::isfinite(process_noise) && process_noise >= 0.0,
+                 "perception.surfaces.process_noise", "finite and >= 0", process_noise);
+  require_config(positive(range_noise), "perception.surfaces.range_noise", "finite and > 0", range_noise);
+  require_config(max_independent_beams >= 1, "perception.surfaces.max_independent_beams", ">= 1",
+                 max_independent_beams);
+  require_config(positive(initial_velocity_std), "perception.surfaces.initial_velocity_std",
+                 "finite and > 0", initial_velocity_std);
+  require_config(std::isfinite(min_speed) && min_speed >= 0.0, "perception.surfaces.min_speed",
+                 "finite and >= 0", min_speed);
+  require_config(std::isfinite(significance) && significance >= 0.0, "perception.surfaces.significance",
+                 "finite and >= 0", significance);
+}
+
+namespace {
+
+/// atan2 to about 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded into the four
+/// quadrants): it only picks the beams a predicted segment may cross, which are then tested
+/// exactly, and std::atan2 for every return of the previous scan was most of this stage's time.
+double fast_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double hi = std::max(ax, ay);
+  if (hi == 0.0) return 0.0;
+  const double a = std::min(ax, ay) / hi;
+  const double s = a * a;
+  double r = a * (0.9998660 + s * (-0.3302995 + s * (0.1801410 + s * (-0.0851330 + s * 0.0208351))));
+  if (ay > ax) r = 0.5 * kPi - r;
+  if (x < 0.0) r = kPi - r;
+  return y < 0.0 ? -r : r;
+}
+
+/// Largest eigenvalue of a symmetric 2x2 matrix.
+double largest_eigenvalue(const Mat2& m) {
+  const double mean = 0.5 * (m(0, 0) + m(1, 1));
+  const double half = 0.5 * (m(0, 0) - m(1, 1));
+  return mean + std::sqrt(half * half + m(0, 1) * m(0, 1));
+}
+
+/// m with its eigenvalues capped at `cap` (symmetric 2x2): an unobservable direction (a wall
+/// along itself) grows with the process noise every scan, and is never known worse than a new
+/// surface's prior.
+Mat2 capped(const Mat2& m, double cap) {
+  if (largest_eigenvalue(m) <= cap) return m;
+  Eigen::SelfAdjointEigenSolver<Mat2> eig(m);
+  const Eigen::Vector2d values = eig.eigenvalues().cwiseMin(cap);
+  return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+}  // namespace
+
+SurfaceTracker::SurfaceTracker(const SurfaceTrackingConfig& config) : config_(config) {
+  config_.validate();
+}
+
+void SurfaceTracker::reset() {
+  previous_.valid = false;
+  next_.valid = false;
+  committed_ = false;
+  next_.surfaces.clear();
+}
+
+void SurfaceTracker::commit() {
+  if (committed_) return;
+  std::swap(previous_, next_);
+  next_id_ = pending_next_id_;
+  committed_ = true;
+}
+
+void SurfaceTracker::segment(const PolarScan& scan) {
+  const std::size_t n = scan.size();
+  State& s = next_;
+  s.surfaces.clear();
+  // At most one surface per min_beams returns: reserved once per scan size, so that the two
+  // alternating states never grow in steady state.
+  s.surfaces.reserve(n / static_cast<std::size_t>(config_.min_beams) + 1);
+  s.points.resize(n);
+  s.surface_of.assign(n, -1);
+  s.full_circle = scan.full_circle();
+  for (std::size_t i = 0; i < n; ++i) s.points[i] = scan.point(i);
+  if (!config_.enabled || n == 0) return;
+  const ScanSurfaces surfaces(scan, config_.surface_jump, joined_);
+  // Start where a surface starts, so that one crossing the scan's start stays whole.
+  std::size_t start = 0;
+  if (scan.full_circle()) {
+    std::size_t j = 0;
+    while (j < n && surfaces.joined_next(j)) ++j;
+    if (j < n) start = static_cast<std::size_t>(surfaces.next(j));
+  }
+  std::size_t run_first = 0, run_beams = 0;
+  auto close_run = [&]() {
+    if (run_beams >= static_cast<std::size_t>(config_.min_beams)) {
+      TrackedSurface t;
+      t.first_beam = run_first;
+      t.beams = run_beams;
+      Vec2 sum = Vec2::Zero();
+      for (std::size_t k = 0; k < run_beams; ++k) {
+        const std::size_t b = (run_first + k) % n;
+        s.surface_of[b] = static_cast<long>(s.surfaces.size());
+        sum += s.points[b];
+      }
+      t.centroid = sum / static_cast<double>(run_beams);
+      s.surfaces.push_back(t);
+    }
+    run_beams = 0;
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = (start + k) % n;
+    if (!returns_point(scan.kind(i))) {
+      close_run();
+      continue;
+    }
+    if (run_beams > 0 && !surfaces.joined_prev(i)) close_run();
+    if (run_beams == 0) run_first = i;
+    ++run_beams;
+  }
+  close_run();
+}
+
+std::size_t SurfaceTracker::along_surface(std::size_t j, int steps) const {
+  const State& p = previous_;
+  const std::size_t m = p.points.size();
+  std::size_t at = j;
+  for (int s = 0; s < std::abs(steps); ++s) {
+    std::size_t next = at;
+    if (steps > 0) {
+      if (at + 1 < m) next = at + 1;
+      else if (p.full_circle) next = 0;
+    } else {
+      if (at > 0) next = at - 1;
+      else if (p.full_circle) next = m - 1;
+    }
+    if (next == at || p.surface_of[next] != p.surface_of[j]) break;
+    at = next;
+  }
+  return at;
+}
+
+void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& step, double dt) {
+  const std::size_t n = scan.size();
+  predicted_.assign(n, Predicted{std::numeric_limits<double>::infinity(), Vec2::Zero(), -1});
+  const State& p = previous_;
+  const std::size_t m = p.points.size();
+  moved_.resize(m);
+  position_.resize(m);
+  const double middle = 0.5 * static_cast<double>(n > 0 ? n - 1 : 0) * scan.angle_increment();
+  for (std::size_t j = 0; j < m; ++j) {
+    const long s = p.surface_of[j];
+    if (s < 0) continue;
+    moved_[j] = to_frame_after(step, p.points[j] + p.surfaces[static_cast<std::size_t>(s)].velocity * dt);
+    // Continuous beam position of the moved return in the current scan, within half a turn
+    // of the scan's middle beam: just outside either edge of a partial field of view is just
+    // below 0 or above n - 1 alike (a mirrored scene gives the mirrored prediction).
+    const double offset =
+        wrap_angle(fast_atan2(moved_[j].y(), moved_[j].x()) - scan.angle_min() - middle) + middle;
+    position_[j] = offset / scan.angle_increment();
+  }
+  const double span = 2.0 * kPi / scan.angle_increment();  // beams all round
+  const long count = static_cast<long>(n);
+  for (std::size_t j = 0; j < m; ++j) {
+    const long s = p.surface_of[j];
+    if (s < 0) continue;
+    std::size_t k = j + 1;
+    if (k == m) {
+      if (!p.full_circle) continue;
+      k = 0;
+    }
+    if (p.surface_of[k] != s) continue;
+    const Vec2& a = moved_[j];
+    const Vec2& b = moved_[k];
+    const Vec2 ab = b - a;
+    if (!(ab.squaredNorm() > 0.0)) continue;
+    // The normal from the returns two beyond each end (nearer ones at the surface's ends),
+    // not from the segment itself: with 1 cm range noise on returns 2.5 cm apart the
+    // segment's own direction is mostly noise, and it is correlated with the noise of the
+    // returns the prediction is drawn from, which biased a still wall to 0.15 m/s along itself.
+    const Vec2 chord = moved_[along_surface(k, 3)] - moved_[along_surface(j, -3)];
+    const double length = chord.norm();
+    if (!(length > 0.0)) continue;
+    const Vec2 normal(-chord.y() / length, chord.x() / length);
+    double lo = std::min(position_[j], position_[k]);
+    double hi = std::max(position_[j], position_[k]);
+    if (scan.full_circle() && hi - lo > 0.5 * span) {  // the short way round crosses the origin
+      const double t = hi;
+      hi = lo + span;
+      lo = t;
+    }
+    // One beam of slack each way for the approximate bearings; every beam is tested exactly.
+    for (long q = static_cast<long>(std::floor(lo)) - 1; q <= static_cast<long>(std::ceil(hi)) + 1; ++q) {
+      long beam = q;
+      if (scan.full_circle()) {
+        beam = ((q % count) + count) % count;
+      } else if (q < 0 || q >= count) {
+        continue;
+      }
+      const Vec2& u = scan.axis(static_cast<std::size_t>(beam));
+      const double denominator = cross(u, ab);
+      if (std::abs(denominator) < 1e-12) continue;
+      const double along = -cross(u, a) / denominator;  // where on the segment, [0, 1]
+      const double range = cross(a, ab) / denominator;
+      if (along < -1e-9 || along > 1.0 + 1e-9 || !(range > 0.0)) continue;
+      Predicted& z = predicted_[static_cast<std::size_t>(beam)];
+      if (range < z.range) z = Predicted{range, normal, s};
+    }
+  }
+}
+
+void SurfaceTracker::correct_odometry(const PolarScan& scan) {
+  // The rigid motion that best explains every matched return (translation, and rotation
+  // about the robot), robustly (Cauchy, three passes): wheel slip or an odometry error moves
+  // the whole predicted scan at once, and without this every wall took that step as its own
+  // velocity (a 2 cm slip in a 10 Hz loop read as walls walking at 0.2 m/s). People are a
+  // minority of the returns and disagree with it, so they are weighted down. A small ridge
+  // keeps the direction a corridor leaves unobservable at zero.
+  const std::size_t n = scan.size();
+  const double spread = 3.0 * std::sqrt(2.0) * config_.range_noise;
+  correction_ = Eigen::Vector3d::Zero();
+  for (int pass = 0; pass < 3; ++pass) {
+    Eigen::Matrix3d h = 1e-3 * Eigen::Matrix3d::Identity();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (std::size_t b = 0; b < n; ++b) {
+      const Predicted& z = predicted_[b];
+      if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+      const Vec2 q = z.range * scan.axis(b);
+      const Eigen::Vector3d j(z.normal.x(), z.normal.y(), cross(q, z.normal));
+      const double e = z.normal.dot(scan.point(b) - q);
+      const double r = (e - j.dot(correction_)) / spread;
+      const double w = 1.0 / (1.0 + r * r);
+      h += w * j * j.transpose();
+      g += w * e * j;
+    }
+    correction_ = h.ldlt().solve(g);
+  }
+}
+
+double SurfaceTracker::residual(const PolarScan& scan, std::size_t b) const {
+  const Predicted& z = predicted_[b];
+  const Vec2 q = z.range * scan.axis(b);
+  const double e = z.normal.dot(scan.point(b) - q);
+  return e - (z.normal.x() * correction_.x() + z.normal.y() * correction_.y() +
+              cross(q, z.normal) * correction_.z());
+}
+
+void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, double dt, bool carry) {
+  const std::size_t n = scan.size();
+  correction_ = Eigen::Vector3d::Zero();
+  if (carry) correct_odometry(scan);
+  const double q = config_.process_noise * dt;
+  const double prior = config_.initial_velocity_std * config_.initial_velocity_std;
+  const double residual_variance = 2.0 * config_.range_noise * config_.range_noise;  // both scans
+  const Mat2 turn = rotation(-step.rotation);
+  for (TrackedSurface& t : next_.surfaces) {
+    // The previous surface most of this one's returns match.
+    std::array<std::pair<long, std::size_t>, 8> votes{};
+    std::size_t distinct = 0;
+    if (carry) {
+      for (std::size_t k = 0; k < t.beams; ++k) {
+        const std::size_t b = (t.first_beam + k) % n;
+        const Predicted& z = predicted_[b];
+        if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+        std::size_t v = 0;
+        while (v < distinct && votes[v].first != z.surface) ++v;
+        if (v == distinct) {
+          if (distinct == votes.size()) continue;
+          votes[distinct++] = {z.surface, 0};
+        }
+        ++votes[v].second;
+      }
+    }
+    std::size_t best = votes.size();
+    // Most matched returns; a tie goes to the slower previous surface, then the longer (not
+    // to the first in beam order, which a mirrored scene reverses).
+    const auto better = [&](std::size_t a, std::size_t b) {
+      if (votes[a].second != votes[b].second) return votes[a].second > votes[b].second;
+      const TrackedSurface& sa = previous_.surfaces[static_cast<std::size_t>(votes[a].first)];
+      const TrackedSurface& sb = previous_.surfaces[static_cast<std::size_t>(votes[b].first)];
+      const double va = sa.velocity.squaredNorm(), vb = sb.velocity.squaredNorm();
+      if (va != vb) return va < vb;
+      return sa.beams > sb.beams;
+    };
+    for (std::size_t v = 0; v < distinct; ++v) {
+      if (best == votes.size() || better(v, best)) best = v;
+    }
+    if (best == votes.size() || votes[best].second < static_cast<std::size_t>(config_.min_beams)) {
+      t.id = pending_next_id_++;
+      t.velocity = Vec2::Zero();
+      t.covariance = prior * Mat2::Identity();
+      t.age = 0;
+      t.matched = 0;
+    } else {
+      const TrackedSurface& before = previous_.surfaces[static_cast<std::size_t>(votes[best].first)];
+      const long source = votes[best].first;
+      const Vec2 predicted_velocity = turn * before.velocity;
+      const Mat2 predicted_covariance =
+          capped(turn * before.covariance * turn.transpose() + q * Mat2::Identity(), prior);
+      const Mat2 predicted_information = predicted_covariance.inverse();
+      // Two passes: least squares, then the same with the returns that disagree with it
+      // (a leg, a return of the wall behind within the gate) weighted down (Cauchy).
+      Vec2 correction = Vec2::Zero();  // velocity beyond the prediction (m/s)
+      Mat2 covariance = predicted_covariance;
+      const double spread = 3.0 * std::sqrt(residual_variance);
+      for (int pass = 0; pass < 2; ++pass) {
+        Mat2 h = Mat2::Zero();
+        Vec2 g = Vec2::Zero();
+        std::size_t used = 0;
+        for (std::size_t k = 0; k < t.beams; ++k) {
+          const std::size_t b = (t.first_beam + k) % n;
+          const Predicted& z = predicted_[b];
+          if (z.surface != source || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+          const double e = residual(scan, b);
+          double w = 1.0;
+          if (pass == 1) {
+            const double r = (e - z.normal.dot(correction) * dt) / spread;
+            w = 1.0 / (1.0 + r * r);
+          }
+          h += w * z.normal * z.normal.transpose();
+          g += w * e * z.normal;
+          ++used;
+        }
+        const double independent =
+            std::min(1.0, static_cast<double>(config_.max_independent_beams) / static_cast<double>(used));
+        const double scale = independent / residual_variance;
+        const Mat2 information = predicted_information + scale * dt * dt * h;
+        covariance = information.inverse();
+        correction = covariance * (scale * dt * g);
+        t.matched = used;
+      }
+      t.id = before.id;
+      t.age = before.age + 1;
+      t.velocity = predicted_velocity + correction;
+      t.covariance = 0.5 * (covariance + covariance.transpose());
+    }
+    const double speed = t.velocity.norm();
+    t.moving = speed > 0.0 && speed >= config_.min_speed &&
+               t.velocity.dot(t.covariance.inverse() * t.velocity) >= config_.significance;
+  }
+}
+
+void SurfaceTracker::track(const PolarScan& scan, const Displacement& step, double dt, bool carry,
+                           std::vector<SurfaceMotion>& motion) {
+  committed_ = false;
+  pending_next_id_ = next_id_;
+  segment(scan);
+  const bool associate = carry && previous_.valid && dt > 0.0;
+  if (associate) draw_prediction(scan, step, dt);
+  measure(scan, step, dt, associate);
+  next_.valid = true;
+  const std::size_t n = scan.size();
+  motion.assign(n, SurfaceMotion{});
+  for (std::size_t i = 0; i < n; ++i) {
+    const long s = next_.surface_of[i];
+    if (s < 0) continue;
+    const TrackedSurface& t = next_.surfaces[static_cast<std::size_t>(s)];
+    SurfaceMotion& m = motion[i];
+    m.surface = s;
+    m.moving = t.moving;
+    m.velocity = t.velocity;
+    m.velocity_std = std::sqrt(std::max(0.0, largest_eigenvalue(t.covariance)));
+  }
+}
+
+}  // namespace dynamic_gap
