@@ -466,6 +466,20 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
   sort_by_bearing(w.bearing, w.order);
   w.order_changed = true;
   ObstacleArcs arcs(w, full_circle);
+  // Room for the most gaps a time can hold (one between each two bearing-adjacent points, and
+  // the closed stand-ins of as many tubes), so that a cycle whose gaps split and close more
+  // often than any before allocates nothing.
+  const std::size_t most_gaps = pts.size() + 1;
+  w.raw.reserve(most_gaps);
+  w.cur.reserve(most_gaps);
+  w.prev.reserve(most_gaps);
+  w.rows.reserve(most_gaps + n);
+  // Extractions a step can need: its time, and every midpoint of every tube's bisection.
+  const auto halvings = static_cast<std::size_t>(
+      std::ceil(std::log2(std::max(2.0, config.step / config.event_tolerance)))) + 1;
+  const std::size_t most_extractions = 1 + n * halvings;
+  if (w.extractions.size() < most_extractions) w.extractions.resize(most_extractions);
+  for (Extraction& e : w.extractions) e.gaps.reserve(most_gaps);
 
   const auto steps = static_cast<std::size_t>(std::ceil(config.horizon / config.step - 1e-9));
   double t_prev = 0.0;
@@ -483,6 +497,7 @@ void propagate_gaps(const std::vector<Gap>& gaps, bool full_circle, const Propag
       }
       if (w.extracted == w.extractions.size()) w.extractions.emplace_back();
       Extraction& e = w.extractions[w.extracted];
+      e.gaps.reserve(most_gaps);  // a no-op unless beyond the bound above
       e.time = tm;
       const bool at_step = w.extracted == 0;
       extract_checked(pts, tm, full_circle, arcs, w, at_step ? w.position_step : w.position,

@@ -35,6 +35,11 @@ void SurfaceTrackingConfig::validate() const {
 
 namespace {
 
+/// Scans a surface is tracked before it is taken as static reference for the odometry
+/// correction (0.2 s at 25 Hz, 0.5 s at 10 Hz): a person who just stepped into view has a
+/// filter still at its static prior.
+constexpr int kSettled = 5;
+
 /// atan2 to about 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded into the four
 /// quadrants): it only picks the beams a predicted segment may cross, which are then tested
 /// exactly, and std::atan2 for every return of the previous scan was most of this stage's time.
@@ -107,6 +112,10 @@ void SurfaceTracker::segment(const PolarScan& scan) {
     while (j < n && surfaces.joined_next(j)) ++j;
     if (j < n) start = static_cast<std::size_t>(surfaces.next(j));
   }
+  // Returns within a gate of range_max are not tracked: a surface there leaves and enters the
+  // sensor's range from one scan to the next (measured: walls 4.9 m behind a robot driving away
+  // at 1 m/s read as 0.3 m/s toward it, with a 5 m range_max).
+  const double far = scan.range_max() - config_.gate;
   std::size_t run_first = 0, run_beams = 0;
   auto close_run = [&]() {
     if (run_beams >= static_cast<std::size_t>(config_.min_beams)) {
@@ -126,7 +135,7 @@ void SurfaceTracker::segment(const PolarScan& scan) {
   };
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = (start + k) % n;
-    if (!returns_point(scan.kind(i))) {
+    if (!returns_point(scan.kind(i)) || scan.range(i) > far) {
       close_run();
       continue;
     }
@@ -235,12 +244,28 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
   const std::size_t n = scan.size();
   const double spread = 3.0 * std::sqrt(2.0) * config_.range_noise;
   correction_ = Eigen::Vector3d::Zero();
+  // Only surfaces known to be static say where the world is: tracked for kSettled scans and
+  // not moving. A person walking near the robot is many returns; weighted down but kept, it
+  // pulled the correction by a centimetre a scan, and every wall took the opposite as its
+  // velocity (measured in the Hospital: most moving surfaces were walls).
+  std::vector<char>& reference = reference_;
+  reference.reserve(previous_.surfaces.capacity());  // as the states: no growth in steady state
+  reference.assign(previous_.surfaces.size(), 0);
+  // Right after start-up (or a reset) nothing is settled yet: then every surface not moving.
+  int oldest = 0;
+  for (const TrackedSurface& t : previous_.surfaces) oldest = std::max(oldest, t.age);
+  const int settled = std::min(kSettled, oldest);
+  for (std::size_t s = 0; s < previous_.surfaces.size(); ++s) {
+    const TrackedSurface& t = previous_.surfaces[s];
+    reference[s] = !t.moving && t.age >= settled;
+  }
   for (int pass = 0; pass < 3; ++pass) {
     Eigen::Matrix3d h = 1e-3 * Eigen::Matrix3d::Identity();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     for (std::size_t b = 0; b < n; ++b) {
       const Predicted& z = predicted_[b];
       if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+      if (!reference[static_cast<std::size_t>(z.surface)]) continue;
       const Vec2 q = z.range * scan.axis(b);
       const Eigen::Vector3d j(z.normal.x(), z.normal.y(), cross(q, z.normal));
       const double e = z.normal.dot(scan.point(b) - q);

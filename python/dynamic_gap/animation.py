@@ -25,6 +25,7 @@ COLOURS = {
     "wall": "0.3", "agent": "tab:red", "robot": "k", "scan": "tab:blue", "gap": "tab:orange",
     "raw_gap": "0.55", "tube_open": "tab:green", "tube_closed": "tab:red", "ungap": "tab:purple",
     "goal": "gold", "candidate": "0.5", "chosen": "tab:orange", "waypoint": "tab:cyan", "path": "0.6",
+    "surface": "tab:brown",
 }
 
 
@@ -51,6 +52,8 @@ def _legend_handles():
         Line2D([], [], color=c["goal"], marker="*", mec="k", ls="none", ms=9, label="gap goal"),
         Line2D([], [], color=c["candidate"], lw=0.9, label="candidates"),
         Line2D([], [], color=c["chosen"], lw=2.2, label="chosen"),
+        Line2D([], [], color=c["surface"], marker=r"$\rightarrow$", ms=10, ls="none",
+               label="moving surface (velocity x 1 s)"),
     ]
 
 
@@ -82,6 +85,9 @@ def draw_frame(ax, frame: RunFrame, segments: np.ndarray, global_path: np.ndarra
     for a, b, receding in frame.ungaps:
         if receding:
             ax.plot([a[0], b[0]], [a[1], b[1]], color=c["ungap"], lw=2.5, zorder=5)
+    for centroid, velocity in frame.moving_surfaces:
+        ax.annotate("", xy=centroid + velocity, xytext=centroid, zorder=6,
+                    arrowprops=dict(arrowstyle="->", color=c["surface"], lw=1.6))
     for cand in frame.candidates:
         ax.plot(cand[:, 0], cand[:, 1], color=c["candidate"], lw=0.9, alpha=0.8, zorder=5)
     if len(frame.chosen):

@@ -49,6 +49,8 @@ class RunFrame:
     static_contacts: int
     agent_contacts: int
     in_contact: bool
+    # moving tracked surfaces (perception.surfaces): (centroid, velocity), world
+    moving_surfaces: list = field(default_factory=list)
 
 
 class RobotToWorld:
@@ -83,6 +85,12 @@ def predicted_gaps(tube, to_world, step: float = PREDICTION_STEP) -> list[Predic
             wr, wl = to_world([r, l])
             out.append(PredictedGap(float(t), wr, wl, bool(seg.available)))
     return out
+
+
+def moving_surfaces(surfaces, to_world) -> list:
+    """(centroid, velocity) in the world of every tracked surface that moves."""
+    return [(to_world([s.centroid])[0], to_world.rotation @ np.asarray(s.velocity, dtype=float))
+            for s in surfaces if s.moving]
 
 
 def scan_points(obs, lidar) -> np.ndarray:
@@ -134,4 +142,5 @@ class FrameRecorder:
             static_contacts=int(obs.static_contacts),
             agent_contacts=int(obs.agent_contacts),
             in_contact=bool(obs.in_contact),
+            moving_surfaces=moving_surfaces(out.surfaces, w),
         ))

@@ -106,6 +106,9 @@ class SurfaceTracker {
     return committed_ ? previous_.surfaces : next_.surfaces;
   }
   const SurfaceTrackingConfig& config() const { return config_; }
+  /// @brief The odometry error of the last step that the static majority of the returns
+  ///        showed: x, y (m) and yaw (rad), removed before the surfaces' velocities are measured.
+  const Eigen::Vector3d& odometry_correction() const { return correction_; }
 
  private:
   /// What one scan leaves for the next.
@@ -139,6 +142,7 @@ class SurfaceTracker {
   std::vector<Vec2> moved_;            // per previous beam: its return moved into the current frame
   std::vector<double> position_;       // per previous beam: its moved return's beam position
   std::vector<char> joined_;           // the current scan's surface adjacency
+  std::vector<char> reference_;        // per previous surface: static reference for the correction
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();  // odometry error of the step: x, y (m), yaw (rad)
 };
 
