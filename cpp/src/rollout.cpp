@@ -181,7 +181,14 @@ class Roller {
     while (t_ < t_end - kTimeEps) {
       std::optional<double> face_bearing;
       if (face && (*face - p_).norm() > 1e-9) face_bearing = bearing_of(*face - p_);
-      const double dt = tick_length(t_end);
+      double dt = tick_length(t_end);
+      // A holonomic robot at rest stays so: its ticks up to the next sample change only the
+      // time, so they are taken as one, to the same (snapped) sample time. Up to t_end itself
+      // the ticks are kept: t_end is off the grid, and the sum of the ticks is its time.
+      if (standing()) {
+        const double next = next_sample();
+        if (next < t_end) dt = next - t_;
+      }
       advance(command(Vec2::Zero(), face_bearing, dt), dt);
     }
   }
@@ -265,11 +272,23 @@ class Roller {
     return unit_;
   }
 
-  /// The next tick ends at the next sample time, t_end, or one integration step.
-  double tick_length(double t_end) const {
+  /// The first sample time after now (at least kTimeEps later).
+  double next_sample() const {
     double next = (std::floor(t_ / c_.step + kTimeEps) + 1.0) * c_.step;
     if (next - t_ < kTimeEps) next += c_.step;
-    return std::min({c_.integration_step, next - t_, t_end - t_});
+    return next;
+  }
+
+  /// The next tick ends at the next sample time, t_end, or one integration step.
+  double tick_length(double t_end) const {
+    return std::min({c_.integration_step, next_sample() - t_, t_end - t_});
+  }
+
+  /// Holonomic and at rest (a first-order robot always is between commands): commanded to
+  /// stand, it does not move within a tick of any length (an addition of +-0 leaves a
+  /// position that is never -0 unchanged).
+  bool standing() const {
+    return c_.model == RobotModel::Holonomic && (!limited_ || (velocity_.x() == 0.0 && velocity_.y() == 0.0));
   }
 
   /// The control for one tick of length dt toward the desired world velocity.
