@@ -125,6 +125,7 @@ class Roller {
       const double distance = rel.norm();
       if (distance < 1e-9) return arrived(segment);
       const Course pn = pn_course(rel, goal.velocity, c_.max_speed);
+      if (pn.feasible && first_order_holonomic()) return fly(pn, t_end, segment);
       // Where PN has no solution: re-aim at the goal's current position (pure pursuit).
       const Vec2 aim = pn.feasible ? pn.direction : Vec2(rel / distance);
       pass_direction_ = aim;
@@ -165,6 +166,25 @@ class Roller {
     return false;
   }
 
+  /// The first-order holonomic robot on a feasible PN course to the intercept (or t_end).
+  /// PN keeps the line of sight fixed, so the course solved now is the course of every later
+  /// tick (exactly so in real arithmetic; re-solved every tick it differed in its last bits
+  /// only, at the cost of a third of the planning cycle): the robot flies it at constant
+  /// velocity, one tick per sample interval.
+  bool fly(const Course& pn, double t_end, long segment) {
+    pass_direction_ = pn.direction;
+    const double meet = t_ + pn.time;
+    const Tick cmd = command(c_.max_speed * pn.direction, std::nullopt, 0.0);
+    while (t_ < t_end - kTimeEps) {
+      double dt = std::min(next_sample(), t_end) - t_;
+      const bool met = meet - t_ <= dt + kTimeEps;
+      if (met) dt = meet - t_;
+      advance(cmd, dt);
+      if (met) return arrived(segment);
+    }
+    return false;
+  }
+
   /// The speed to end a tick of length dt with so that braking at the limit from then on
   /// stops the robot d metres from here: d - (v_now + v) dt / 2 = v^2 / (2 a) (the mean speed
   /// over a tick is exact for constant acceleration, so the stop lands on the point).
@@ -198,7 +218,8 @@ class Roller {
     new_phase();
     double travelled = 0.0;
     while (!at_horizon() && travelled < c_.pass_distance - 1e-12) {
-      double dt = tick_length(c_.horizon);
+      // A first-order holonomic robot keeps one velocity: one tick per sample interval.
+      double dt = first_order_holonomic() ? std::min(next_sample(), c_.horizon) - t_ : tick_length(c_.horizon);
       Tick cmd = command(c_.max_speed * pass_direction_, std::nullopt, dt);
       if (cmd.speed > kSpeedEps && cmd.speed * dt > c_.pass_distance - travelled) {
         dt = (c_.pass_distance - travelled) / cmd.speed;
@@ -283,6 +304,9 @@ class Roller {
   double tick_length(double t_end) const {
     return std::min({c_.integration_step, next_sample() - t_, t_end - t_});
   }
+
+  /// Its command is its velocity at once, in any direction: the paper's robot (Theorem 1).
+  bool first_order_holonomic() const { return c_.model == RobotModel::Holonomic && !limited_; }
 
   /// Holonomic and at rest (a first-order robot always is between commands): commanded to
   /// stand, it does not move within a tick of any length (an addition of +-0 leaves a
