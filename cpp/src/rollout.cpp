@@ -53,18 +53,21 @@ struct Course {
   double time = 0.0;              ///< time to the intercept (s)
 };
 
-Course pn_course(const Vec2& goal, const Vec2& goal_velocity, double speed) {
+/// `r` is goal.norm(), which the caller has at hand.
+Course pn_course(const Vec2& goal, double r, const Vec2& goal_velocity, double speed) {
   // Checked only when it fails: this runs every tick.
   if (!goal.allFinite()) require_input(false, "goal", "finite", goal.transpose());
   if (!goal_velocity.allFinite())
     require_input(false, "goal_velocity", "finite", goal_velocity.transpose());
   Course out;
-  const double r = goal.norm();
   const Vec2 u = goal / r;
   const Vec2 n(-u.y(), u.x());
-  const double s = goal_velocity.dot(n) / speed;
+  // A static goal (every escape, the waypoint) has s = +-0 and c = 1: the same values
+  // without the division and the square root.
+  const double across = goal_velocity.dot(n);
+  const double s = across == 0.0 ? across : across / speed;
   if (std::abs(s) > 1.0) return out;
-  const double c = std::sqrt(1.0 - s * s);
+  const double c = s == 0.0 ? 1.0 : std::sqrt(1.0 - s * s);
   const double closing = speed * c - goal_velocity.dot(u);
   if (!(closing > 0.0)) return out;
   out.feasible = true;
@@ -124,7 +127,7 @@ class Roller {
       const Vec2 rel = goal_at(goal, t0, t_) - p_;
       const double distance = rel.norm();
       if (distance < 1e-9) return arrived(segment);
-      const Course pn = pn_course(rel, goal.velocity, c_.max_speed);
+      const Course pn = pn_course(rel, distance, goal.velocity, c_.max_speed);
       if (pn.feasible && first_order_holonomic()) return fly(pn, t_end, segment);
       // Where PN has no solution: re-aim at the goal's current position (pure pursuit).
       const Vec2 aim = pn.feasible ? pn.direction : Vec2(rel / distance);
@@ -293,6 +296,13 @@ class Roller {
     return unit_;
   }
 
+  /// round(t / step) where t is within kTimeEps of a sample time, which is all the callers
+  /// use it for (they compare t with k step); t >= 0, so the truncation of t / step + 1/2 is
+  /// that, without a call into libm (std::round is one on x86-64 before SSE4.1).
+  double nearest_sample_index(double t) const {
+    return static_cast<double>(static_cast<long long>(t / c_.step + 0.5));
+  }
+
   /// The first sample time after now (at least kTimeEps later).
   double next_sample() const {
     double next = (std::floor(t_ / c_.step + kTimeEps) + 1.0) * c_.step;
@@ -318,14 +328,16 @@ class Roller {
   /// The control for one tick of length dt toward the desired world velocity.
   Tick command(const Vec2& desired, std::optional<double> face_bearing, double dt) const {
     Tick cmd;
-    const double want = std::min(desired.norm(), c_.max_speed);
+    const double norm = desired.norm();
+    const double want = std::min(norm, c_.max_speed);
     if (c_.model == RobotModel::Holonomic) {
-      if (want > kSpeedEps) cmd.velocity = desired.normalized() * want;
+      // desired / norm is desired.normalized(), bit for bit (Eigen divides by the same root).
+      if (want > kSpeedEps) cmd.velocity = (desired / norm) * want;
       if (limited_) {  // the velocity vector changes by at most a dt
         const Vec2 change = cmd.velocity - velocity_;
         const double most = c_.max_linear_acceleration * dt;
-        cmd.velocity = change.norm() > most ? Vec2(velocity_ + change * (most / change.norm()))
-                                            : cmd.velocity;
+        const double change_norm = change.norm();
+        if (change_norm > most) cmd.velocity = velocity_ + change * (most / change_norm);
       }
       cmd.speed = cmd.velocity.norm();
       return cmd;
@@ -388,7 +400,7 @@ class Roller {
     velocity_ = cmd.velocity;
     speed_ = cmd.speed;
     yaw_rate_ = cmd.yaw_rate;
-    const double k = std::round(t_ / c_.step);
+    const double k = nearest_sample_index(t_);
     if (std::abs(t_ - k * c_.step) < kTimeEps) t_ = k * c_.step;  // land exactly on samples
     if (std::abs(t_ - c_.horizon) < kTimeEps) t_ = c_.horizon;
     last_velocity_ = cmd.velocity;
@@ -398,7 +410,7 @@ class Roller {
   /// forced; a second record at the same time replaces the first (right-continuous).
   void record(const Vec2& velocity, bool force) {
     if (!out_) return;
-    const double k = std::round(t_ / c_.step);
+    const double k = nearest_sample_index(t_);
     const bool on_grid = std::abs(t_ - k * c_.step) < kTimeEps;
     if (!on_grid && !force) return;
     const double heading = c_.model == RobotModel::Holonomic ? yaw() : yaw_;
