@@ -239,10 +239,20 @@ class Roller {
   /// Shadows the goal: velocity v_g + trail_gain (goal - robot), at most max_speed.
   void trail(const GapGoal& goal, double t0) {
     new_phase();
+    const auto desired = [&] { return Vec2(goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_)); };
+    // The first-order holonomic robot has just met the goal (trailing follows an arrival):
+    // standing on it, it is commanded the goal's velocity, clipped to max_speed, so it stays
+    // on the goal or falls behind it along that velocity, and the command never changes
+    // (exactly so in real arithmetic; per tick it changed in its last bits only): one tick
+    // per sample interval.
+    if (first_order_holonomic()) {
+      const Tick held = command(desired(), std::nullopt, 0.0);
+      while (!at_horizon()) advance(held, std::min(next_sample(), c_.horizon) - t_);
+      return;
+    }
     while (!at_horizon()) {
-      const Vec2 desired = goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_);
       const double dt = tick_length(c_.horizon);
-      advance(command(desired, std::nullopt, dt), dt);
+      advance(command(desired(), std::nullopt, dt), dt);
     }
   }
 

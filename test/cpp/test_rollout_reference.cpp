@@ -1,8 +1,9 @@
-// The first-order holonomic rollout, which flies a PN course solved once per phase, against
-// a straightforward reference kept here: PN re-solved from where the robot is at every
-// 0.05 s tick with parallel_navigation (the heading by asin and atan2), pure pursuit where
-// PN has no solution, the robot moved along unit(heading) each tick, then pass_distance
-// further along the last heading. On seeded random tubes and goals both trajectories must
+// The first-order holonomic rollout, which flies a PN course solved once per phase (and
+// trails a goal it keeps up with at one velocity), against a straightforward reference kept
+// here: PN re-solved from where the robot is at every 0.05 s tick with parallel_navigation
+// (the heading by asin and atan2), pure pursuit where PN has no solution, the robot moved
+// along unit(heading) each tick, then pass_distance further along the last heading (or the
+// trailing command re-computed every tick). On seeded random tubes and goals both trajectories must
 // be the same curve, met at the same time.
 #include <gtest/gtest.h>
 
@@ -64,6 +65,18 @@ class ReferenceRoller {
   void pass() {
     const double end = std::min(c_.horizon, t_ + c_.pass_distance / c_.max_speed);
     while (t_ < end - kEps) move(tick(end));
+  }
+
+  /// Shadows the goal: velocity v_g + trail_gain (goal - robot), at most max_speed.
+  void trail(const GapGoal& g, double t0) {
+    while (t_ < c_.horizon - kEps) {
+      const Vec2 desired = g.velocity + c_.trail_gain * (g.position + g.velocity * (t_ - t0) - p_);
+      const double speed = std::min(desired.norm(), c_.max_speed);
+      const double dt = tick(c_.horizon);
+      p_ += speed * dt * desired.normalized();
+      t_ += dt;
+      note();
+    }
   }
 
   double time() const { return t_; }
@@ -204,4 +217,33 @@ TEST(RolloutReference, FirstOrderHolonomicGoalMatchesPnResolvedEveryTick) {
     ASSERT_EQ(t.arrival_time.has_value(), ref.arrival.has_value());
     if (ref.arrival) EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
   }
+}
+
+TEST(RolloutReference, FirstOrderHolonomicUngapMatchesTrailingEveryTick) {
+  // Receding goals up to 1.3 times the robot's speed: most are trailed at their own velocity,
+  // the faster ones fall behind along it.
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int trailed = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    RolloutConfig c;
+    c.max_speed = 0.3 + 0.7 * u(rng);
+    GapGoal g;
+    const double bearing = 2.0 * u(rng) - 1.0;
+    g.position = (0.5 + 3.0 * u(rng)) * Vec2(std::cos(bearing), std::sin(bearing));
+    g.velocity = 1.3 * c.max_speed * u(rng) * Vec2(std::cos(bearing + u(rng) - 0.5), std::sin(bearing + u(rng) - 0.5));
+    SCOPED_TRACE(trial);
+    const Trajectory t = rollout_ungap(g, c);
+    ReferenceRoller r(c);
+    if (r.approach(g, 0.0, c.horizon, 0)) {
+      ++trailed;
+      r.trail(g, 0.0);
+    }
+    const Reference ref = r.result();
+    EXPECT_LE(distance_from(t, ref), kTolerance);
+    EXPECT_NEAR(t.duration(), ref.times.back(), kTolerance);
+    ASSERT_EQ(t.arrival_time.has_value(), ref.arrival.has_value());
+    if (ref.arrival) EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
+  }
+  EXPECT_GT(trailed, 100);
 }
