@@ -1,10 +1,12 @@
 // The first-order holonomic rollout, which flies a PN course solved once per phase (and
-// trails a goal it keeps up with at one velocity), against a straightforward reference kept
-// here: PN re-solved from where the robot is at every 0.05 s tick with parallel_navigation
-// (the heading by asin and atan2), pure pursuit where PN has no solution, the robot moved
-// along unit(heading) each tick, then pass_distance further along the last heading (or the
-// trailing command re-computed every tick). On seeded random tubes and goals both trajectories must
-// be the same curve, met at the same time.
+// trails an ungap goal at one command), against a straightforward reference kept here: PN
+// re-solved from where the robot is at every 0.05 s tick with parallel_navigation (the
+// heading by asin and atan2), pure pursuit where PN has no solution, the robot moved along
+// unit(heading) each tick, then pass_distance further along the last heading (or the
+// trailing command re-computed every tick). On seeded random tubes and goals both
+// trajectories must be the same curve, met at the same time. Also the acceleration-limited
+// robot from rest toward a static goal, against its speed raised by a dt a tick (a
+// hand-written 1-D model of the same ticks).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -246,4 +248,59 @@ TEST(RolloutReference, FirstOrderHolonomicUngapMatchesTrailingEveryTick) {
     if (ref.arrival) EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
   }
   EXPECT_GT(trailed, 100);
+}
+
+TEST(RolloutReference, FromRestTowardAStaticGoalMatchesAcceleratingEveryTick) {
+  // The robot from rest on the line to a static goal: the speed grows by a dt a tick up to
+  // max_speed (the position by the tick's mean speed), the goal met within the tick where
+  // the remaining distance is covered; some goals are met while still accelerating.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int at_full_speed = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    RolloutConfig c;
+    c.max_speed = 0.3 + 0.7 * u(rng);
+    c.max_linear_acceleration = 0.5 + 1.5 * u(rng);
+    const double bearing = kTwoPi * u(rng);
+    const Vec2 along(std::cos(bearing), std::sin(bearing));
+    const double range = 0.1 + 3.9 * u(rng);
+    GapGoal g;
+    g.position = range * along;
+    SCOPED_TRACE(trial);
+    const Trajectory t = rollout_goal(g, c, StartMotion{});
+    const RolloutArrival probe = tube_arrival(GapTube{{{Gap{}, 0.0, c.horizon, true}}, 0, false}, {g}, c, StartMotion{});
+
+    Reference ref;
+    double time = 0.0, s = 0.0, v = 0.0;
+    ref.times.push_back(0.0);
+    ref.positions.push_back(Vec2::Zero());
+    while (time < c.horizon - kEps) {
+      double next = (std::floor(time / c.step + kEps) + 1.0) * c.step;
+      if (next - time < kEps) next += c.step;
+      double dt = std::min({c.integration_step, next - time, c.horizon - time});
+      const double v1 = std::min(c.max_speed, v + c.max_linear_acceleration * dt);
+      const double mean = 0.5 * (v + v1);
+      const bool met = range - s <= mean * dt;
+      if (met) dt = (range - s) / mean;
+      s += mean * dt;
+      time += dt;
+      if (met) at_full_speed += v == c.max_speed;
+      v = v1;
+      ref.times.push_back(time);
+      ref.positions.push_back(s * along);
+      if (met) {
+        ref.arrival = time;
+        break;
+      }
+    }
+    ASSERT_EQ(t.arrival_time.has_value(), ref.arrival.has_value());
+    ASSERT_EQ(probe.time.has_value(), ref.arrival.has_value());
+    if (!ref.arrival) continue;
+    EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
+    EXPECT_NEAR(*probe.time, *ref.arrival, kTolerance);
+    Trajectory approach = t;  // the points up to the arrival (the pass beyond is not modelled)
+    while (approach.points.back().time > *ref.arrival + kEps) approach.points.pop_back();
+    EXPECT_LE(distance_from(approach, ref), kTolerance);
+  }
+  EXPECT_GT(at_full_speed, 100);
 }
