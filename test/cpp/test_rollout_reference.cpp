@@ -155,13 +155,24 @@ double distance_from(const Trajectory& t, const Reference& ref) {
   return worst;
 }
 
-}  // namespace
-
 // Tolerance 1e-9 m and s: the rollout resolves events (an intercept within a tick, the end
 // of a segment) only to its time tolerance of 1e-9 s, i.e. to 1e-9 m at up to 1 m/s.
 // Re-solving PN from a rounded position every tick drifts by about 1e-15 m a tick (3e-14 m
 // at most over these trials, the test's worst_distance_m property).
 constexpr double kTolerance = 1e-9;
+
+/// The same curve (within kTolerance at the trajectory's points), of the same length, met
+/// (or not) at the same time; returns the distance.
+double expect_same_curve(const Trajectory& t, const Reference& ref) {
+  const double d = distance_from(t, ref);
+  EXPECT_LE(d, kTolerance);
+  EXPECT_NEAR(t.duration(), ref.times.back(), kTolerance);
+  EXPECT_EQ(t.arrival_time.has_value(), ref.arrival.has_value());
+  if (t.arrival_time && ref.arrival) EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
+  return d;
+}
+
+}  // namespace
 
 TEST(RolloutReference, FirstOrderHolonomicTubeMatchesPnResolvedEveryTick) {
   std::mt19937 rng(21);
@@ -179,14 +190,9 @@ TEST(RolloutReference, FirstOrderHolonomicTubeMatchesPnResolvedEveryTick) {
     const Trajectory t = rollout_tube(tube, goals, c);
     const Reference ref = reference_tube(tube, goals, c);
     ++compared;
-    const double d = distance_from(t, ref);
-    worst = std::max(worst, d);
-    EXPECT_LE(d, kTolerance);
-    EXPECT_NEAR(t.duration(), ref.times.back(), kTolerance);
-    ASSERT_EQ(t.arrival_time.has_value(), ref.arrival.has_value());
+    worst = std::max(worst, expect_same_curve(t, ref));
     if (!ref.arrival) continue;
     ++met;
-    EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
     EXPECT_EQ(t.arrival_segment, ref.segment);
   }
   // The seeded tubes exercise both outcomes (and the comparison is not vacuous).
@@ -213,11 +219,7 @@ TEST(RolloutReference, FirstOrderHolonomicGoalMatchesPnResolvedEveryTick) {
     const Trajectory t = rollout_goal(g, c);
     ReferenceRoller r(c);
     if (r.approach(g, 0.0, c.horizon, 0)) r.pass();
-    const Reference ref = r.result();
-    EXPECT_LE(distance_from(t, ref), kTolerance);
-    EXPECT_NEAR(t.duration(), ref.times.back(), kTolerance);
-    ASSERT_EQ(t.arrival_time.has_value(), ref.arrival.has_value());
-    if (ref.arrival) EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
+    expect_same_curve(t, r.result());
   }
 }
 
@@ -241,11 +243,7 @@ TEST(RolloutReference, FirstOrderHolonomicUngapMatchesTrailingEveryTick) {
       ++trailed;
       r.trail(g, 0.0);
     }
-    const Reference ref = r.result();
-    EXPECT_LE(distance_from(t, ref), kTolerance);
-    EXPECT_NEAR(t.duration(), ref.times.back(), kTolerance);
-    ASSERT_EQ(t.arrival_time.has_value(), ref.arrival.has_value());
-    if (ref.arrival) EXPECT_NEAR(*t.arrival_time, *ref.arrival, kTolerance);
+    expect_same_curve(t, r.result());
   }
   EXPECT_GT(trailed, 100);
 }
