@@ -222,7 +222,8 @@ class Roller {
     double travelled = 0.0;
     while (!at_horizon() && travelled < c_.pass_distance - 1e-12) {
       // A first-order holonomic robot keeps one velocity: one tick per sample interval.
-      double dt = first_order_holonomic() ? std::min(next_sample(), c_.horizon) - t_ : tick_length(c_.horizon);
+      double dt = first_order_holonomic() ? std::min(next_sample(), c_.horizon) - t_
+                                          : tick_length(c_.horizon);
       Tick cmd = command(c_.max_speed * pass_direction_, std::nullopt, dt);
       if (cmd.speed > kSpeedEps && cmd.speed * dt > c_.pass_distance - travelled) {
         dt = (c_.pass_distance - travelled) / cmd.speed;
@@ -239,7 +240,9 @@ class Roller {
   /// Shadows the goal: velocity v_g + trail_gain (goal - robot), at most max_speed.
   void trail(const GapGoal& goal, double t0) {
     new_phase();
-    const auto desired = [&] { return Vec2(goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_)); };
+    const auto desired = [&] {
+      return Vec2(goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_));
+    };
     // The first-order holonomic robot has just met the goal (trailing follows an arrival):
     // standing on it, it is commanded the goal's velocity, clipped to max_speed, so it stays
     // on the goal or falls behind it along that velocity, and the command never changes
@@ -332,7 +335,8 @@ class Roller {
   /// stand, it does not move within a tick of any length (an addition of +-0 leaves a
   /// position that is never -0 unchanged).
   bool standing() const {
-    return c_.model == RobotModel::Holonomic && (!limited_ || (velocity_.x() == 0.0 && velocity_.y() == 0.0));
+    return c_.model == RobotModel::Holonomic &&
+           (!limited_ || (velocity_.x() == 0.0 && velocity_.y() == 0.0));
   }
 
   /// The control for one tick of length dt toward the desired world velocity.

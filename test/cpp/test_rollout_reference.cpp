@@ -46,7 +46,8 @@ class ReferenceRoller {
       if (rel.norm() < 1e-9) return met(segment);
       const double dt = tick(t_end);
       const Interception pn = parallel_navigation(rel, g.velocity, c_.max_speed);
-      heading_ = pn.feasible ? Vec2(std::cos(pn.heading), std::sin(pn.heading)) : Vec2(rel.normalized());
+      heading_ = pn.feasible ? Vec2(std::cos(pn.heading), std::sin(pn.heading))
+                             : Vec2(rel.normalized());
       if (pn.feasible && pn.time <= dt + kEps) {
         move(pn.time);
         return met(segment);
@@ -113,7 +114,8 @@ class ReferenceRoller {
   Reference out_;
 };
 
-Reference reference_tube(const GapTube& tube, const std::vector<GapGoal>& goals, const RolloutConfig& c) {
+Reference reference_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
+                         const RolloutConfig& c) {
   ReferenceRoller r(c);
   for (std::size_t i = 0; i < tube.segments.size() && r.time() < c.horizon - kEps; ++i) {
     const TubeSegment& seg = tube.segments[i];
@@ -184,7 +186,8 @@ TEST(RolloutReference, FirstOrderHolonomicTubeMatchesPnResolvedEveryTick) {
     const GapTube tube = dynamic_gap::testing::random_tube(rng);
     RolloutConfig c;
     c.max_speed = 0.3 + 0.7 * u(rng);
-    const std::optional<Vec2> waypoint = trial % 2 ? std::optional<Vec2>(Vec2(3.0, 4.0 * u(rng) - 2.0)) : std::nullopt;
+    const std::optional<Vec2> waypoint =
+        trial % 2 ? std::optional<Vec2>(Vec2(3.0, 4.0 * u(rng) - 2.0)) : std::nullopt;
     if (!place_tube_goals(tube, waypoint, goals)) continue;
     SCOPED_TRACE(trial);
     const Trajectory t = rollout_tube(tube, goals, c);
@@ -213,8 +216,12 @@ TEST(RolloutReference, FirstOrderHolonomicGoalMatchesPnResolvedEveryTick) {
     RolloutConfig c;
     c.max_speed = 0.3 + 0.7 * u(rng);
     GapGoal g;
-    g.position = (0.2 + 3.5 * u(rng)) * Vec2(std::cos(kTwoPi * u(rng)), std::sin(kTwoPi * u(rng)));
-    if (u(rng) < 0.7) g.velocity = c.max_speed * u(rng) * Vec2(std::cos(kTwoPi * u(rng)), std::sin(kTwoPi * u(rng)));
+    const double range = 0.2 + 3.5 * u(rng), bearing = kTwoPi * u(rng);
+    g.position = range * Vec2(std::cos(bearing), std::sin(bearing));
+    if (u(rng) < 0.7) {
+      const double speed = c.max_speed * u(rng), heading = kTwoPi * u(rng);
+      g.velocity = speed * Vec2(std::cos(heading), std::sin(heading));
+    }
     SCOPED_TRACE(trial);
     const Trajectory t = rollout_goal(g, c);
     ReferenceRoller r(c);
@@ -235,7 +242,8 @@ TEST(RolloutReference, FirstOrderHolonomicUngapMatchesTrailingEveryTick) {
     GapGoal g;
     const double bearing = 2.0 * u(rng) - 1.0;
     g.position = (0.5 + 3.0 * u(rng)) * Vec2(std::cos(bearing), std::sin(bearing));
-    g.velocity = 1.3 * c.max_speed * u(rng) * Vec2(std::cos(bearing + u(rng) - 0.5), std::sin(bearing + u(rng) - 0.5));
+    const double heading = bearing + u(rng) - 0.5;
+    g.velocity = 1.3 * c.max_speed * u(rng) * Vec2(std::cos(heading), std::sin(heading));
     SCOPED_TRACE(trial);
     const Trajectory t = rollout_ungap(g, c);
     ReferenceRoller r(c);
@@ -266,7 +274,8 @@ TEST(RolloutReference, FromRestTowardAStaticGoalMatchesAcceleratingEveryTick) {
     g.position = range * along;
     SCOPED_TRACE(trial);
     const Trajectory t = rollout_goal(g, c, StartMotion{});
-    const RolloutArrival probe = tube_arrival(GapTube{{{Gap{}, 0.0, c.horizon, true}}, 0, false}, {g}, c, StartMotion{});
+    const GapTube tube{{{Gap{}, 0.0, c.horizon, true}}, 0, false};
+    const RolloutArrival probe = tube_arrival(tube, {g}, c, StartMotion{});
 
     Reference ref;
     double time = 0.0, s = 0.0, v = 0.0;
