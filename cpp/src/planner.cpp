@@ -376,13 +376,18 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     for (double fraction : kEvasiveStops) {
       const double d = fraction * run;
       if (d < kMinEvasiveRun) continue;
-      // Reached (at rest) from the present motion within the horizon, as for tubes.
-      if (!rest_arrival(d * u, config_.rollout, start).by(config_.horizon.horizon)) continue;
       Trajectory& t = slot(evasive_pool_, evasive);
       // From the present motion within the acceleration limits, as the robot will drive it:
       // rolled out from rest at full speed at once, an escape looked safe that the robot,
       // still driving toward the person, could not make (head-on cases, bench headon).
       rollout_to_rest_into(d * u, config_.rollout, t, start);
+      // Reached (at rest) from the present motion within the horizon, as for tubes: the
+      // arrival rest_arrival probes, read off the rollout instead of rolled out twice (the
+      // probe was a third of an evasive cycle).
+      if (!RolloutArrival{t.arrival_time, t.arrival_segment}.by(config_.horizon.horizon)) {
+        evasive_pool_.resize(evasive, evasive.size() - 1);
+        continue;
+      }
       t.index = k;
     }
   }
