@@ -53,18 +53,21 @@ struct Course {
   double time = 0.0;              ///< time to the intercept (s)
 };
 
-Course pn_course(const Vec2& goal, const Vec2& goal_velocity, double speed) {
+/// `r` is goal.norm(), which the caller has at hand.
+Course pn_course(const Vec2& goal, double r, const Vec2& goal_velocity, double speed) {
   // Checked only when it fails: this runs every tick.
   if (!goal.allFinite()) require_input(false, "goal", "finite", goal.transpose());
   if (!goal_velocity.allFinite())
     require_input(false, "goal_velocity", "finite", goal_velocity.transpose());
   Course out;
-  const double r = goal.norm();
   const Vec2 u = goal / r;
   const Vec2 n(-u.y(), u.x());
-  const double s = goal_velocity.dot(n) / speed;
+  // A static goal (every escape, the waypoint) has s = +-0 and c = 1: the same values
+  // without the division and the square root.
+  const double across = goal_velocity.dot(n);
+  const double s = across == 0.0 ? across : across / speed;
   if (std::abs(s) > 1.0) return out;
-  const double c = std::sqrt(1.0 - s * s);
+  const double c = s == 0.0 ? 1.0 : std::sqrt(1.0 - s * s);
   const double closing = speed * c - goal_velocity.dot(u);
   if (!(closing > 0.0)) return out;
   out.feasible = true;
@@ -124,7 +127,8 @@ class Roller {
       const Vec2 rel = goal_at(goal, t0, t_) - p_;
       const double distance = rel.norm();
       if (distance < 1e-9) return arrived(segment);
-      const Course pn = pn_course(rel, goal.velocity, c_.max_speed);
+      const Course pn = pn_course(rel, distance, goal.velocity, c_.max_speed);
+      if (pn.feasible && first_order_holonomic()) return fly(pn, t_end, segment);
       // Where PN has no solution: re-aim at the goal's current position (pure pursuit).
       const Vec2 aim = pn.feasible ? pn.direction : Vec2(rel / distance);
       pass_direction_ = aim;
@@ -165,6 +169,25 @@ class Roller {
     return false;
   }
 
+  /// The first-order holonomic robot on a feasible PN course to the intercept (or t_end).
+  /// PN keeps the line of sight fixed, so the course solved now is the course of every later
+  /// tick (exactly so in real arithmetic; re-solved every tick it differed in its last bits
+  /// only, at the cost of a third of the planning cycle): the robot flies it at constant
+  /// velocity, one tick per sample interval.
+  bool fly(const Course& pn, double t_end, long segment) {
+    pass_direction_ = pn.direction;
+    const double meet = t_ + pn.time;
+    const Tick cmd = command(c_.max_speed * pn.direction, std::nullopt, 0.0);
+    while (t_ < t_end - kTimeEps) {
+      double dt = std::min(next_sample(), t_end) - t_;
+      const bool met = meet - t_ <= dt + kTimeEps;
+      if (met) dt = meet - t_;
+      advance(cmd, dt);
+      if (met) return arrived(segment);
+    }
+    return false;
+  }
+
   /// The speed to end a tick of length dt with so that braking at the limit from then on
   /// stops the robot d metres from here: d - (v_now + v) dt / 2 = v^2 / (2 a) (the mean speed
   /// over a tick is exact for constant acceleration, so the stop lands on the point).
@@ -181,7 +204,14 @@ class Roller {
     while (t_ < t_end - kTimeEps) {
       std::optional<double> face_bearing;
       if (face && (*face - p_).norm() > 1e-9) face_bearing = bearing_of(*face - p_);
-      const double dt = tick_length(t_end);
+      double dt = tick_length(t_end);
+      // A holonomic robot at rest stays so: its ticks up to the next sample change only the
+      // time, so they are taken as one, to the same (snapped) sample time. Up to t_end itself
+      // the ticks are kept: t_end is off the grid, and the sum of the ticks is its time.
+      if (standing()) {
+        const double next = next_sample();
+        if (next < t_end) dt = next - t_;
+      }
       advance(command(Vec2::Zero(), face_bearing, dt), dt);
     }
   }
@@ -191,7 +221,9 @@ class Roller {
     new_phase();
     double travelled = 0.0;
     while (!at_horizon() && travelled < c_.pass_distance - 1e-12) {
-      double dt = tick_length(c_.horizon);
+      // A first-order holonomic robot keeps one velocity: one tick per sample interval.
+      double dt = first_order_holonomic() ? std::min(next_sample(), c_.horizon) - t_
+                                          : tick_length(c_.horizon);
       Tick cmd = command(c_.max_speed * pass_direction_, std::nullopt, dt);
       if (cmd.speed > kSpeedEps && cmd.speed * dt > c_.pass_distance - travelled) {
         dt = (c_.pass_distance - travelled) / cmd.speed;
@@ -208,10 +240,22 @@ class Roller {
   /// Shadows the goal: velocity v_g + trail_gain (goal - robot), at most max_speed.
   void trail(const GapGoal& goal, double t0) {
     new_phase();
+    const auto desired = [&] {
+      return Vec2(goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_));
+    };
+    // The first-order holonomic robot has just met the goal (trailing follows an arrival):
+    // standing on it, it is commanded the goal's velocity, clipped to max_speed, so it stays
+    // on the goal or falls behind it along that velocity, and the command never changes
+    // (exactly so in real arithmetic; per tick it changed in its last bits only): one tick
+    // per sample interval.
+    if (first_order_holonomic()) {
+      const Tick held = command(desired(), std::nullopt, 0.0);
+      while (!at_horizon()) advance(held, std::min(next_sample(), c_.horizon) - t_);
+      return;
+    }
     while (!at_horizon()) {
-      const Vec2 desired = goal.velocity + c_.trail_gain * (goal_at(goal, t0, t_) - p_);
       const double dt = tick_length(c_.horizon);
-      advance(command(desired, std::nullopt, dt), dt);
+      advance(command(desired(), std::nullopt, dt), dt);
     }
   }
 
@@ -265,24 +309,49 @@ class Roller {
     return unit_;
   }
 
-  /// The next tick ends at the next sample time, t_end, or one integration step.
-  double tick_length(double t_end) const {
+  /// round(t / step) where t is within kTimeEps of a sample time, which is all the callers
+  /// use it for (they compare t with k step); t >= 0, so the truncation of t / step + 1/2 is
+  /// that, without a call into libm (std::round is one on x86-64 before SSE4.1).
+  double nearest_sample_index(double t) const {
+    return static_cast<double>(static_cast<long long>(t / c_.step + 0.5));
+  }
+
+  /// The first sample time after now (at least kTimeEps later).
+  double next_sample() const {
     double next = (std::floor(t_ / c_.step + kTimeEps) + 1.0) * c_.step;
     if (next - t_ < kTimeEps) next += c_.step;
-    return std::min({c_.integration_step, next - t_, t_end - t_});
+    return next;
+  }
+
+  /// The next tick ends at the next sample time, t_end, or one integration step.
+  double tick_length(double t_end) const {
+    return std::min({c_.integration_step, next_sample() - t_, t_end - t_});
+  }
+
+  /// Its command is its velocity at once, in any direction: the paper's robot (Theorem 1).
+  bool first_order_holonomic() const { return c_.model == RobotModel::Holonomic && !limited_; }
+
+  /// Holonomic and at rest (a first-order robot always is between commands): commanded to
+  /// stand, it does not move within a tick of any length (an addition of +-0 leaves a
+  /// position that is never -0 unchanged).
+  bool standing() const {
+    return c_.model == RobotModel::Holonomic &&
+           (!limited_ || (velocity_.x() == 0.0 && velocity_.y() == 0.0));
   }
 
   /// The control for one tick of length dt toward the desired world velocity.
   Tick command(const Vec2& desired, std::optional<double> face_bearing, double dt) const {
     Tick cmd;
-    const double want = std::min(desired.norm(), c_.max_speed);
+    const double norm = desired.norm();
+    const double want = std::min(norm, c_.max_speed);
     if (c_.model == RobotModel::Holonomic) {
-      if (want > kSpeedEps) cmd.velocity = desired.normalized() * want;
+      // desired / norm is desired.normalized(), bit for bit (Eigen divides by the same root).
+      if (want > kSpeedEps) cmd.velocity = (desired / norm) * want;
       if (limited_) {  // the velocity vector changes by at most a dt
         const Vec2 change = cmd.velocity - velocity_;
         const double most = c_.max_linear_acceleration * dt;
-        cmd.velocity = change.norm() > most ? Vec2(velocity_ + change * (most / change.norm()))
-                                            : cmd.velocity;
+        const double change_norm = change.norm();
+        if (change_norm > most) cmd.velocity = velocity_ + change * (most / change_norm);
       }
       cmd.speed = cmd.velocity.norm();
       return cmd;
@@ -345,7 +414,7 @@ class Roller {
     velocity_ = cmd.velocity;
     speed_ = cmd.speed;
     yaw_rate_ = cmd.yaw_rate;
-    const double k = std::round(t_ / c_.step);
+    const double k = nearest_sample_index(t_);
     if (std::abs(t_ - k * c_.step) < kTimeEps) t_ = k * c_.step;  // land exactly on samples
     if (std::abs(t_ - c_.horizon) < kTimeEps) t_ = c_.horizon;
     last_velocity_ = cmd.velocity;
@@ -355,7 +424,7 @@ class Roller {
   /// forced; a second record at the same time replaces the first (right-continuous).
   void record(const Vec2& velocity, bool force) {
     if (!out_) return;
-    const double k = std::round(t_ / c_.step);
+    const double k = nearest_sample_index(t_);
     const bool on_grid = std::abs(t_ - k * c_.step) < kTimeEps;
     if (!on_grid && !force) return;
     const double heading = c_.model == RobotModel::Holonomic ? yaw() : yaw_;
