@@ -15,6 +15,14 @@ void EgoMotion::validate() const {
     require_input(linear_acceleration->allFinite(), "ego.linear_acceleration", "finite",
                   linear_acceleration->transpose());
   }
+  if (pose) {
+    require_input(pose->position.allFinite(), "ego.pose.position", "finite", pose->position.transpose());
+    require_input(std::isfinite(pose->yaw), "ego.pose.yaw", "finite", pose->yaw);
+  }
+}
+
+Displacement displacement_between(const Pose2& from, const Pose2& to) {
+  return {rotation(-from.yaw) * (to.position - from.position), wrap_angle(to.yaw - from.yaw)};
 }
 
 Displacement integrate_twist(const Vec2& velocity, double omega, double dt) {

@@ -150,8 +150,8 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
   // Held inputs over the step: midpoint of the previous and current twist.
   const Vec2 v_mid = 0.5 * (previous_ego_.linear_velocity + ego.linear_velocity);
   const double w_mid = 0.5 * (previous_ego_.angular_velocity + ego.angular_velocity);
-  surfaces_.track(scan, carry ? integrate_twist(v_mid, w_mid, dt) : Displacement{}, dt, carry,
-                  out.surface_motion);
+  const Displacement step = carry ? surface_step(previous_ego_, ego, dt, config_.surfaces) : Displacement{};
+  surfaces_.track(scan, step, dt, carry, out.surface_motion);
   if (carry) {
     w.previous.clear();
     for (const Track& t : tracks) w.previous.push_back(t.filter.position());

@@ -26,6 +26,8 @@ constexpr double kEvasiveStops[] = {0.25, 0.5, 1.0};
 /// Candidate trajectories prepared at construction (tubes, receding ungaps, the waypoint and
 /// the escapes a cycle takes on; more are made when a cycle needs them).
 constexpr std::size_t kPreparedCandidates = 64;
+/// Characters reserved for PlannerOutput::reason and the switch detail.
+constexpr std::size_t kReasonCapacity = 256;
 /// Escapes shorter than this (m) are not worth a candidate.
 constexpr double kMinEvasiveRun = 0.1;
 /// Farther than this a path point is a corrupt value, not a place (m): distances to it
@@ -180,6 +182,8 @@ PlannerConfig PlannerConfig::resolved() const {
   c.rollout.model = c.control.model = robot.model;
   c.rollout.max_speed = c.control.max_linear_velocity = robot.max_linear_velocity;
   c.rollout.max_angular_velocity = c.control.max_angular_velocity = robot.max_angular_velocity;
+  c.perception.surfaces.pose_jump_distance = c.control.odometry_jump_distance;
+  c.perception.surfaces.pose_jump_angle = c.control.odometry_jump_angle;
   c.rollout.max_linear_acceleration = c.control.max_linear_acceleration;
   c.rollout.max_angular_acceleration = c.control.max_angular_acceleration;
   c.rollout.horizon = c.propagation.horizon = c.scan_propagation.horizon = horizon.horizon;
@@ -539,7 +543,13 @@ PlannerOutput Planner::update(const PlannerInput& in) {
 }
 
 void Planner::update(const PlannerInput& in, PlannerOutput& out) {
-  perceive(in.scan, in.ego, in.time);
+  if (in.ego.pose) {
+    perceive(in.scan, in.ego, in.time);
+  } else {  // the odometry pose is known here: surface tracking takes its steps from it
+    EgoMotion ego = in.ego;
+    ego.pose = in.odom_pose;
+    perceive(in.scan, ego, in.time);
+  }
   plan(in.odom_pose, in.path, in.time, out, in.remembered);
 }
 
@@ -605,6 +615,10 @@ void Planner::drop_tracked() {
 
 void Planner::begin_cycle(PlannerOutput& out) {
   out.status = Status::Ok;
+  // Room for the longest reason and switch detail the cycle writes (a status sentence with its
+  // numbers), so that a first-time status allocates nothing in steady state.
+  out.reason.reserve(kReasonCapacity);
+  out.switch_decision.detail.reserve(kReasonCapacity);
   out.reason.clear();
   out.command = Command{};
   out.chosen.points.clear();

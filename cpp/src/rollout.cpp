@@ -515,6 +515,7 @@ RolloutArrival roll_tube(const GapTube& tube, const std::vector<GapGoal>& goals,
 
 bool place_tube_goals(const GapTube& tube, std::optional<Vec2> waypoint,
                       std::vector<GapGoal>& goals) {
+  goals.reserve(tube.segments.capacity());  // propagation reserves a tube's most segments
   goals.assign(tube.segments.size(), GapGoal{});
   for (std::size_t i = 0; i < goals.size(); ++i) {
     if (!tube.segments[i].available) continue;

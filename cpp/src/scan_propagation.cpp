@@ -273,7 +273,13 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
   out.source_.resize(steps * n);
   std::vector<std::int32_t>& base_source = ws.base_source;
   base_source.resize(n);
+  // Every per-beam list at its bound (a beam moves once; a step hides at most one static point
+  // per beam and one background per moving beam), once per scan size: a cycle with more
+  // moving returns than any before allocates nothing.
   std::vector<std::size_t>& moving = ws.moving;
+  moving.reserve(n);
+  ws.surfaces.reserve(n);
+  out.hidden_.reserve(2 * n * steps);
   moving.clear();
   for (std::size_t i = 0; i < n; ++i) {
     out.reach_rate_[i] = 0.0;

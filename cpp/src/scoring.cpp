@@ -172,6 +172,7 @@ const std::vector<std::size_t>& NearBeams::beams(std::size_t k) const {
   // rule out most beams before their points are read.
   const double* range = scans_->ranges(k);
   const double beyond = radius_ + 1e-5;
+  out.reserve(scans_->beams());  // at most every beam: no growth once per scan size
   out.clear();
   for (std::size_t b = 0; b < scans_->beams(); ++b) {
     if (range[b] > beyond) continue;

@@ -31,6 +31,20 @@ void SurfaceTrackingConfig::validate() const {
                  "finite and >= 0", min_speed);
   require_config(std::isfinite(significance) && significance >= 0.0, "perception.surfaces.significance",
                  "finite and >= 0", significance);
+  require_config(pose_jump_distance > 0.0, "perception.surfaces.pose_jump_distance", "> 0",
+                 pose_jump_distance);
+  require_config(pose_jump_angle > 0.0, "perception.surfaces.pose_jump_angle", "> 0", pose_jump_angle);
+}
+
+Displacement surface_step(const EgoMotion& before, const EgoMotion& after, double dt,
+                          const SurfaceTrackingConfig& config) {
+  const Displacement twist = integrate_twist(0.5 * (before.linear_velocity + after.linear_velocity),
+                                             0.5 * (before.angular_velocity + after.angular_velocity), dt);
+  if (!before.pose || !after.pose) return twist;
+  const Displacement pose = displacement_between(*before.pose, *after.pose);
+  const bool jumped = !((pose.translation - twist.translation).norm() <= config.pose_jump_distance &&
+                        std::abs(wrap_angle(pose.rotation - twist.rotation)) <= config.pose_jump_angle);
+  return jumped ? twist : pose;
 }
 
 namespace {
@@ -39,6 +53,14 @@ namespace {
 /// correction (0.2 s at 25 Hz, 0.5 s at 10 Hz): a person who just stepped into view has a
 /// filter still at its static prior.
 constexpr int kSettled = 5;
+/// Surfaces at least this long end to end (m) can be static reference: a wall or a shelf, not a
+/// person (0.6 m at most) walking near the robot.
+constexpr double kReferenceExtent = 1.0;
+/// sigma of the odometry's error over one step between scans (m, rad): wheel odometry drifts
+/// by about 1 % of the distance (a cm at 1 m/s over 0.1 s... less at 25 Hz), its yaw by less
+/// than 0.3 degrees a step with a gyro.
+constexpr double kOdometryStd = 0.01;
+constexpr double kOdometryYawStd = 0.005;
 
 /// atan2 to about 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded into the four
 /// quadrants): it only picks the beams a predicted segment may cross, which are then tested
@@ -244,8 +266,10 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
   const std::size_t n = scan.size();
   const double spread = 3.0 * std::sqrt(2.0) * config_.range_noise;
   correction_ = Eigen::Vector3d::Zero();
-  // Only surfaces known to be static say where the world is: tracked for kSettled scans and
-  // not moving. A person walking near the robot is many returns; weighted down but kept, it
+  // Only surfaces known to be static say where the world is: tracked for kSettled scans, not
+  // moving, and longer than a person (kReferenceExtent); with none (an open room with one
+  // person in it) the odometry stands: the person's motion would otherwise be read as the
+  // robot's. A person walking near the robot is many returns; weighted down but kept, it
   // pulled the correction by a centimetre a scan, and every wall took the opposite as its
   // velocity (measured in the Hospital: most moving surfaces were walls).
   std::vector<char>& reference = reference_;
@@ -255,12 +279,28 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
   int oldest = 0;
   for (const TrackedSurface& t : previous_.surfaces) oldest = std::max(oldest, t.age);
   const int settled = std::min(kSettled, oldest);
+  const std::size_t m = previous_.points.size();
   for (std::size_t s = 0; s < previous_.surfaces.size(); ++s) {
     const TrackedSurface& t = previous_.surfaces[s];
-    reference[s] = !t.moving && t.age >= settled;
+    if (t.moving || t.age < settled) continue;
+    // Its extent: the farthest of its returns from its first (a room seen all round ends
+    // where it starts).
+    const Vec2& first = previous_.points[t.first_beam];
+    double extent = 0.0;
+    for (std::size_t k = 1; k < t.beams && extent < kReferenceExtent; ++k) {
+      extent = std::max(extent, (previous_.points[(t.first_beam + k) % m] - first).norm());
+    }
+    reference[s] = extent >= kReferenceExtent;
   }
+  // The odometry's own uncertainty over one step is the prior: a direction the static returns
+  // do not see (along a corridor, with one long wall in view) keeps the odometry. With a
+  // negligible prior the noise of the wall's normals along it made a 6 cm "correction"
+  // (Factory, one 151-beam wall parallel to the motion), and the box ahead took it as 0.3 m/s.
+  const double variance = 2.0 * config_.range_noise * config_.range_noise;
+  const Eigen::Vector3d prior(1.0 / (kOdometryStd * kOdometryStd), 1.0 / (kOdometryStd * kOdometryStd),
+                              1.0 / (kOdometryYawStd * kOdometryYawStd));
   for (int pass = 0; pass < 3; ++pass) {
-    Eigen::Matrix3d h = 1e-3 * Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d h = variance * prior.asDiagonal();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     for (std::size_t b = 0; b < n; ++b) {
       const Predicted& z = predicted_[b];

@@ -11,18 +11,20 @@ namespace dynamic_gap::python {
 
 void bind_ego_motion(py::module_& m) {
   py::class_<EgoMotion>(m, "EgoMotion", "Body-frame odometry twist (and optional acceleration).")
-      .def(py::init([](const Vec2& v, double w, std::optional<Vec2> a) {
-             return EgoMotion{v, w, a};
+      .def(py::init([](const Vec2& v, double w, std::optional<Vec2> a, std::optional<Pose2> pose) {
+             return EgoMotion{v, w, a, pose};
            }),
            py::arg("linear_velocity") = Vec2::Zero(), py::arg("angular_velocity") = 0.0,
-           py::arg("linear_acceleration") = py::none())
+           py::arg("linear_acceleration") = py::none(), py::arg("pose") = py::none())
       .def_readwrite("linear_velocity", &EgoMotion::linear_velocity)
       .def_readwrite("angular_velocity", &EgoMotion::angular_velocity)
       .def_readwrite("linear_acceleration", &EgoMotion::linear_acceleration)
+      .def_readwrite("pose", &EgoMotion::pose)
       .def("validate", &EgoMotion::validate);
   py::class_<Displacement>(m, "Displacement")
       .def_readonly("translation", &Displacement::translation)
       .def_readonly("rotation", &Displacement::rotation);
+  m.def("displacement_between", &displacement_between, py::arg("from_pose"), py::arg("to_pose"));
   m.def("integrate_twist", &integrate_twist, py::arg("velocity"), py::arg("omega"), py::arg("dt"));
   m.def("to_frame_after", &to_frame_after, py::arg("displacement"), py::arg("point"));
   py::class_<EgoAccelerationConfig>(m, "EgoAccelerationConfig")

@@ -23,6 +23,8 @@ void bind_surface_tracking(py::module_& m) {
       .def_readwrite("initial_velocity_std", &SurfaceTrackingConfig::initial_velocity_std)
       .def_readwrite("min_speed", &SurfaceTrackingConfig::min_speed)
       .def_readwrite("significance", &SurfaceTrackingConfig::significance)
+      .def_readwrite("pose_jump_distance", &SurfaceTrackingConfig::pose_jump_distance)
+      .def_readwrite("pose_jump_angle", &SurfaceTrackingConfig::pose_jump_angle)
       .def("validate", &SurfaceTrackingConfig::validate);
   py::class_<SurfaceMotion>(m, "SurfaceMotion", "The motion of one beam's return, from its surface.")
       .def(py::init<>())

@@ -82,6 +82,8 @@ core:
   perception.surfaces.initial_velocity_std: {type: double, default: 1.0, unit: m/s, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new surface's velocity about the static prior (and the bound on an unobservable direction)"}
   perception.surfaces.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "a surface moves only at this speed or more ..."}
   perception.surfaces.significance: {type: double, default: 9.21, range: "[0, inf)", run_time: restarts_tracks, description: "... and when v' P^-1 v reaches this (chi-square, 2 dof; 9.21 = 99 %)"}
+  perception.surfaces.pose_jump_distance: {type: double, default: 0.1, unit: m, range: "(0, inf]", derived_from: control.odometry_jump_distance, run_time: startup, description: "copy of control.odometry_jump_distance: a larger pose step than the twist gives is a jump, the twist is taken"}
+  perception.surfaces.pose_jump_angle: {type: double, default: 0.1, unit: rad, range: "(0, inf]", derived_from: control.odometry_jump_angle, run_time: startup, description: "copy of control.odometry_jump_angle"}
   perception.max_scan_interval: {type: double, default: 0.5, unit: s, range: "(0, inf)", run_time: restarts_tracks, description: "tracks are restarted after a longer silence between scans"}
   manipulation.robot_radius: {type: double, default: 0.2, unit: m, range: "(0, inf)", derived_from: robot.radius, run_time: startup, description: "copy of robot.radius"}
   manipulation.inflation_ratio: {type: double, default: 1.5, range: "[1, inf)", derived_from: robot.inflation_ratio, run_time: startup, description: "copy of robot.inflation_ratio"}

@@ -28,7 +28,9 @@ std::size_t PlanningCycle::perceive_pending() {
       for (const dynamic_gap::Vec2& p : obstacle_points_) in_robot.push_back(to_robot_frame(odom.value->pose, p));
       scan.scan = merge_points(scan.scan, in_robot, obstacle_margin_);
     }
-    planner_.perceive(scan.scan, odom.value->ego, scan.stamp);
+    dynamic_gap::EgoMotion ego = odom.value->ego;
+    ego.pose = odom.value->pose;  // surface tracking takes each step from the pose difference
+    planner_.perceive(scan.scan, ego, scan.stamp);
     perceived_odom_ = *odom.value;
     perceived_scan_ = std::move(scan);
     skipped_.clear();

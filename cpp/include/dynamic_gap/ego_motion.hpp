@@ -16,6 +16,11 @@ struct EgoMotion {
   /// Inertial acceleration expressed in the body frame (m/s^2), when an IMU or other source
   /// gives it; otherwise it is derived from successive velocities.
   std::optional<Vec2> linear_acceleration;
+  /// Odometry pose at the same instant, when known (any fixed odometry frame). Surface tracking
+  /// takes the step between two scans as the difference of their poses, which is exact where
+  /// integrating the twist is not: the midpoint of two twists 0.1 s apart was 0.01 rad off in
+  /// a turn, and a wall 4 m away then moved 4 cm between the scans.
+  std::optional<Pose2> pose;
   /// @brief Throws InvalidInput naming the field when a value is not finite.
   void validate() const;
 };
@@ -28,6 +33,10 @@ struct Displacement {
 
 /// @brief Exact displacement under a constant body twist (v, omega) held for dt seconds.
 Displacement integrate_twist(const Vec2& velocity, double omega, double dt);
+
+/// @brief The displacement from pose `from` to pose `to` (both in one fixed frame), in the
+///        frame of `from`.
+Displacement displacement_between(const Pose2& from, const Pose2& to);
 
 /// @brief Expresses points given in the robot frame at the start of a step in the robot
 ///        frame at its end: p' = R(-dtheta) (p - dt).

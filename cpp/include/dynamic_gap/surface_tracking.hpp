@@ -60,9 +60,20 @@ struct SurfaceTrackingConfig {
   double min_speed = 0.1;
   /// ... and v' P^-1 v >= significance (chi-square, 2 dof: 9.21 is the 99 % quantile).
   double significance = 9.21;
+  /// A step whose odometry poses differ from what the twist gives by more than this (m, rad)
+  /// is an odometry jump (a reset, a relocalisation): the twist is taken instead. Copies of
+  /// control.odometry_jump_distance and control.odometry_jump_angle (PlannerConfig::resolved).
+  double pose_jump_distance = 0.1;
+  double pose_jump_angle = 0.1;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
+
+/// @brief The step between two scans for surface tracking: the difference of their odometry
+///        poses when both are known and agree with the twist (within the jump thresholds),
+///        else the midpoint twist held over dt.
+Displacement surface_step(const EgoMotion& before, const EgoMotion& after, double dt,
+                          const SurfaceTrackingConfig& config);
 
 /// @brief The motion of one beam's return, from its surface's filter.
 struct SurfaceMotion {
