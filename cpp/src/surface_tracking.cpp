@@ -56,6 +56,10 @@ constexpr int kSettled = 5;
 /// Surfaces at least this long end to end (m) can be static reference: a wall or a shelf, not a
 /// person (0.6 m at most) walking near the robot.
 constexpr double kReferenceExtent = 1.0;
+/// A direction carries motion information only with at least this share of a surface's
+/// largest (see observed_only): a person seen over +-60 degrees has 0.4, a flat wall with 1 cm
+/// noise on returns 2.5 cm apart about 0.003, normals spread over +-8 degrees 0.02.
+constexpr double kObserved = 0.02;
 /// sigma of the odometry's error over one step between scans (m, rad): wheel odometry drifts
 /// by about 1 % of the distance (a cm at 1 m/s over 0.1 s... less at 25 Hz), its yaw by less
 /// than 0.3 degrees a step with a gyro.
@@ -92,6 +96,20 @@ Mat2 capped(const Mat2& m, double cap) {
   Eigen::SelfAdjointEigenSolver<Mat2> eig(m);
   const Eigen::Vector2d values = eig.eigenvalues().cwiseMin(cap);
   return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+/// The measurements h (sum of n n'), g (sum of e n) of one surface restricted to the directions
+/// its normals span: a direction with less than kObserved of the largest information is one
+/// the surface does not show (a wall along itself), where the normals' noise alone made
+/// information, and the estimate followed that noise (a still corridor wall at 0.2-0.4 m/s
+/// along itself, sigma 0.3 m/s, in the Hospital).
+void observed_only(Mat2& h, Vec2& g) {
+  Eigen::SelfAdjointEigenSolver<Mat2> eig(h);
+  const Eigen::Vector2d values = eig.eigenvalues();  // ascending
+  if (!(values(0) < kObserved * values(1))) return;
+  const Vec2 axis = eig.eigenvectors().col(1);
+  h = values(1) * axis * axis.transpose();
+  g = axis.dot(g) * axis;
 }
 
 }  // namespace
@@ -402,6 +420,7 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
           g += w * e * z.normal;
           ++used;
         }
+        observed_only(h, g);
         const double independent =
             std::min(1.0, static_cast<double>(config_.max_independent_beams) / static_cast<double>(used));
         const double scale = independent / residual_variance;

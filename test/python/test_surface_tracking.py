@@ -48,12 +48,12 @@ def test_a_static_world_stays_static_while_the_robot_drives(env, trial, robot):
     assert m.path_length > 5.0 and turns * 0.1 > 1.0, "the robot drove and turned"
     assert len(speeds) > 500
     assert moving == 0
-    # Issue 12 asks for speeds below 0.05 m/s. Measured over these trials: 80-95 % of the
-    # estimates are; the tail (up to 0.5 m/s) is along weakly observed directions (sigma
-    # 0.2-0.3 m/s) of large surfaces in the Hospital's corridors, so none reaches the
-    # significance that makes a surface move, which is what planning reads (asserted above).
+    # Issue 12 asks for speeds below 0.05 m/s. Measured over these trials: 93-97 % of the
+    # estimates are, the 99th percentile is 0.07-0.19 m/s (short surfaces near range_max);
+    # none reaches the significance that makes a surface move (asserted above).
     speeds = np.array(speeds)
-    assert np.mean(speeds < 0.05) >= 0.75, np.quantile(speeds, [0.5, 0.9, 0.99])
+    assert np.mean(speeds < 0.05) >= 0.9, np.quantile(speeds, [0.5, 0.9, 0.99])
+    assert np.quantile(speeds, 0.99) < 0.25, np.quantile(speeds, [0.5, 0.9, 0.99])
 
 
 def test_a_person_walking_at_the_robot_is_a_moving_surface_with_its_velocity():
