@@ -213,10 +213,12 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
   moved_.resize(m);
   position_.resize(m);
   const double middle = 0.5 * static_cast<double>(n > 0 ? n - 1 : 0) * scan.angle_increment();
+  const Mat2 turn = rotation(-step.rotation);
   for (std::size_t j = 0; j < m; ++j) {
     const long s = p.surface_of[j];
     if (s < 0) continue;
-    moved_[j] = to_frame_after(step, p.points[j] + p.surfaces[static_cast<std::size_t>(s)].velocity * dt);
+    // to_frame_after(step, .), with its rotation made once
+    moved_[j] = turn * (p.points[j] + p.surfaces[static_cast<std::size_t>(s)].velocity * dt - step.translation);
     // Continuous beam position of the moved return in the current scan, within half a turn
     // of the scan's middle beam: just outside either edge of a partial field of view is just
     // below 0 or above n - 1 alike (a mirrored scene gives the mirrored prediction).
@@ -254,8 +256,12 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
       hi = lo + span;
       lo = t;
     }
-    // One beam of slack each way for the approximate bearings; every beam is tested exactly.
-    for (long q = static_cast<long>(std::floor(lo)) - 1; q <= static_cast<long>(std::ceil(hi)) + 1; ++q) {
+    // A ray crosses the segment only if its bearing lies between the ends': the beams from
+    // lo to hi, widened by a hundredth of a beam for the approximate bearings (1e-5 rad
+    // against 0.012 rad a beam at 512 beams); each is then tested exactly.
+    const long first = static_cast<long>(std::ceil(lo - 0.01));
+    const long last = static_cast<long>(std::floor(hi + 0.01));
+    for (long q = first; q <= last; ++q) {
       long beam = q;
       if (scan.full_circle()) {
         beam = ((q % count) + count) % count;
@@ -275,12 +281,11 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
 }
 
 void SurfaceTracker::correct_odometry(const PolarScan& scan) {
-  // The rigid motion that best explains every matched return (translation, and rotation
-  // about the robot), robustly (Cauchy, three passes): wheel slip or an odometry error moves
-  // the whole predicted scan at once, and without this every wall took that step as its own
-  // velocity (a 2 cm slip in a 10 Hz loop read as walls walking at 0.2 m/s). People are a
-  // minority of the returns and disagree with it, so they are weighted down. A small ridge
-  // keeps the direction a corridor leaves unobservable at zero.
+  // The rigid motion that best explains the matched returns of static surfaces (translation,
+  // and rotation about the robot), robustly (least squares, then Cauchy weights): wheel slip
+  // or an odometry error moves the whole predicted scan at once, and without this every wall
+  // took that step as its own velocity (a 2 cm slip in a 10 Hz loop read as walls walking at
+  // 0.2 m/s).
   const std::size_t n = scan.size();
   const double spread = 3.0 * std::sqrt(2.0) * config_.range_noise;
   correction_ = Eigen::Vector3d::Zero();
@@ -317,21 +322,42 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
   const double variance = 2.0 * config_.range_noise * config_.range_noise;
   const Eigen::Vector3d prior(1.0 / (kOdometryStd * kOdometryStd), 1.0 / (kOdometryStd * kOdometryStd),
                               1.0 / (kOdometryYawStd * kOdometryYawStd));
-  for (int pass = 0; pass < 3; ++pass) {
-    Eigen::Matrix3d h = variance * prior.asDiagonal();
+  // The matched reference returns once: their Jacobian row and residual.
+  std::vector<Row>& rows = rows_;
+  rows.reserve(n);
+  rows.clear();
+  for (std::size_t b = 0; b < n; ++b) {
+    const Predicted& z = predicted_[b];
+    if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+    if (!reference[static_cast<std::size_t>(z.surface)]) continue;
+    const Vec2 q = z.range * scan.axis(b);
+    rows.push_back({Eigen::Vector3d(z.normal.x(), z.normal.y(), cross(q, z.normal)),
+                    z.normal.dot(scan.point(b) - q)});
+  }
+  const double inverse_spread = 1.0 / spread;
+  for (int pass = 0; pass < 2; ++pass) {
+    // The six entries of the symmetric normal matrix, summed by hand (Eigen's rank update of a
+    // 3 x 3 was a quarter of this stage's time).
+    double xx = 0.0, xy = 0.0, xt = 0.0, yy = 0.0, yt = 0.0, tt = 0.0;
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    for (std::size_t b = 0; b < n; ++b) {
-      const Predicted& z = predicted_[b];
-      if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
-      if (!reference[static_cast<std::size_t>(z.surface)]) continue;
-      const Vec2 q = z.range * scan.axis(b);
-      const Eigen::Vector3d j(z.normal.x(), z.normal.y(), cross(q, z.normal));
-      const double e = z.normal.dot(scan.point(b) - q);
-      const double r = (e - j.dot(correction_)) / spread;
-      const double w = 1.0 / (1.0 + r * r);
-      h += w * j * j.transpose();
-      g += w * e * j;
+    for (const Row& row : rows) {
+      double w = 1.0;  // least squares, then Cauchy weights about that solution
+      if (pass > 0) {
+        const double r = (row.e - row.j.dot(correction_)) * inverse_spread;
+        w = 1.0 / (1.0 + r * r);
+      }
+      const double jx = w * row.j.x(), jy = w * row.j.y(), jt = w * row.j.z();
+      xx += jx * row.j.x();
+      xy += jx * row.j.y();
+      xt += jx * row.j.z();
+      yy += jy * row.j.y();
+      yt += jy * row.j.z();
+      tt += jt * row.j.z();
+      g += row.e * Eigen::Vector3d(jx, jy, jt);
     }
+    Eigen::Matrix3d h;
+    h << xx, xy, xt, xy, yy, yt, xt, yt, tt;
+    h += variance * Eigen::Matrix3d(prior.asDiagonal());
     correction_ = h.ldlt().solve(g);
   }
 }
@@ -451,15 +477,14 @@ void SurfaceTracker::track(const PolarScan& scan, const Displacement& step, doub
   next_.valid = true;
   const std::size_t n = scan.size();
   motion.assign(n, SurfaceMotion{});
-  for (std::size_t i = 0; i < n; ++i) {
-    const long s = next_.surface_of[i];
-    if (s < 0) continue;
-    const TrackedSurface& t = next_.surfaces[static_cast<std::size_t>(s)];
-    SurfaceMotion& m = motion[i];
-    m.surface = s;
+  for (std::size_t s = 0; s < next_.surfaces.size(); ++s) {
+    const TrackedSurface& t = next_.surfaces[s];
+    SurfaceMotion m;
+    m.surface = static_cast<long>(s);
     m.moving = t.moving;
     m.velocity = t.velocity;
     m.velocity_std = std::sqrt(std::max(0.0, largest_eigenvalue(t.covariance)));
+    for (std::size_t k = 0; k < t.beams; ++k) motion[(t.first_beam + k) % n] = m;
   }
 }
 

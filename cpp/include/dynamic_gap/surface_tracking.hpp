@@ -154,6 +154,11 @@ class SurfaceTracker {
   std::vector<double> position_;       // per previous beam: its moved return's beam position
   std::vector<char> joined_;           // the current scan's surface adjacency
   std::vector<char> reference_;        // per previous surface: static reference for the correction
+  struct Row {
+    Eigen::Vector3d j;  // d residual / d (x, y, yaw) of the odometry correction
+    double e;           // residual (m)
+  };
+  std::vector<Row> rows_;              // the correction's matched reference returns
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();  // odometry error of the step: x, y (m), yaw (rad)
 };
 
