@@ -68,19 +68,21 @@ def core_rows(table: Table) -> str:
     """Initialisers of ParameterInfo, one per core row (ros/src/parameter_table.cpp)."""
     lines = [f"// {GENERATED}"]
     for p in table.section("core"):
-        head = f"{{{c_string(p.name)}, ParameterType::%s, {c_string(p.unit)}, {c_string(meaning(p))}, " \
-               f"RunTime::{RUN_TIME[p.run_time]}, "
+        # A function, not printf-style formatting: a description may hold a "%".
+        def head(kind: str, p: Parameter = p) -> str:
+            return (f"{{{c_string(p.name)}, ParameterType::{kind}, {c_string(p.unit)}, {c_string(meaning(p))}, "
+                    f"RunTime::{RUN_TIME[p.run_time]}, ")
         if p.name == "mode":
-            lines.append(head % "Mode" + "{}, {}, {}, {}},")
+            lines.append(head("Mode") + "{}, {}, {}, {}},")
             continue
         if p.type == "enum" and not p.name.endswith(".model"):
-            lines.append(head % "Enum" + "{}, {}, {}, {}, " + enum_functions(p) + "},")
+            lines.append(head("Enum") + "{}, {}, {}, {}, " + enum_functions(p) + "},")
             continue
         accessor = f"[](PlannerConfig& c) -> auto& {{ return c.{p.name}; }}"
         slots = ["{}"] * 4
         kind = "Model" if p.type == "enum" else ROW_TYPE[p.type]
         slots[{"Double": 0, "Int": 1, "Bool": 2, "Model": 3}[kind]] = accessor
-        lines.append(head % kind + ", ".join(slots) + "},")
+        lines.append(head(kind) + ", ".join(slots) + "},")
     return "\n".join(lines) + "\n"
 
 

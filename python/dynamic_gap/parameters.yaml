@@ -81,7 +81,7 @@ core:
   perception.surfaces.max_independent_beams: {type: int, default: 30, unit: beams, range: "[1, inf)", run_time: restarts_tracks, description: "at most this many returns of one surface count as independent measurements per scan"}
   perception.surfaces.initial_velocity_std: {type: double, default: 1.0, unit: m/s, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new surface's velocity about the static prior (and the bound on an unobservable direction)"}
   perception.surfaces.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "a surface moves only at this speed or more ..."}
-  perception.surfaces.significance: {type: double, default: 9.21, range: "[0, inf)", run_time: restarts_tracks, description: "... and when v' P^-1 v reaches this (chi-square, 2 dof; 9.21 = 99 %)"}
+  perception.surfaces.significance: {type: double, default: 9.21, range: "[0, inf)", run_time: restarts_tracks, description: "... and when v' P^-1 v reaches this (chi-square, 2 dof; 9.21 is its 0.99 quantile)"}
   perception.surfaces.pose_jump_distance: {type: double, default: 0.1, unit: m, range: "(0, inf]", derived_from: control.odometry_jump_distance, run_time: startup, description: "copy of control.odometry_jump_distance: a larger pose step than the twist gives is a jump, the twist is taken"}
   perception.surfaces.pose_jump_angle: {type: double, default: 0.1, unit: rad, range: "(0, inf]", derived_from: control.odometry_jump_angle, run_time: startup, description: "copy of control.odometry_jump_angle"}
   perception.max_scan_interval: {type: double, default: 0.5, unit: s, range: "(0, inf)", run_time: restarts_tracks, description: "tracks are restarted after a longer silence between scans"}

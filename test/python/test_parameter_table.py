@@ -103,3 +103,17 @@ def test_a_new_core_enum_row_generates_its_cpp_parser_and_printer():
     incomplete = _parameter("x.y", "core", {"type": "enum", "values": ["a"], "default": "a", "description": "d"})
     with pytest.raises(SystemExit, match="x.y: an enum needs cpp_enum"):
         enum_functions(incomplete)
+
+
+def test_a_description_with_a_percent_sign_generates_its_ros_row():
+    # "99 %" in perception.surfaces.significance's description stopped the ROS build: the row
+    # was made with printf-style formatting, which read the description's "%" as a conversion.
+    from dynamic_gap.parameter_codegen import core_rows
+    from dynamic_gap.parameter_table import Table, _parameter
+
+    row = _parameter("perception.surfaces.significance", "core", {
+        "type": "double", "default": 9.21, "range": "[0, inf)", "run_time": "restarts_tracks",
+        "description": "chi-square, 2 dof; 9.21 = 99 % (and 100 %s)"})
+    rows = core_rows(Table({row.name: row}, {}))
+    assert "9.21 = 99 % (and 100 %s)" in rows
+    assert "ParameterType::Double" in rows
