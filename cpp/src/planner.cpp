@@ -543,7 +543,8 @@ PlannerOutput Planner::update(const PlannerInput& in) {
 }
 
 void Planner::update(const PlannerInput& in, PlannerOutput& out) {
-  if (in.ego.pose) {
+  const bool pose_finite = in.odom_pose.position.allFinite() && std::isfinite(in.odom_pose.yaw);
+  if (in.ego.pose || !pose_finite) {  // a broken odom_pose is refused by plan(), by its name
     perceive(in.scan, in.ego, in.time);
   } else {  // the odometry pose is known here: surface tracking takes its steps from it
     EgoMotion ego = in.ego;
