@@ -385,6 +385,13 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       // rolled out from rest at full speed at once, an escape looked safe that the robot,
       // still driving toward the person, could not make (head-on cases, bench headon).
       rollout_to_rest_into(d * u, config_.rollout, t, start);
+      // A holonomic robot escapes without turning: it need not face where it goes, and
+      // turning away from the person it escapes from, with a sensor that does not see all
+      // round, lost sight of them (bench faults, 180 degree field of view: the robot turned
+      // its back on a person coming down the corridor, then chose escapes into them).
+      if (config_.robot.model == RobotModel::Holonomic) {
+        for (TrajectoryPoint& p : t.points) p.heading = 0.0;
+      }
       // Reached (at rest) from the present motion within the horizon, as for tubes: the
       // arrival rest_arrival probes, read off the rollout instead of rolled out twice (the
       // probe was a third of an evasive cycle).

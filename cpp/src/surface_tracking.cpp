@@ -114,7 +114,8 @@ void observed_only(Mat2& h, Vec2& g) {
 
 }  // namespace
 
-SurfaceTracker::SurfaceTracker(const SurfaceTrackingConfig& config) : config_(config) {
+SurfaceTracker::SurfaceTracker(const SurfaceTrackingConfig& config)
+    : config_(config), range_noise_(config.range_noise) {
   config_.validate();
 }
 
@@ -123,12 +124,16 @@ void SurfaceTracker::reset() {
   next_.valid = false;
   committed_ = false;
   next_.surfaces.clear();
+  noise_.reset();
+  pending_noise_ = RangeNoiseEstimate::kNone;
+  range_noise_ = config_.range_noise;
 }
 
 void SurfaceTracker::commit() {
   if (committed_) return;
   std::swap(previous_, next_);
   next_id_ = pending_next_id_;
+  noise_.include(pending_noise_);
   committed_ = true;
 }
 
@@ -287,7 +292,7 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
   // took that step as its own velocity (a 2 cm slip in a 10 Hz loop read as walls walking at
   // 0.2 m/s).
   const std::size_t n = scan.size();
-  const double spread = 3.0 * std::sqrt(2.0) * config_.range_noise;
+  const double spread = 3.0 * std::sqrt(2.0) * range_noise_;
   correction_ = Eigen::Vector3d::Zero();
   // Only surfaces known to be static say where the world is: tracked for kSettled scans, not
   // moving, and longer than a person (kReferenceExtent); with none (an open room with one
@@ -319,7 +324,7 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
   // do not see (along a corridor, with one long wall in view) keeps the odometry. With a
   // negligible prior the noise of the wall's normals along it made a 6 cm "correction"
   // (Factory, one 151-beam wall parallel to the motion), and the box ahead took it as 0.3 m/s.
-  const double variance = 2.0 * config_.range_noise * config_.range_noise;
+  const double variance = 2.0 * range_noise_ * range_noise_;
   const Eigen::Vector3d prior(1.0 / (kOdometryStd * kOdometryStd), 1.0 / (kOdometryStd * kOdometryStd),
                               1.0 / (kOdometryYawStd * kOdometryYawStd));
   // The matched reference returns once: their Jacobian row and residual.
@@ -376,7 +381,7 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
   if (carry) correct_odometry(scan);
   const double q = config_.process_noise * dt;
   const double prior = config_.initial_velocity_std * config_.initial_velocity_std;
-  const double residual_variance = 2.0 * config_.range_noise * config_.range_noise;  // both scans
+  const double residual_variance = 2.0 * range_noise_ * range_noise_;  // both scans
   const Mat2 turn = rotation(-step.rotation);
   for (TrackedSurface& t : next_.surfaces) {
     // The previous surface most of this one's returns match.
@@ -471,6 +476,9 @@ void SurfaceTracker::track(const PolarScan& scan, const Displacement& step, doub
   committed_ = false;
   pending_next_id_ = next_id_;
   segment(scan);
+  // The noise the filters assume: the configured floor, or what the scans show when more.
+  pending_noise_ = noise_.scan_variance(scan, next_.surface_of, config_.surface_jump);
+  range_noise_ = std::max(config_.range_noise, noise_.std_with(pending_noise_));
   const bool associate = carry && previous_.valid && dt > 0.0;
   if (associate) draw_prediction(scan, step, dt);
   measure(scan, step, dt, associate);

@@ -61,7 +61,10 @@ void bind_surface_tracking(py::module_& m) {
           "Tracks one scan and commits it; returns one SurfaceMotion per beam.")
       .def("reset", &SurfaceTracker::reset)
       .def_property_readonly("surfaces", &SurfaceTracker::surfaces)
-      .def_property_readonly("config", &SurfaceTracker::config);
+      .def_property_readonly("config", &SurfaceTracker::config)
+      .def_property_readonly("range_noise", &SurfaceTracker::range_noise,
+                             "the range noise the last track() assumed (m): config.range_noise, or the "
+                             "scans' measured noise when larger");
 }
 
 }  // namespace dynamic_gap::python

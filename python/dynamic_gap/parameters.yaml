@@ -77,7 +77,7 @@ core:
   perception.surfaces.min_beams: {type: int, default: 3, unit: beams, range: "[2, inf)", run_time: restarts_tracks, description: "surfaces of fewer returns are not tracked"}
   perception.surfaces.gate: {type: double, default: 0.25, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "a return matches the predicted surface in its beam within this range difference"}
   perception.surfaces.process_noise: {type: double, default: 0.1, unit: m^2/s^3, range: "[0, inf)", run_time: restarts_tracks, description: "white-acceleration spectral density of a surface's velocity filter"}
-  perception.surfaces.range_noise: {type: double, default: 0.03, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "std of one return's range in the surface filter"}
+  perception.surfaces.range_noise: {type: double, default: 0.03, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "std of one return's range in the surface filter, at least: the noise the scans show is used when larger"}
   perception.surfaces.max_independent_beams: {type: int, default: 30, unit: beams, range: "[1, inf)", run_time: restarts_tracks, description: "at most this many returns of one surface count as independent measurements per scan"}
   perception.surfaces.initial_velocity_std: {type: double, default: 1.0, unit: m/s, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new surface's velocity about the static prior (and the bound on an unobservable direction)"}
   perception.surfaces.min_speed: {type: double, default: 0.1, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "a surface moves only at this speed or more ..."}

@@ -42,6 +42,7 @@ struct Frame {
   std::vector<SurfaceMotion> motion;
   std::vector<Vec2> walker_velocity;  ///< robot frame
   std::vector<Vec2> walker_center;    ///< robot frame
+  double range_noise = 0.0;           ///< what the tracker assumed (m)
 };
 
 /// Scans of the world seen by a robot holding the body twist (v, w), with Gaussian range
@@ -49,8 +50,9 @@ struct Frame {
 /// the odometry knowing.
 std::vector<Frame> run(const std::vector<Segment>& walls, const std::vector<Walker>& walkers,
                        const Vec2& v, double w, double duration, double noise, unsigned seed,
-                       const Vec2& slip = Vec2::Zero(), int slip_frame = -1) {
-  SurfaceTracker tracker;
+                       const Vec2& slip = Vec2::Zero(), int slip_frame = -1,
+                       const SurfaceTrackingConfig& config = {}) {
+  SurfaceTracker tracker(config);
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   Vec2 pos(-0.5, -0.3);
@@ -78,6 +80,7 @@ std::vector<Frame> run(const std::vector<Segment>& walls, const std::vector<Walk
     tracker.track(scan, step, 1.0 / kRate, k > 0, f.motion);
     tracker.commit();
     f.surfaces = tracker.surfaces();
+    f.range_noise = tracker.range_noise();
     frames.push_back(f);
     pos += rotation(yaw) * step.translation;
     yaw += step.rotation;
@@ -121,6 +124,31 @@ TEST(SurfaceTracking, StaticRoomStaysStaticWhileTheRobotDrivesAndTurns) {
             << "twist " << tw.v.transpose() << ", " << tw.w << "; noise " << noise << " seed " << seed;
         EXPECT_LT(fastest, noise > 0.0 ? 0.08 : 0.05)
             << "twist " << tw.v.transpose() << ", " << tw.w << "; noise " << noise << " seed " << seed;
+      }
+    }
+  }
+}
+
+TEST(SurfaceTracking, ANoisierSensorThanConfiguredDoesNotMoveWalls) {
+  // The filters are told 3 cm (the default); the sensor has 5 or 8 cm. Told too little, the
+  // filters read the extra noise as velocity (bench faults' 5 cm row lost a quarter of its
+  // trials to walls that moved). The tracker must measure the noise from the scans (within
+  // 15 % of the truth after a second) and keep every surface static.
+  const std::vector<Walker> pillars{{{1.0, 1.2}, 0.2, Vec2::Zero()}, {{0.8, -1.5}, 0.3, Vec2::Zero()}};
+  for (const Twist& tw : {Twist{{0.0, 0.0}, 0.0}, Twist{{0.4, 0.0}, 0.0}, Twist{{0.3, 0.0}, 0.6}}) {
+    for (const double noise : {0.05, 0.08}) {
+      for (unsigned seed = 0; seed < 3u; ++seed) {
+        const std::vector<Frame> frames = run(room(), pillars, tw.v, tw.w, 3.0, noise, seed);
+        std::size_t moving = 0, estimates = 0;
+        for (std::size_t k = 25; k < frames.size(); ++k) {
+          EXPECT_NEAR(frames[k].range_noise, noise, 0.15 * noise) << "frame " << k << " seed " << seed;
+          for (const TrackedSurface& s : frames[k].surfaces) {
+            moving += s.moving;
+            ++estimates;
+          }
+        }
+        EXPECT_EQ(moving, 0u) << "of " << estimates << " estimates; twist " << tw.v.transpose() << ", "
+                              << tw.w << "; noise " << noise << " seed " << seed;
       }
     }
   }

@@ -96,3 +96,39 @@ def test_surface_tracking_can_be_turned_off():
               overrides=(("perception.surfaces.enabled", False),),
               observer=lambda obs, out: counts.append(len(out.surfaces)))
     assert counts and max(counts) == 0
+
+
+@pytest.mark.parametrize("noise", (0.05, 0.08))
+def test_the_tracker_measures_a_noisier_sensor_than_configured(noise):
+    """The simulator's Factory with its lidar's 1 cm plus `noise` of Gaussian range noise (the
+    fault layer of bench faults' noise row), the default 3 cm configured: the tracker's assumed
+    noise follows the scans' (within 15 % of the total after a second) and no wall moves."""
+    from dynamic_gap import PolarScan, SurfaceTracker, displacement_between
+    from dynamic_gap.sim.faults import FaultLayer, ScanNoise
+
+    scenario = load_scenario("factory", 0)
+    start, goal = scenario.trials()[2]
+    tracker = SurfaceTracker()
+    assert tracker.range_noise == pytest.approx(0.03)
+    truth = math.hypot(0.01, noise)
+    last = {}
+    assumed, moving = [], 0
+
+    def observe(obs, out):
+        nonlocal moving
+        scan = PolarScan(obs.scan)
+        if last:
+            step = displacement_between(last["pose"], obs.odom_pose)
+            motion = tracker.track(scan, step, obs.time - last["time"], True)
+        else:
+            motion = tracker.track(scan, carry=False)
+        last.update(pose=obs.odom_pose, time=obs.time)
+        if obs.time >= 1.0:
+            assumed.append(tracker.range_noise)
+            moving += sum(m.moving for m in motion)
+
+    run_trial(scenario, start, goal, "dgap+", "holonomic", 0, time_limit=10.0, observer=observe,
+              faults=FaultLayer([ScanNoise(noise, 0.0)], seed=0))
+    assert len(assumed) > 50
+    assert np.all(np.abs(np.array(assumed) - truth) < 0.15 * truth), (min(assumed), max(assumed), truth)
+    assert moving == 0

@@ -31,6 +31,7 @@
 
 #include "dynamic_gap/ego_motion.hpp"
 #include "dynamic_gap/geometry.hpp"
+#include "dynamic_gap/range_noise.hpp"
 #include "dynamic_gap/scan.hpp"
 
 namespace dynamic_gap {
@@ -47,7 +48,8 @@ struct SurfaceTrackingConfig {
   double gate = 0.25;
   /// White-acceleration power spectral density of a surface (m^2/s^3), as for gap points.
   double process_noise = 0.1;
-  /// Standard deviation of one return's range (m).
+  /// Standard deviation of one return's range (m): a floor; the scans' own roughness
+  /// (RangeNoiseEstimate) raises it for a noisier sensor.
   double range_noise = 0.03;
   /// At most this many returns count as independent per scan: the returns of one surface
   /// share its errors (legs that swing, a body that is not rigid, the chords of a curve), and
@@ -120,6 +122,9 @@ class SurfaceTracker {
   /// @brief The odometry error of the last step that the static majority of the returns
   ///        showed: x, y (m) and yaw (rad), removed before the surfaces' velocities are measured.
   const Eigen::Vector3d& odometry_correction() const { return correction_; }
+  /// @brief The range noise the last track() assumed (m): config().range_noise, or the scans'
+  ///        measured noise when that is larger.
+  double range_noise() const { return range_noise_; }
 
  private:
   /// What one scan leaves for the next.
@@ -160,6 +165,9 @@ class SurfaceTracker {
   };
   std::vector<Row> rows_;              // the correction's matched reference returns
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();  // odometry error of the step: x, y (m), yaw (rad)
+  RangeNoiseEstimate noise_;           // the scans' measured range noise
+  double pending_noise_ = RangeNoiseEstimate::kNone;  // the last track()'s scan, until commit()
+  double range_noise_;                 // what the filters assume this scan (m)
 };
 
 }  // namespace dynamic_gap

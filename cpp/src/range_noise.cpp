@@ -1,0 +1,50 @@
+// Range noise from the scans themselves (see range_noise.hpp).
+#include "dynamic_gap/range_noise.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dynamic_gap/scan_surfaces.hpp"
+
+namespace dynamic_gap {
+
+double RangeNoiseEstimate::scan_variance(const PolarScan& scan, const std::vector<long>& surface_of,
+                                         double jump) {
+  const std::size_t n = scan.size();
+  samples_.reserve(n);  // once per scan size: no allocation in steady state
+  samples_.clear();
+  const auto measured = [&](std::size_t b) {
+    return scan.kind(b) == BeamKind::Hit && surface_of[b] >= 0;
+  };
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (!measured(i - 1) || !measured(i) || !measured(i + 1)) continue;
+    const double a = scan.range(i - 1), b = scan.range(i), c = scan.range(i + 1);
+    if (!(std::abs(b - a) < jump && std::abs(c - b) < jump)) continue;
+    samples_.push_back(std::abs(a - 2.0 * b + c));
+  }
+  if (samples_.size() < kMinimumSamples) return kNone;
+  const auto middle = samples_.begin() + static_cast<std::ptrdiff_t>(samples_.size() / 2);
+  std::nth_element(samples_.begin(), middle, samples_.end());
+  const double sigma = 1.4826 * *middle / std::sqrt(6.0);
+  return sigma * sigma;
+}
+
+double RangeNoiseEstimate::blended(double variance) const {
+  if (std::isnan(variance)) return variance_;
+  return measured_ ? (1.0 - kScanWeight) * variance_ + kScanWeight * variance : variance;
+}
+
+double RangeNoiseEstimate::std_with(double variance) const { return std::sqrt(blended(variance)); }
+
+void RangeNoiseEstimate::include(double variance) {
+  if (std::isnan(variance)) return;
+  variance_ = blended(variance);
+  measured_ = true;
+}
+
+void RangeNoiseEstimate::reset() {
+  variance_ = 0.0;
+  measured_ = false;
+}
+
+}  // namespace dynamic_gap
