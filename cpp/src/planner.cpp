@@ -11,6 +11,7 @@
 
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/goals.hpp"
+#include "dynamic_gap/scan_surfaces.hpp"
 
 namespace dynamic_gap {
 namespace {
@@ -103,6 +104,20 @@ double free_run(const PolarScan& scan, const Vec2& u, double clearance, double l
     run = std::min(run, std::max(0.0, along - std::sqrt(clearance * clearance - lateral * lateral)));
   }
   return run;
+}
+
+/// Whether the disc of `radius` about `end` lies within the bearings `scan` covers: a scan
+/// all round sees every direction; a partial one (a depth camera, a laser blocked behind)
+/// says nothing about the space outside its field of view.
+bool in_view(const PolarScan& scan, const Vec2& end, double radius) {
+  if (scan.full_circle()) return true;
+  if (scan.size() == 0) return false;
+  const double span = scan.angle_increment() * static_cast<double>(scan.size() - 1);
+  const double distance = end.norm();
+  if (distance <= radius) return false;
+  const double half = std::asin(radius / distance);
+  const double first = bearing_offset(bearing_of(end) - half, scan.angle_min());
+  return first + 2.0 * half <= span;
 }
 
 /// The gaps with every velocity set to zero: the static-world planner's view.
@@ -380,6 +395,10 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     for (double fraction : kEvasiveStops) {
       const double d = fraction * run;
       if (d < kMinEvasiveRun) continue;
+      // Only into space the scan sees: free_run finds no return outside a partial field of
+      // view, so an escape there looked free. Retreating so from a person, a robot with a
+      // 180 degree sensor backed into a wall it no longer saw (bench faults, partial_fov).
+      if (!in_view(scan, d * u, clearance)) continue;
       Trajectory& t = slot(evasive_pool_, evasive);
       // From the present motion within the acceleration limits, as the robot will drive it:
       // rolled out from rest at full speed at once, an escape looked safe that the robot,
