@@ -322,3 +322,40 @@ TEST(TrackingMismatch, UnicycleRolloutIsFollowedWhereTheHolonomicPlanIsNot) {
   EXPECT_GT(worst[0], 0.3);
   EXPECT_LT(worst[1], 0.08);
 }
+
+// ------------------------------------------------------------ reverse (issue 12, item 2)
+// A differential-drive escape more than 90 degrees off the nose is driven tail-first: the
+// plan's velocity points against its heading. Kanayama's law with a signed reference speed
+// v_r < 0 (and |v_r| on the heading term, so that its Lyapunov function still decreases)
+// tracks it; the rotate-in-place rule measures the bearing from the tail.
+
+TEST(ControlDifferentialDrive, TracksAStraightReverseReferenceTailFirst) {
+  // The reference backs along -x at 0.2 m/s facing +x (heading 0); the default reverse
+  // limit, control.max_reverse_velocity, is 0.2 m/s. From rest on the line: e = 0,
+  // e_th = 0, v_r = -0.2: v = -0.2 (reachable in one period: 1 m/s^2 * 0.2 s), omega = 0.
+  Trajectory traj;
+  for (int k = 0; k <= 20; ++k) traj.points.push_back({0.5 * k, Vec2(-0.1 * k, 0.0), 0.0, Vec2(-0.2, 0.0)});
+  const ControlConfig c = config_for(RobotModel::DifferentialDrive);
+  Command first = track_as_planner(traj, 0.0, RobotState{}, c);
+  EXPECT_NEAR(first.linear_velocity.x(), -0.2, 1e-12);
+  EXPECT_NEAR(first.angular_velocity, 0.0, 1e-12);
+  // From 0.1 m to the left of the line: the robot converges onto it still facing +x, never
+  // turning round (a robot that turned in place would end facing pi).
+  RobotState x;
+  x.position = {0.0, 0.1};
+  double worst_late = 0.0, most_yaw = 0.0;
+  const double T = c.control_period;
+  for (int k = 0; k * T < 8.0 - 1e-9; ++k) {
+    const Command cmd = track_as_planner(traj, k * T, x, c);
+    EXPECT_GE(cmd.linear_velocity.x(), -0.2 - 1e-12) << k;  // the reverse speed limit
+    EXPECT_LE(cmd.linear_velocity.x(), 0.0 + 0.05) << k;     // no forward dash
+    EXPECT_LE((cmd.linear_velocity - x.velocity).norm(), c.max_linear_acceleration * T + 1e-12) << k;
+    EXPECT_LE(std::abs(cmd.angular_velocity - x.angular_velocity), c.max_angular_acceleration * T + 1e-12) << k;
+    apply(x, cmd, T);
+    most_yaw = std::max(most_yaw, std::abs(x.yaw));
+    if ((k + 1) * T >= 6.0) worst_late = std::max(worst_late, (x.position - reference_at(traj, (k + 1) * T).position).norm());
+  }
+  EXPECT_LT(most_yaw, 0.3);
+  EXPECT_LT(worst_late, 0.02);
+  EXPECT_LT(std::abs(x.yaw), 0.05);
+}

@@ -370,6 +370,94 @@ TEST(Rollout, ToRestFromPresentMotionBrakesToStandAtThePoint) {
   EXPECT_THROW(rollout_to_rest({2.0, 0.0}, c, bad), InvalidInput);
 }
 
+// ------------------------------------------------------------ reverse (issue 12, item 2)
+// A differential-drive escape may be driven tail-first (Drive::Reverse): the robot turns by
+// the smaller angle until its tail faces the point, then backs to it with negative forward
+// speed, at most max_reverse_speed, changing speed by at most max_linear_acceleration.
+
+namespace {
+
+RolloutConfig reversing_robot() {
+  RolloutConfig c = accelerating_robot(RobotModel::DifferentialDrive, 1.0);
+  c.max_reverse_speed = 0.3;
+  return c;
+}
+
+}  // namespace
+
+TEST(RolloutReverse, BacksToAPointBehindWithinTheReverseSpeedAndAcceleration) {
+  // 1 m straight behind, from rest, 0.3 m/s backwards at 1 m/s^2: the tail already faces the
+  // point (no turn); |v| = t until 0.3 s (0.045 m), then 0.3 m/s, braking over the last
+  // 0.045 m: x(0.5) = -(0.045 + 0.2 * 0.3) = -0.105, x(1) = -0.255, x(2) = -0.555; there
+  // at 0.3 + 0.91 / 0.3 + 0.3 = 3.633 s.
+  const RolloutConfig c = reversing_robot();
+  const Trajectory t = rollout_to_rest({-1.0, 0.0}, c, StartMotion{}, Drive::Reverse);
+  expect_times_increase(t);
+  EXPECT_EQ(t.source, TrajectorySource::Evasive);
+  EXPECT_NEAR(point_at(t, 0.5)->position.x(), -0.105, 1e-9);
+  EXPECT_NEAR(point_at(t, 1.0)->position.x(), -0.255, 1e-9);
+  EXPECT_NEAR(point_at(t, 2.0)->position.x(), -0.555, 1e-9);
+  EXPECT_NEAR(point_at(t, 1.0)->velocity.x(), -0.3, 1e-9);
+  ASSERT_TRUE(t.arrival_time.has_value());
+  EXPECT_NEAR(*t.arrival_time, 3.633, 0.05);
+  EXPECT_NEAR(t.points.back().position.x(), -1.0, 0.03);
+  for (const TrajectoryPoint& p : t.points) {
+    EXPECT_NEAR(p.heading, 0.0, 1e-9) << "t=" << p.time;  // never turned round
+    EXPECT_NEAR(p.position.y(), 0.0, 1e-9) << "t=" << p.time;
+    EXPECT_LE(p.velocity.norm(), 0.3 + 1e-12) << "t=" << p.time;
+    EXPECT_LE(p.velocity.x(), 0.0) << "t=" << p.time;  // tail first
+  }
+  // Changes of speed between samples within the acceleration limit.
+  for (std::size_t k = 1; k < t.points.size(); ++k) {
+    const double dt = t.points[k].time - t.points[k - 1].time;
+    EXPECT_LE((t.points[k].velocity - t.points[k - 1].velocity).norm(), 1.0 * dt + 1e-9) << k;
+  }
+}
+
+TEST(RolloutReverse, DrivingForwardItBrakesThroughZeroFirst) {
+  // At 0.3 m/s forward: v = 0.3 - t, so x(0.3) = 0.045 and at 0.5 s v = -0.2, x = 0.045 - 0.02.
+  const RolloutConfig c = reversing_robot();
+  const Trajectory t = rollout_to_rest({-1.0, 0.0}, c, StartMotion{{0.3, 0.0}, 0.0}, Drive::Reverse);
+  EXPECT_NEAR(point_at(t, 0.5)->position.x(), 0.025, 1e-9);
+  EXPECT_NEAR(point_at(t, 0.5)->velocity.x(), -0.2, 1e-9);
+  ASSERT_TRUE(t.arrival_time.has_value());
+  EXPECT_NEAR(t.points.back().position.x(), -1.0, 0.03);
+}
+
+TEST(RolloutReverse, TurnsByTheSmallerAngleToFaceTheTailAtThePoint) {
+  // A point at bearing 135 degrees: tail-first the body turns -45 degrees (clockwise), where
+  // driving forward it turns +135 degrees.
+  const RolloutConfig c = reversing_robot();
+  const Vec2 p = 1.0 * Vec2(std::cos(0.75 * kPi), std::sin(0.75 * kPi));
+  const Trajectory back = rollout_to_rest(p, c, StartMotion{}, Drive::Reverse);
+  ASSERT_TRUE(back.arrival_time.has_value());
+  for (const TrajectoryPoint& q : back.points) {
+    EXPECT_LE(q.heading, 1e-9) << "t=" << q.time;
+    EXPECT_GE(q.heading, -0.25 * kPi - 0.02) << "t=" << q.time;
+  }
+  EXPECT_NEAR(back.points.back().heading, -0.25 * kPi, 0.02);
+  EXPECT_LT((back.points.back().position - p).norm(), 0.03);
+  const Trajectory forward = rollout_to_rest(p, c, StartMotion{});
+  EXPECT_NEAR(forward.points.back().heading, 0.75 * kPi, 0.02);
+}
+
+TEST(RolloutReverse, OnlyTheDifferentialDriveReversesAndTheLimitIsValidated) {
+  RolloutConfig c = reversing_robot();
+  c.model = RobotModel::Holonomic;
+  EXPECT_THROW(rollout_to_rest({-1.0, 0.0}, c, StartMotion{}, Drive::Reverse), InvalidInput);
+  c = reversing_robot();
+  c.max_reverse_speed = -0.1;
+  try {
+    c.validate();
+    ADD_FAILURE() << "no throw";
+  } catch (const InvalidConfig& e) {
+    EXPECT_NE(std::string(e.what()).find("rollout.max_reverse_speed"), std::string::npos) << e.what();
+  }
+  // 0: the robot cannot reverse, so a reverse escape never arrives.
+  c.max_reverse_speed = 0.0;
+  EXPECT_FALSE(rest_arrival({-1.0, 0.0}, c, StartMotion{}, Drive::Reverse).time.has_value());
+}
+
 // ---------------------------------------------------------------- caller-owned outputs
 // The *_into overloads and the arrival probes the planner calls every cycle (issue 14): the
 // same trajectories as the value-returning functions, with no heap allocation once warm.
