@@ -14,6 +14,8 @@ void ControlConfig::validate() const {
                  max_linear_velocity);
   require_config(positive(max_angular_velocity), "control.max_angular_velocity", "> 0",
                  max_angular_velocity);
+  require_config(non_negative(max_reverse_velocity), "control.max_reverse_velocity", ">= 0",
+                 max_reverse_velocity);
   require_config(positive(max_linear_acceleration), "control.max_linear_acceleration", "> 0",
                  max_linear_acceleration);
   require_config(positive(max_angular_acceleration), "control.max_angular_acceleration", "> 0",
@@ -99,6 +101,45 @@ void remaining_in_robot_frame(const Trajectory& planned, double elapsed, const V
 
 namespace {
 
+/// Whether a velocity points more than 120 degrees away from a heading: driven tail-first.
+/// (Not merely > 90 degrees: a forward unicycle plan's chord velocity and interpolated
+/// heading differ by up to half a sample's turn, and are never that far apart.)
+bool backward(const Vec2& velocity, double heading) {
+  const double speed = velocity.norm();
+  return speed > 1e-9 && velocity.dot(Vec2(std::cos(heading), std::sin(heading))) < -0.5 * speed;
+}
+
+/// The heading half-way through the interval from a to b (along the shorter arc).
+double mid_heading(const TrajectoryPoint& a, const TrajectoryPoint& b) {
+  return wrap_angle(a.heading + 0.5 * wrap_angle(b.heading - a.heading));
+}
+
+}  // namespace
+
+bool plan_drives_backward(const Trajectory& trajectory, double time) {
+  const auto& pts = trajectory.points;
+  int found = 0;  // +1 forward, -1 backward, 0 none yet
+  int first_after = 0;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const TrajectoryPoint& a = pts[k - 1];
+    const TrajectoryPoint& b = pts[k];
+    const double dt = b.time - a.time;
+    if (!(dt > 0.0)) continue;
+    const Vec2 chord = (b.position - a.position) / dt;
+    if (!(chord.norm() > 1e-6)) continue;  // standing or turning in place
+    const int sign = backward(chord, mid_heading(a, b)) ? -1 : 1;
+    if (a.time <= time) {
+      found = sign;
+    } else if (first_after == 0) {
+      first_after = sign;
+      break;
+    }
+  }
+  return (found != 0 ? found : first_after) < 0;
+}
+
+namespace {
+
 /// The holonomic law before acceleration limits: body velocity and yaw rate.
 Command holonomic(const Reference& ref, const RobotState& x, const ControlConfig& c) {
   Command cmd;
@@ -120,19 +161,25 @@ Command differential(const Trajectory& traj, double time, const Reference& ref,
                      const RobotState& x, const ControlConfig& c) {
   Command cmd;
   const Mat2 to_body = rotation(-x.yaw);
-  // Rotate in place toward a reference far off the nose.
+  // A plan driven tail-first (a reverse escape) is tracked backwards: the look-ahead point's
+  // bearing is taken from the tail and the reference speed is negative.
+  const bool reversing = c.max_reverse_velocity > 0.0 && plan_drives_backward(traj, time + c.look_ahead);
+  // Rotate in place toward a reference far off the nose (or, reversing, the tail).
   const Vec2 ahead = to_body * (reference_at(traj, time + c.look_ahead).position - x.position);
-  const double ahead_bearing = bearing_of(ahead);
+  const double ahead_bearing = reversing ? wrap_angle(bearing_of(ahead) + kPi) : bearing_of(ahead);
   if (ahead.norm() > c.position_tolerance && std::abs(ahead_bearing) > c.rotate_in_place_angle) {
     cmd.angular_velocity = std::copysign(c.max_angular_velocity, ahead_bearing);
     return cmd;
   }
   const Vec2 e = to_body * (ref.position - x.position);
   const double e_th = wrap_angle(ref.heading - x.yaw);
-  const double v_r = ref.velocity.norm();
+  const double speed_r = ref.velocity.norm();
+  const double v_r = reversing && backward(ref.velocity, ref.heading) ? -speed_r : speed_r;
   double v = v_r * std::cos(e_th) + c.gain_x * e.x();
-  double omega = ref.yaw_rate + v_r * (c.gain_y * e.y() + c.gain_theta * std::sin(e_th));
-  v = std::clamp(v, 0.0, c.max_linear_velocity);
+  // |v_r| on the heading term: with v_r < 0 it still pulls the heading error to zero.
+  double omega = v_r >= 0.0 ? ref.yaw_rate + v_r * (c.gain_y * e.y() + c.gain_theta * std::sin(e_th))
+                            : ref.yaw_rate + v_r * c.gain_y * e.y() + speed_r * c.gain_theta * std::sin(e_th);
+  v = std::clamp(v, reversing ? -c.max_reverse_velocity : 0.0, c.max_linear_velocity);
   if (std::abs(omega) > c.max_angular_velocity) {
     // Keep the curvature omega / v: slow down while turning hard.
     v *= c.max_angular_velocity / std::abs(omega);
@@ -172,6 +219,8 @@ Command track(const Trajectory& trajectory, double time, const RobotState& state
   const double speed = cmd.linear_velocity.norm();
   if (speed > config.max_linear_velocity)
     cmd.linear_velocity *= config.max_linear_velocity / speed;
+  if (config.model == RobotModel::DifferentialDrive)
+    cmd.linear_velocity.x() = std::max(cmd.linear_velocity.x(), -config.max_reverse_velocity);
   cmd.angular_velocity =
       std::clamp(cmd.angular_velocity, -config.max_angular_velocity, config.max_angular_velocity);
   return cmd;

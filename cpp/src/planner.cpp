@@ -25,9 +25,11 @@ constexpr int kEvasiveDirections = 16;
 constexpr double kEvasiveStops[] = {0.25, 0.5, 1.0};
 /// Candidate trajectories prepared at construction (tubes, receding ungaps, the waypoint and
 /// the escapes a cycle takes on; more are made when a cycle needs them).
-constexpr std::size_t kPreparedCandidates = 64;
+constexpr std::size_t kPreparedCandidates = 96;
 /// Characters reserved for PlannerOutput::reason and the switch detail.
 constexpr std::size_t kReasonCapacity = 256;
+/// Track index of a reverse escape in direction k: k + kReverseIndexOffset (forward: k).
+constexpr long kReverseIndexOffset = kEvasiveDirections;
 /// Escapes shorter than this (m) are not worth a candidate.
 constexpr double kMinEvasiveRun = 0.1;
 /// Farther than this a path point is a corrupt value, not a place (m): distances to it
@@ -103,6 +105,28 @@ double free_run(const PolarScan& scan, const Vec2& u, double clearance, double l
     run = std::min(run, std::max(0.0, along - std::sqrt(clearance * clearance - lateral * lateral)));
   }
   return run;
+}
+
+/// Whether beam `bearing` of the scan holds a reading: inside the field of view, and a return
+/// or a measured free range (not a long run of invalid readings, which says nothing).
+bool reads_at(const PolarScan& scan, double bearing) {
+  const long i = scan.beam_at(bearing);
+  if (i < 0) return false;
+  const BeamKind k = scan.kind(static_cast<std::size_t>(i));
+  return k != BeamKind::Unknown && k != BeamKind::Blocked;
+}
+
+/// Whether the scan saw where a straight run from the origin to `end` (unit direction u)
+/// goes: the bearings of its end, and of the two sides of the robot's clearance (+- clearance
+/// across u) half-way and at the end, hold readings (reads_at). A TurtleBot2's laser may not
+/// see behind: a reverse escape backs only into what the scan shows, where free_run found
+/// the returns that stop it. (A forward escape needs no such check: the unicycle turns its
+/// nose, and so its scan, toward the escape before it moves, and re-plans meanwhile.)
+bool run_seen(const PolarScan& scan, const Vec2& end, const Vec2& u, double clearance) {
+  const Vec2 side = clearance * Vec2(-u.y(), u.x());
+  for (const Vec2& p : {end, Vec2(0.5 * end + side), Vec2(0.5 * end - side), Vec2(end + side), Vec2(end - side)})
+    if (!reads_at(scan, bearing_of(p))) return false;
+  return true;
 }
 
 /// The gaps with every velocity set to zero: the static-world planner's view.
@@ -186,6 +210,7 @@ PlannerConfig PlannerConfig::resolved() const {
   c.perception.surfaces.pose_jump_angle = c.control.odometry_jump_angle;
   c.rollout.max_linear_acceleration = c.control.max_linear_acceleration;
   c.rollout.max_angular_acceleration = c.control.max_angular_acceleration;
+  c.rollout.max_reverse_speed = c.control.max_reverse_velocity;
   c.rollout.horizon = c.propagation.horizon = c.scan_propagation.horizon = horizon.horizon;
   c.rollout.step = c.scan_propagation.step = horizon.step;
   // Propagation samples events finer than the trajectory (it bisects each change); it must
@@ -237,7 +262,8 @@ Planner::Planner(const PlannerConfig& config)
   // grown on demand allocated whenever a cycle needed more escapes than any before it.
   // Room per trajectory: four samples per horizon step (rollouts add event points).
   longest_trajectory_ = 4 * (static_cast<std::size_t>(std::ceil(config_.horizon.horizon / config_.horizon.step)) + 1);
-  const std::size_t escapes = kEvasiveDirections * std::size(kEvasiveStops);
+  // At most one forward and one reverse escape per direction and stop.
+  const std::size_t escapes = 2 * kEvasiveDirections * std::size(kEvasiveStops);
   for (auto [pool, count] : {std::pair{&evasive_pool_, escapes}, std::pair{&trajectories_, kPreparedCandidates}}) {
     std::vector<Trajectory> prepared(count);
     for (Trajectory& t : prepared) t.points.reserve(longest_trajectory_);
@@ -374,25 +400,37 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   evasive_pool_.reclaim(evasive);
   const double reach = config_.robot.max_linear_velocity * config_.horizon.horizon;
   const double clearance = config_.manipulation.inflated_radius();
+  // A differential drive may back into a direction more than 90 degrees off its nose
+  // (issue 12: turning round first spent the time a person walking at it left; bench
+  // headon, 1.5 m: 27 of 200 trials touched though escapable): both the forward escape and
+  // the tail-first one are scored there, each rolled out at its own speed limit.
+  const bool may_reverse =
+      config_.robot.model == RobotModel::DifferentialDrive && config_.control.max_reverse_velocity > 0.0;
+  const auto add = [&](const Vec2& end, long index, Drive drive) {
+    Trajectory& t = slot(evasive_pool_, evasive);
+    // From the present motion within the acceleration limits, as the robot will drive it:
+    // rolled out from rest at full speed at once, an escape looked safe that the robot,
+    // still driving toward the person, could not make (head-on cases, bench headon).
+    rollout_to_rest_into(end, config_.rollout, t, start, drive);
+    // Reached (at rest) from the present motion within the horizon, as for tubes: the
+    // arrival rest_arrival probes, read off the rollout instead of rolled out twice (the
+    // probe was a third of an evasive cycle).
+    if (!RolloutArrival{t.arrival_time, t.arrival_segment}.by(config_.horizon.horizon)) {
+      evasive_pool_.resize(evasive, evasive.size() - 1);
+      return;
+    }
+    t.index = index;
+  };
   for (int k = 0; k < kEvasiveDirections; ++k) {
     const Vec2 u = polar_point(1.0, kTwoPi * k / kEvasiveDirections);
     const double run = free_run(scan, u, clearance, reach);
+    const bool behind = may_reverse && u.x() < -1e-9;  // strictly more than 90 degrees off
     for (double fraction : kEvasiveStops) {
       const double d = fraction * run;
       if (d < kMinEvasiveRun) continue;
-      Trajectory& t = slot(evasive_pool_, evasive);
-      // From the present motion within the acceleration limits, as the robot will drive it:
-      // rolled out from rest at full speed at once, an escape looked safe that the robot,
-      // still driving toward the person, could not make (head-on cases, bench headon).
-      rollout_to_rest_into(d * u, config_.rollout, t, start);
-      // Reached (at rest) from the present motion within the horizon, as for tubes: the
-      // arrival rest_arrival probes, read off the rollout instead of rolled out twice (the
-      // probe was a third of an evasive cycle).
-      if (!RolloutArrival{t.arrival_time, t.arrival_segment}.by(config_.horizon.horizon)) {
-        evasive_pool_.resize(evasive, evasive.size() - 1);
-        continue;
-      }
-      t.index = k;
+      add(d * u, k, Drive::Forward);
+      // Only into what the scan shows: never blind into a field of view's back.
+      if (behind && run_seen(scan, d * u, u, clearance)) add(d * u, k + kReverseIndexOffset, Drive::Reverse);
     }
   }
   for (const Trajectory& t : evasive) longest_trajectory_ = std::max(longest_trajectory_, t.points.size());

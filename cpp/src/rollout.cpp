@@ -29,6 +29,8 @@ void RolloutConfig::validate() const {
                  "rollout.max_linear_acceleration", "> 0", max_linear_acceleration);
   require_config(std::isfinite(max_angular_acceleration) && max_angular_acceleration > 0.0,
                  "rollout.max_angular_acceleration", "> 0", max_angular_acceleration);
+  require_config(std::isfinite(max_reverse_speed) && max_reverse_speed >= 0.0, "rollout.max_reverse_speed",
+                 ">= 0", max_reverse_speed);
 }
 
 namespace {
@@ -93,9 +95,12 @@ struct Tick {
 /// (a probe: all the kinematic checks need).
 class Roller {
  public:
-  Roller(const RolloutConfig& c, const std::optional<StartMotion>& start, Trajectory* out)
-      : c_(c), out_(out) {
+  Roller(const RolloutConfig& c, const std::optional<StartMotion>& start, Trajectory* out,
+         Drive drive = Drive::Forward)
+      : c_(c), out_(out), reverse_(drive == Drive::Reverse) {
     c_.validate();
+    if (reverse_ && c_.model != RobotModel::DifferentialDrive)
+      require_input(false, "drive", "Forward for a holonomic robot (it moves in any direction)", "Reverse");
     if (out_) {
       out_->points.clear();
       out_->index = -1;
@@ -127,14 +132,14 @@ class Roller {
       const Vec2 rel = goal_at(goal, t0, t_) - p_;
       const double distance = rel.norm();
       if (distance < 1e-9) return arrived(segment);
-      const Course pn = pn_course(rel, distance, goal.velocity, c_.max_speed);
+      const Course pn = pn_course(rel, distance, goal.velocity, top_speed());
       if (pn.feasible && first_order_holonomic()) return fly(pn, t_end, segment);
       // Where PN has no solution: re-aim at the goal's current position (pure pursuit).
       const Vec2 aim = pn.feasible ? pn.direction : Vec2(rel / distance);
       pass_direction_ = aim;
       double dt = tick_length(t_end);
       if (limited_) {
-        const double speed = stop ? std::min(c_.max_speed, stopping_speed(distance, dt)) : c_.max_speed;
+        const double speed = stop ? std::min(top_speed(), stopping_speed(distance, dt)) : top_speed();
         const Tick cmd = command(speed * aim, std::nullopt, dt);
         // Met where the goal comes closest within this tick, if that is within half a tick's
         // travel at full speed (the relative motion is linear over a tick). A closest approach
@@ -149,7 +154,7 @@ class Roller {
         if (met) return arrived(segment);
         continue;
       }
-      const Tick cmd = command(c_.max_speed * aim, std::nullopt, dt);
+      const Tick cmd = command(top_speed() * aim, std::nullopt, dt);
       bool met = false;
       if (pn.feasible && pn.time <= dt + kTimeEps) {
         // The intercept falls within this tick. Exact for the holonomic model; for the
@@ -193,7 +198,9 @@ class Roller {
   /// over a tick is exact for constant acceleration, so the stop lands on the point).
   double stopping_speed(double d, double dt) const {
     const double a = c_.max_linear_acceleration;
-    const double rest = std::max(0.0, d - 0.5 * std::max(0.0, speed_) * dt);
+    // The speed toward the point: backwards for a reverse drive (speed_ < 0 then).
+    const double toward = reverse_ ? -speed_ : speed_;
+    const double rest = std::max(0.0, d - 0.5 * std::max(0.0, toward) * dt);
     return a * (std::sqrt(0.25 * dt * dt + 2.0 * rest / a) - 0.5 * dt);
   }
 
@@ -276,7 +283,8 @@ class Roller {
   void finish(TrajectorySource source) {
     if (!out_) return;
     // The unicycle's velocity is along its (new) yaw.
-    if (c_.model == RobotModel::DifferentialDrive) last_velocity_ = last_velocity_.norm() * unit(yaw_);
+    if (c_.model == RobotModel::DifferentialDrive)
+      last_velocity_ = (reverse_ ? -last_velocity_.norm() : last_velocity_.norm()) * unit(yaw_);
     record(last_velocity_, true);
     out_->source = source;
   }
@@ -339,11 +347,15 @@ class Roller {
            (!limited_ || (velocity_.x() == 0.0 && velocity_.y() == 0.0));
   }
 
+  /// The speed limit of this rollout's direction of travel: max_reverse_speed when driving
+  /// tail-first, else max_speed.
+  double top_speed() const { return reverse_ ? c_.max_reverse_speed : c_.max_speed; }
+
   /// The control for one tick of length dt toward the desired world velocity.
   Tick command(const Vec2& desired, std::optional<double> face_bearing, double dt) const {
     Tick cmd;
     const double norm = desired.norm();
-    const double want = std::min(norm, c_.max_speed);
+    const double want = std::min(norm, top_speed());
     if (c_.model == RobotModel::Holonomic) {
       // desired / norm is desired.normalized(), bit for bit (Eigen divides by the same root).
       if (want > kSpeedEps) cmd.velocity = (desired / norm) * want;
@@ -359,10 +371,12 @@ class Roller {
     // Unicycle: turn toward the desired direction at a rate-limited yaw rate, and slow down
     // while turning, v = v_want max(0, cos(error)): no forward motion beyond 90 degrees of
     // error (turn in place), full speed once aligned. The yaw rate never overshoots the
-    // error within one tick.
+    // error within one tick. Reversing, the tail is turned toward the desired direction
+    // (the error is measured from the heading plus pi, so the turn is the smaller one) and
+    // the forward speed is negative.
     double error = 0.0;
     if (want > kSpeedEps) {
-      error = wrap_angle(bearing_of(desired) - yaw_);
+      error = wrap_angle(bearing_of(desired) - yaw_ + (reverse_ ? kPi : 0.0));
     } else if (face_bearing) {
       error = wrap_angle(*face_bearing - yaw_);
     }
@@ -373,6 +387,7 @@ class Roller {
     cmd.yaw_rate = std::clamp(c_.heading_gain * error, -limit, limit);
     cmd.heading_error = error;
     cmd.speed = want > kSpeedEps ? want * std::max(0.0, std::cos(error)) : 0.0;
+    if (reverse_ && cmd.speed > 0.0) cmd.speed = -cmd.speed;
     if (limited_) {
       const double dw = c_.max_angular_acceleration * dt, dv = c_.max_linear_acceleration * dt;
       cmd.yaw_rate = std::clamp(cmd.yaw_rate, yaw_rate_ - dw, yaw_rate_ + dw);
@@ -452,6 +467,8 @@ class Roller {
   bool phase_start_ = true;
   /// Started from a StartMotion: velocities change within the acceleration limits.
   bool limited_ = false;
+  /// Differential drive driven tail-first (Drive::Reverse): negative forward speed.
+  bool reverse_ = false;
   Vec2 velocity_ = Vec2::Zero();  ///< limited: the world velocity now (m/s)
   double speed_ = 0.0;            ///< limited: the speed (unicycle: signed forward speed), m/s
   double yaw_rate_ = 0.0;         ///< limited unicycle: the yaw rate now (rad/s)
@@ -593,9 +610,9 @@ RolloutArrival ungap_arrival(const GapGoal& ungap_goal, const RolloutConfig& con
 namespace {
 
 RolloutArrival roll_to_rest(const Vec2& point, const RolloutConfig& config,
-                            const std::optional<StartMotion>& start, Trajectory* out) {
+                            const std::optional<StartMotion>& start, Drive drive, Trajectory* out) {
   require_input(point.allFinite(), "point", "finite", point.transpose());
-  Roller r(config, start, out);
+  Roller r(config, start, out, drive);
   r.approach(GapGoal{point, Vec2::Zero(), 0.5}, 0.0, config.horizon, 0, true);
   if (out) r.hold(config.horizon, std::nullopt);  // standing there changes no arrival
   r.finish(TrajectorySource::Evasive);
@@ -605,20 +622,20 @@ RolloutArrival roll_to_rest(const Vec2& point, const RolloutConfig& config,
 }  // namespace
 
 void rollout_to_rest_into(const Vec2& point, const RolloutConfig& config, Trajectory& out,
-                          const std::optional<StartMotion>& start) {
-  roll_to_rest(point, config, start, &out);
+                          const std::optional<StartMotion>& start, Drive drive) {
+  roll_to_rest(point, config, start, drive, &out);
 }
 
 Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config,
-                           const std::optional<StartMotion>& start) {
+                           const std::optional<StartMotion>& start, Drive drive) {
   Trajectory out;
-  roll_to_rest(point, config, start, &out);
+  roll_to_rest(point, config, start, drive, &out);
   return out;
 }
 
 RolloutArrival rest_arrival(const Vec2& point, const RolloutConfig& config,
-                            const StartMotion& start) {
-  return roll_to_rest(point, config, start, nullptr);
+                            const StartMotion& start, Drive drive) {
+  return roll_to_rest(point, config, start, drive, nullptr);
 }
 
 void idle_trajectory_into(const RolloutConfig& config, Trajectory& out) {

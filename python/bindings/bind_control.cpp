@@ -15,6 +15,7 @@ void bind_control(py::module_& m) {
       .def_readwrite("model", &ControlConfig::model)
       .def_readwrite("max_linear_velocity", &ControlConfig::max_linear_velocity)
       .def_readwrite("max_angular_velocity", &ControlConfig::max_angular_velocity)
+      .def_readwrite("max_reverse_velocity", &ControlConfig::max_reverse_velocity)
       .def_readwrite("max_linear_acceleration", &ControlConfig::max_linear_acceleration)
       .def_readwrite("max_angular_acceleration", &ControlConfig::max_angular_acceleration)
       .def_readwrite("control_period", &ControlConfig::control_period)

@@ -15,6 +15,10 @@ void bind_rollout(py::module_& m) {
       .value("HOLONOMIC", RobotModel::Holonomic)
       .value("DIFFERENTIAL_DRIVE", RobotModel::DifferentialDrive);
 
+  py::enum_<Drive>(m, "Drive", "Nose first, or tail first (a differential drive's reverse escape).")
+      .value("FORWARD", Drive::Forward)
+      .value("REVERSE", Drive::Reverse);
+
   py::class_<RolloutConfig>(m, "RolloutConfig")
       .def(py::init<>())
       .def_readwrite("step", &RolloutConfig::step)
@@ -28,6 +32,7 @@ void bind_rollout(py::module_& m) {
       .def_readwrite("trail_gain", &RolloutConfig::trail_gain)
       .def_readwrite("max_linear_acceleration", &RolloutConfig::max_linear_acceleration)
       .def_readwrite("max_angular_acceleration", &RolloutConfig::max_angular_acceleration)
+      .def_readwrite("max_reverse_speed", &RolloutConfig::max_reverse_speed)
       .def("validate", &RolloutConfig::validate);
 
   py::class_<StartMotion>(m, "StartMotion", "The robot's motion at planning time (body frame).")
@@ -49,7 +54,8 @@ void bind_rollout(py::module_& m) {
                           const std::optional<StartMotion>&>(&rollout_tube),
         py::arg("tube"), py::arg("config") = RolloutConfig{}, py::arg("waypoint") = py::none(), no_start);
   m.def("rollout_ungap", &rollout_ungap, py::arg("ungap_goal"), py::arg("config") = RolloutConfig{}, no_start);
-  m.def("rollout_to_rest", &rollout_to_rest, py::arg("point"), py::arg("config") = RolloutConfig{}, no_start);
+  m.def("rollout_to_rest", &rollout_to_rest, py::arg("point"), py::arg("config") = RolloutConfig{}, no_start,
+        py::arg("drive") = Drive::Forward);
   m.def("idle_trajectory", &idle_trajectory, py::arg("config") = RolloutConfig{});
 }
 

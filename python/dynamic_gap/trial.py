@@ -94,6 +94,11 @@ def trial_config(scenario: Scenario, planner: str, robot: str, overrides=(), sen
     rc.max_linear_velocity = scenario.robot.max_linear_velocity
     rc.max_angular_velocity = scenario.robot.max_angular_velocity
     config.robot = rc
+    # The simulated robot's speed limit holds backwards as forwards (sim.Robot clips |v|):
+    # a differential drive's reverse escapes may back at it (control.max_reverse_velocity).
+    cc = config.control
+    cc.max_reverse_velocity = scenario.robot.max_linear_velocity
+    config.control = cc
     if scan:  # a sensor that sees less than a plan's length shortens the plan
         fit_horizon(config)
     config.validate()

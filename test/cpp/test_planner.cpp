@@ -57,7 +57,9 @@ TEST(PlannerConfig, SharedFieldsAreWrittenIntoTheStages) {
   c.horizon.horizon = 4.0;
   c.horizon.step = 0.25;
   c.mode = PlannerMode::DynamicGap;
+  c.control.max_reverse_velocity = 0.35;
   const PlannerConfig r = c.resolved();
+  EXPECT_DOUBLE_EQ(r.rollout.max_reverse_speed, 0.35);
   EXPECT_DOUBLE_EQ(r.manipulation.robot_radius, 0.15);
   EXPECT_DOUBLE_EQ(r.scoring.inflated_radius, 0.15 * 1.25);
   EXPECT_DOUBLE_EQ(r.projection.min_clearance, 0.15 * 1.25);

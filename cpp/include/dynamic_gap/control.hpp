@@ -18,6 +18,10 @@ struct ControlConfig {
   RobotModel model = RobotModel::Holonomic;
   /// Speed limit (m/s): the norm of the body velocity (holonomic) or |v| (differential drive).
   double max_linear_velocity = 0.4;
+  /// Differential drive: speed limit driving backwards (m/s), for escapes driven tail-first
+  /// (the rollout's max_reverse_speed is this). 0: never reverses. Reverse escapes are made
+  /// only into directions the scan covers (Planner::add_evasive_candidates).
+  double max_reverse_velocity = 0.2;
   /// Yaw-rate limit (rad/s).
   double max_angular_velocity = 0.8;
   /// Change of the body velocity per second, as a vector norm for the holonomic robot
@@ -122,16 +126,30 @@ void remaining_in_robot_frame(const Trajectory& planned, double elapsed, const V
 /// Differential drive (Kanayama et al. 1990), with e = R(-theta)(p_ref - p),
 /// e_th = wrap(theta_ref - theta):
 ///   v = v_r cos(e_th) + k_x e_x,  omega = omega_r + v_r (k_y e_y + k_th sin(e_th)),
-/// v clipped to [0, v_max] (no reversing: nothing plans backwards), and omega clipped to
-/// +/- omega_max with v scaled by the same factor so the commanded curvature is kept. When
-/// the reference look_ahead seconds ahead lies more than rotate_in_place_angle off the nose
-/// (and farther than position_tolerance), v = 0 and the robot turns toward it at
-/// omega_max: Kanayama's law has no pull at e_th = pi.
+/// v clipped to [0, v_max], and omega clipped to +/- omega_max with v scaled by the same
+/// factor so the commanded curvature is kept. When the reference look_ahead seconds ahead
+/// lies more than rotate_in_place_angle off the nose (and farther than position_tolerance),
+/// v = 0 and the robot turns toward it at omega_max: Kanayama's law has no pull at e_th = pi.
+///
+/// A plan driven tail-first (a reverse escape: its velocity points more than 120 degrees
+/// away from its heading; plan_drives_backward()) is tracked with the signed reference speed
+/// v_r = -|v_ref|: omega = omega_r + v_r k_y e_y + |v_r| k_th sin(e_th), which keeps
+/// Kanayama's Lyapunov function V = (e_x^2 + e_y^2) / 2 + (1 - cos e_th) / k_y decreasing
+/// (dV/dt = -k_x e_x^2 - |v_r| k_th sin^2(e_th) / k_y); v is clipped to
+/// [-max_reverse_velocity, v_max]; and the rotate-in-place rule measures the look-ahead
+/// point's bearing from the tail, so it turns the tail toward it instead of the nose. With
+/// max_reverse_velocity = 0 every plan is tracked forward.
 ///
 /// Then both models: the change from the current velocity is limited to acceleration *
 /// control_period (as a vector for the holonomic body velocity). An empty trajectory is
 /// tracked as standing still.
 Command track(const Trajectory& trajectory, double time, const RobotState& state,
               const ControlConfig& config);
+
+/// @brief Whether `trajectory` is driven tail-first around `time`: the velocity of its last
+///        moving interval that starts at or before `time` (else of its first moving interval)
+///        points more than 120 degrees away from the interval's heading. A plan at rest
+///        throughout is driven forward.
+bool plan_drives_backward(const Trajectory& trajectory, double time);
 
 }  // namespace dynamic_gap

@@ -219,6 +219,9 @@ class Planner {
   /// returns the index of the clearest (then cheapest); with none safe and someone walking
   /// in, appends and returns the one that collides latest; -1 otherwise.
   /// Escapes the robot cannot reach from `start` within the horizon are not candidates.
+  /// A differential drive also gets, in each direction more than 90 degrees off its nose, the
+  /// escape driven tail-first (Drive::Reverse, at control.max_reverse_velocity), where the
+  /// scan holds readings along it (never into a field of view's blind back).
   /// With `early` (a moving obstacle comes nearer than switching.evasion_clearance), the
   /// safe escapes are added whether or not standing still would collide.
   long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out, const StartMotion& start,

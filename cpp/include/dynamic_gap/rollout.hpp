@@ -26,6 +26,11 @@ enum class RobotModel {
   DifferentialDrive,  ///< unicycle: forward speed and yaw rate only (TurtleBot2)
 };
 
+/// @brief Which way a differential-drive robot drives to a point: nose first, or tail first
+///        (negative forward speed, at most RolloutConfig::max_reverse_speed). A holonomic
+///        robot has no such choice: it drives forward only.
+enum class Drive { Forward, Reverse };
+
 struct RolloutConfig {
   /// Spacing of the trajectory samples (s); events add samples in between.
   double step = 0.5;
@@ -54,6 +59,10 @@ struct RolloutConfig {
   double max_linear_acceleration = 1.0;
   /// Yaw-rate change limit of the unicycle from a StartMotion (rad/s^2).
   double max_angular_acceleration = 2.0;
+  /// Speed limit of a unicycle driving tail-first (Drive::Reverse), m/s; its speed changes
+  /// by max_linear_acceleration as forward. 0: it cannot reverse (a reverse rollout never
+  /// moves). Default: ControlConfig::max_reverse_velocity.
+  double max_reverse_speed = 0.2;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -163,16 +172,22 @@ RolloutArrival ungap_arrival(const GapGoal& ungap_goal, const RolloutConfig& con
 ///        (source Evasive; the unicycle turns toward the point first, as in rollout_goal).
 ///        An escape that stops short of the walls: one that drives on to the horizon
 ///        leaves a corridor through its end wall, so every such escape would be unsafe.
+///
+/// With Drive::Reverse (differential drive only; InvalidInput otherwise) the unicycle turns
+/// its tail toward the point, by the smaller angle, and backs to it at up to
+/// max_reverse_speed: an escape behind the robot without turning round first.
 Trajectory rollout_to_rest(const Vec2& point, const RolloutConfig& config,
-                           const std::optional<StartMotion>& start = std::nullopt);
+                           const std::optional<StartMotion>& start = std::nullopt,
+                           Drive drive = Drive::Forward);
 
 /// @brief rollout_to_rest into `out`, reusing its point storage.
 void rollout_to_rest_into(const Vec2& point, const RolloutConfig& config, Trajectory& out,
-                          const std::optional<StartMotion>& start = std::nullopt);
+                          const std::optional<StartMotion>& start = std::nullopt,
+                          Drive drive = Drive::Forward);
 
-/// @brief The arrival of rollout_to_rest(point, config, start), without the trajectory.
+/// @brief The arrival of rollout_to_rest(point, config, start, drive), without the trajectory.
 RolloutArrival rest_arrival(const Vec2& point, const RolloutConfig& config,
-                            const StartMotion& start);
+                            const StartMotion& start, Drive drive = Drive::Forward);
 
 /// @brief The robot standing at the origin until the horizon (source Idle).
 Trajectory idle_trajectory(const RolloutConfig& config);
