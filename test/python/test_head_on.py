@@ -12,6 +12,7 @@ person's line when it passes: an escape.
 import json
 import math
 
+import numpy as np
 import pytest
 from dynamic_gap.bench_headon import summarize
 from dynamic_gap.head_on import CLEARANCE_MARGIN, PERSON_RADIUS, REACTION_TIME, ROBOT, HeadOnCase, default_cases, \
@@ -105,17 +106,26 @@ def test_a_robot_about_to_be_walked_into_does_not_stand_still(seed):
     predicted to collide, and no escape is free of collision while the robot turns: the
     planner must then take the escape that collides latest, not stop (before the fix it
     stopped in 13-18 of the cycles before the contact, and was walked into standing).
-    Allowed: the first cycles, while the person's track has no velocity yet (0.3 s)."""
+    Allowed: the first cycles, while the person's track has no velocity yet (0.3 s).
+    Counted are the stops where standing still would be hit: the rest of the person's line
+    passes within the two radii of where the robot stands. (A differential drive that has
+    backed off the line, tail-first, may stop there: the person walks past.)"""
     from dynamic_gap._core import Status
     from dynamic_gap.trial import run_trial
 
     case = HeadOnCase("open_room", 0.0, 0.5, 1.5)
     stops, cycles = [], [0]
 
+    def in_the_way(obs) -> bool:
+        robot = np.array(obs.pose[:2])
+        t = np.linspace(obs.time, case.duration, 200)
+        gap = np.linalg.norm(case.person_at(t) - robot, axis=-1).min()
+        return gap < PERSON_RADIUS + ROBOT["radius"]
+
     def observe(obs, out):
         if obs.agent_contacts == 0:
             cycles[0] += 1
-            if out.status == Status.NO_SAFE_TRAJECTORY:
+            if out.status == Status.NO_SAFE_TRAJECTORY and in_the_way(obs):
                 stops.append(round(obs.time, 1))
 
     run_trial(case.scenario(), 0, 0, "dgap+", "diffdrive", seed, observer=observe)
