@@ -100,3 +100,17 @@ TEST(PlannerReverse, NeverReversesIntoWhatTheScanDoesNotSee) {
 
 }  // namespace
 }  // namespace dynamic_gap
+
+namespace dynamic_gap {
+namespace {
+
+TEST(PlannerReverse, AZeroReverseSpeedNeverReverses) {
+  PlannerConfig c = differential_drive();
+  c.control.max_reverse_velocity = 0.0;
+  const HeadOnRun run = head_on(c, kTwoPi, 2.0);
+  EXPECT_FALSE(run.candidate_reverse);
+  EXPECT_FALSE(run.reversed_command);
+}
+
+}  // namespace
+}  // namespace dynamic_gap
