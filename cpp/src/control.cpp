@@ -163,7 +163,8 @@ Command differential(const Trajectory& traj, double time, const Reference& ref,
   const Mat2 to_body = rotation(-x.yaw);
   // A plan driven tail-first (a reverse escape) is tracked backwards: the look-ahead point's
   // bearing is taken from the tail and the reference speed is negative.
-  const bool reversing = c.max_reverse_velocity > 0.0 && plan_drives_backward(traj, time + c.look_ahead);
+  const bool reversing =
+      c.max_reverse_velocity > 0.0 && plan_drives_backward(traj, time + c.look_ahead);
   // Rotate in place toward a reference far off the nose (or, reversing, the tail).
   const Vec2 ahead = to_body * (reference_at(traj, time + c.look_ahead).position - x.position);
   const double ahead_bearing = reversing ? wrap_angle(bearing_of(ahead) + kPi) : bearing_of(ahead);
@@ -177,8 +178,10 @@ Command differential(const Trajectory& traj, double time, const Reference& ref,
   const double v_r = reversing && backward(ref.velocity, ref.heading) ? -speed_r : speed_r;
   double v = v_r * std::cos(e_th) + c.gain_x * e.x();
   // |v_r| on the heading term: with v_r < 0 it still pulls the heading error to zero.
-  double omega = v_r >= 0.0 ? ref.yaw_rate + v_r * (c.gain_y * e.y() + c.gain_theta * std::sin(e_th))
-                            : ref.yaw_rate + v_r * c.gain_y * e.y() + speed_r * c.gain_theta * std::sin(e_th);
+  double omega =
+      v_r >= 0.0
+          ? ref.yaw_rate + v_r * (c.gain_y * e.y() + c.gain_theta * std::sin(e_th))
+          : ref.yaw_rate + v_r * c.gain_y * e.y() + speed_r * c.gain_theta * std::sin(e_th);
   v = std::clamp(v, reversing ? -c.max_reverse_velocity : 0.0, c.max_linear_velocity);
   if (std::abs(omega) > c.max_angular_velocity) {
     // Keep the curvature omega / v: slow down while turning hard.

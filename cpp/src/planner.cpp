@@ -124,7 +124,8 @@ bool reads_at(const PolarScan& scan, double bearing) {
 /// nose, and so its scan, toward the escape before it moves, and re-plans meanwhile.)
 bool run_seen(const PolarScan& scan, const Vec2& end, const Vec2& u, double clearance) {
   const Vec2 side = clearance * Vec2(-u.y(), u.x());
-  for (const Vec2& p : {end, Vec2(0.5 * end + side), Vec2(0.5 * end - side), Vec2(end + side), Vec2(end - side)})
+  const Vec2 half = 0.5 * end;
+  for (const Vec2& p : {end, Vec2(half + side), Vec2(half - side), Vec2(end + side), Vec2(end - side)})
     if (!reads_at(scan, bearing_of(p))) return false;
   return true;
 }
@@ -404,8 +405,8 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   // (issue 12: turning round first spent the time a person walking at it left; bench
   // headon, 1.5 m: 27 of 200 trials touched though escapable): both the forward escape and
   // the tail-first one are scored there, each rolled out at its own speed limit.
-  const bool may_reverse =
-      config_.robot.model == RobotModel::DifferentialDrive && config_.control.max_reverse_velocity > 0.0;
+  const bool may_reverse = config_.robot.model == RobotModel::DifferentialDrive &&
+                           config_.control.max_reverse_velocity > 0.0;
   const auto add = [&](const Vec2& end, long index, Drive drive) {
     Trajectory& t = slot(evasive_pool_, evasive);
     // From the present motion within the acceleration limits, as the robot will drive it:
@@ -430,7 +431,8 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
       if (d < kMinEvasiveRun) continue;
       add(d * u, k, Drive::Forward);
       // Only into what the scan shows: never blind into a field of view's back.
-      if (behind && run_seen(scan, d * u, u, clearance)) add(d * u, k + kReverseIndexOffset, Drive::Reverse);
+      if (behind && run_seen(scan, d * u, u, clearance))
+        add(d * u, k + kReverseIndexOffset, Drive::Reverse);
     }
   }
   for (const Trajectory& t : evasive) longest_trajectory_ = std::max(longest_trajectory_, t.points.size());

@@ -29,8 +29,8 @@ void RolloutConfig::validate() const {
                  "rollout.max_linear_acceleration", "> 0", max_linear_acceleration);
   require_config(std::isfinite(max_angular_acceleration) && max_angular_acceleration > 0.0,
                  "rollout.max_angular_acceleration", "> 0", max_angular_acceleration);
-  require_config(std::isfinite(max_reverse_speed) && max_reverse_speed >= 0.0, "rollout.max_reverse_speed",
-                 ">= 0", max_reverse_speed);
+  require_config(std::isfinite(max_reverse_speed) && max_reverse_speed >= 0.0,
+                 "rollout.max_reverse_speed", ">= 0", max_reverse_speed);
 }
 
 namespace {
@@ -100,7 +100,8 @@ class Roller {
       : c_(c), out_(out), reverse_(drive == Drive::Reverse) {
     c_.validate();
     if (reverse_ && c_.model != RobotModel::DifferentialDrive)
-      require_input(false, "drive", "Forward for a holonomic robot (it moves in any direction)", "Reverse");
+      require_input(false, "drive", "Forward for a holonomic robot (it moves in any direction)",
+                    "Reverse");
     if (out_) {
       out_->points.clear();
       out_->index = -1;
@@ -139,7 +140,8 @@ class Roller {
       pass_direction_ = aim;
       double dt = tick_length(t_end);
       if (limited_) {
-        const double speed = stop ? std::min(top_speed(), stopping_speed(distance, dt)) : top_speed();
+        const double speed =
+            stop ? std::min(top_speed(), stopping_speed(distance, dt)) : top_speed();
         const Tick cmd = command(speed * aim, std::nullopt, dt);
         // Met where the goal comes closest within this tick, if that is within half a tick's
         // travel at full speed (the relative motion is linear over a tick). A closest approach
