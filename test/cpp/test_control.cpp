@@ -75,7 +75,7 @@ void expect_within_limits(const Command& c, const RobotState& x, const ControlCo
             cfg.max_angular_acceleration * T + 1e-12);
   if (cfg.model == RobotModel::DifferentialDrive) {
     EXPECT_EQ(c.linear_velocity.y(), 0.0);
-    EXPECT_GE(c.linear_velocity.x(), 0.0);
+    EXPECT_GE(c.linear_velocity.x(), -cfg.max_reverse_velocity);
   }
 }
 
@@ -154,6 +154,15 @@ TEST(Control, ValidateNamesTheField) {
   c = ControlConfig{};
   c.rotate_in_place_angle = 4.0;
   EXPECT_THROW(track(straight(0.3, 5), 0.0, RobotState{}, c), InvalidConfig);
+  c = ControlConfig{};
+  c.max_reverse_velocity = -0.2;
+  try {
+    c.validate();
+    FAIL() << "expected InvalidConfig";
+  } catch (const InvalidConfig& e) {
+    EXPECT_NE(std::string(e.what()).find("control.max_reverse_velocity must be >= 0 (got -0.2)"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(ControlHolonomic, FeedforwardPlusProportionalFeedbackInTheBodyFrame) {
@@ -321,4 +330,65 @@ TEST(TrackingMismatch, UnicycleRolloutIsFollowedWhereTheHolonomicPlanIsNot) {
   // Observed: 0.60 m off the holonomic plan, 0.063 m off the unicycle plan.
   EXPECT_GT(worst[0], 0.3);
   EXPECT_LT(worst[1], 0.08);
+}
+
+// ------------------------------------------------------------ reverse (issue 12, item 2)
+// A differential-drive escape more than 90 degrees off the nose is driven tail-first: the
+// plan's velocity points against its heading. Kanayama's law with a signed reference speed
+// v_r < 0 (and |v_r| on the heading term, so that its Lyapunov function still decreases)
+// tracks it; the rotate-in-place rule measures the bearing from the tail.
+
+TEST(ControlDifferentialDrive, TracksAStraightReverseReferenceTailFirst) {
+  // The reference backs along -x at 0.2 m/s facing +x (heading 0); the default reverse
+  // limit, control.max_reverse_velocity, is 0.2 m/s. From rest on the line: e = 0,
+  // e_th = 0, v_r = -0.2: v = -0.2 (reachable in one period: 1 m/s^2 * 0.2 s), omega = 0.
+  Trajectory traj;
+  for (int k = 0; k <= 20; ++k) traj.points.push_back({0.5 * k, Vec2(-0.1 * k, 0.0), 0.0, Vec2(-0.2, 0.0)});
+  const ControlConfig c = config_for(RobotModel::DifferentialDrive);
+  Command first = track_as_planner(traj, 0.0, RobotState{}, c);
+  EXPECT_NEAR(first.linear_velocity.x(), -0.2, 1e-12);
+  EXPECT_NEAR(first.angular_velocity, 0.0, 1e-12);
+  // From 0.1 m to the left of the line: the robot converges onto it still facing +x, never
+  // turning round (a robot that turned in place would end facing pi).
+  RobotState x;
+  x.position = {0.0, 0.1};
+  double worst_late = 0.0, most_yaw = 0.0;
+  const double T = c.control_period;
+  for (int k = 0; k * T < 8.0 - 1e-9; ++k) {
+    const Command cmd = track_as_planner(traj, k * T, x, c);
+    EXPECT_GE(cmd.linear_velocity.x(), -0.2 - 1e-12) << k;  // the reverse speed limit
+    EXPECT_LE(cmd.linear_velocity.x(), 0.0 + 0.05) << k;     // no forward dash
+    EXPECT_LE((cmd.linear_velocity - x.velocity).norm(), c.max_linear_acceleration * T + 1e-12) << k;
+    EXPECT_LE(std::abs(cmd.angular_velocity - x.angular_velocity), c.max_angular_acceleration * T + 1e-12) << k;
+    apply(x, cmd, T);
+    most_yaw = std::max(most_yaw, std::abs(x.yaw));
+    if ((k + 1) * T >= 6.0) worst_late = std::max(worst_late, (x.position - reference_at(traj, (k + 1) * T).position).norm());
+  }
+  EXPECT_LT(most_yaw, 0.3);
+  EXPECT_LT(worst_late, 0.03);  // observed 0.021 m (the forward line's test: 0.02 from 0.3 m)
+  EXPECT_LT(std::abs(x.yaw), 0.05);
+}
+
+TEST(ControlDifferentialDrive, TurnsItsTailTowardAReverseReferenceFarOffIt) {
+  // A plan backing along +y at 0.3 m/s with its tail toward +y (heading -pi/2); the robot
+  // faces +x. The look-ahead point (0, 0.15) lies at +pi/2 from the nose, -pi/2 from the tail:
+  // beyond rotate_in_place_angle either way, so the robot turns in place, clockwise (the
+  // tail's way, a quarter turn) at the yaw-acceleration limit, 2 rad/s^2 * 0.2 s.
+  Trajectory t;
+  for (int k = 0; k <= 10; ++k) t.points.push_back({0.5 * k, Vec2(0.0, 0.15 * k), -0.5 * kPi, Vec2(0.0, 0.3)});
+  ControlConfig c = config_for(RobotModel::DifferentialDrive);
+  Command cmd = track_as_planner(t, 0.0, RobotState{}, c);
+  EXPECT_EQ(cmd.linear_velocity, Vec2::Zero());
+  EXPECT_NEAR(cmd.angular_velocity, -0.4, 1e-12);
+  // Without reversing (max_reverse_velocity 0) the same plan turns the nose toward it.
+  c.max_reverse_velocity = 0.0;
+  cmd = track_as_planner(t, 0.0, RobotState{}, c);
+  EXPECT_NEAR(cmd.angular_velocity, 0.4, 1e-12);
+  // Never a negative speed then, whatever the plan.
+  const Trajectory back = [] {
+    Trajectory b;
+    for (int k = 0; k <= 10; ++k) b.points.push_back({0.5 * k, Vec2(-0.05 * k, 0.0), 0.0, Vec2(-0.1, 0.0)});
+    return b;
+  }();
+  EXPECT_GE(track_as_planner(back, 0.0, RobotState{}, c).linear_velocity.x(), 0.0);
 }
