@@ -7,7 +7,7 @@
 #include <limits>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>  // Matrix2d::inverse
 
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan_surfaces.hpp"
@@ -81,6 +81,25 @@ double fast_atan2(double y, double x) {
   return y < 0.0 ? -r : r;
 }
 
+/// Eigenvalues of a symmetric 2x2 matrix in closed form, ascending, and the projector onto the
+/// eigenvector of the larger (P = v v'), for capped and observed_only: Eigen's iterative
+/// SelfAdjointEigenSolver, run for every matched surface every scan, was a sixth of measure().
+struct Eigen2 {
+  double small = 0.0, large = 0.0;
+  Mat2 onto_large = Mat2::Zero();  ///< P = (m - small I) / (large - small); zero if equal
+};
+
+Eigen2 eigen2(const Mat2& m) {
+  Eigen2 e;
+  const double mean = 0.5 * (m(0, 0) + m(1, 1));
+  const double half = 0.5 * (m(0, 0) - m(1, 1));
+  const double root = std::sqrt(half * half + m(0, 1) * m(0, 1));
+  e.small = mean - root;
+  e.large = mean + root;
+  if (root > 0.0) e.onto_large = (m - e.small * Mat2::Identity()) / (2.0 * root);
+  return e;
+}
+
 /// Largest eigenvalue of a symmetric 2x2 matrix.
 double largest_eigenvalue(const Mat2& m) {
   const double mean = 0.5 * (m(0, 0) + m(1, 1));
@@ -93,9 +112,10 @@ double largest_eigenvalue(const Mat2& m) {
 /// surface's prior.
 Mat2 capped(const Mat2& m, double cap) {
   if (largest_eigenvalue(m) <= cap) return m;
-  Eigen::SelfAdjointEigenSolver<Mat2> eig(m);
-  const Eigen::Vector2d values = eig.eigenvalues().cwiseMin(cap);
-  return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen2 e = eigen2(m);
+  if (e.small >= cap) return cap * Mat2::Identity();
+  // small (I - P) + cap P: only the larger eigenvalue is above the cap.
+  return e.small * Mat2::Identity() + (cap - e.small) * e.onto_large;
 }
 
 /// The measurements h (sum of n n'), g (sum of e n) of one surface restricted to the directions
@@ -104,12 +124,10 @@ Mat2 capped(const Mat2& m, double cap) {
 /// information, and the estimate followed that noise (a still corridor wall at 0.2-0.4 m/s
 /// along itself, sigma 0.3 m/s, in the Hospital).
 void observed_only(Mat2& h, Vec2& g) {
-  Eigen::SelfAdjointEigenSolver<Mat2> eig(h);
-  const Eigen::Vector2d values = eig.eigenvalues();  // ascending
-  if (!(values(0) < kObserved * values(1))) return;
-  const Vec2 axis = eig.eigenvectors().col(1);
-  h = values(1) * axis * axis.transpose();
-  g = axis.dot(g) * axis;
+  const Eigen2 e = eigen2(h);
+  if (!(e.small < kObserved * e.large)) return;
+  h = e.large * e.onto_large;
+  g = e.onto_large * g;
 }
 
 }  // namespace
@@ -187,21 +205,25 @@ void SurfaceTracker::segment(const PolarScan& scan) {
 }
 
 std::size_t SurfaceTracker::along_surface(std::size_t j, int steps) const {
+  // A surface is one run of consecutive beams (segment()), so the beam `steps` along it is
+  // found from j's place in the run, clamped to its ends, in O(1) (the walk beam by beam, six
+  // steps per predicted segment, was a tenth of draw_prediction). Only a surface all round a
+  // full circle has no ends: there the walk goes on round it.
   const State& p = previous_;
   const std::size_t m = p.points.size();
-  std::size_t at = j;
-  for (int s = 0; s < std::abs(steps); ++s) {
-    std::size_t next = at;
-    if (steps > 0) {
-      if (at + 1 < m) next = at + 1;
-      else if (p.full_circle) next = 0;
-    } else {
-      if (at > 0) next = at - 1;
-      else if (p.full_circle) next = m - 1;
-    }
-    if (next == at || p.surface_of[next] != p.surface_of[j]) break;
-    at = next;
+  const TrackedSurface& t = p.surfaces[static_cast<std::size_t>(p.surface_of[j])];
+  const std::size_t place = j >= t.first_beam ? j - t.first_beam : j + m - t.first_beam;
+  const std::size_t reach = static_cast<std::size_t>(std::abs(steps));
+  std::size_t to = 0;
+  if (p.full_circle && t.beams == m) {
+    to = steps > 0 ? place + reach % m : place + m - reach % m;
+  } else if (steps > 0) {
+    to = std::min(place + reach, t.beams - 1);
+  } else {
+    to = place > reach ? place - reach : 0;
   }
+  std::size_t at = t.first_beam + to;
+  while (at >= m) at -= m;
   return at;
 }
 
