@@ -23,17 +23,23 @@ void MovingObstacles::gather(const PropagatedScans& scans, double min_speed) {
   // of a static scene end here.
   const std::vector<BeamDynamics>& dynamics = scans.dynamics();
   const double min2 = min_speed * min_speed;
-  fast_.assign(dynamics.size(), 0);
+  // fast_[src + kShift] for every source a beam can hold, free (-1) and background (-2)
+  // included: one look-up per beam and a branch that is almost never taken. The test
+  // "src < 0 || ..." branched on free against occupied, which alternates along a scan, and
+  // was mispredicted enough to be most of this function's time.
+  constexpr long kShift = -PropagatedScans::kBackground;
+  static_assert(kShift == 2, "sources below -2 would index before fast_");
+  fast_.assign(dynamics.size() + kShift, 0);
   bool any = false;
   for (std::size_t b = 0; b < dynamics.size(); ++b) {
-    if (dynamics[b].velocity.squaredNorm() > min2) fast_[b] = 1, any = true;
+    if (dynamics[b].velocity.squaredNorm() > min2) fast_[b + kShift] = 1, any = true;
   }
   for (std::size_t k = 0; k < scans.steps(); ++k) {
     begin_.push_back(points_.size());
     if (!any) continue;
     for (std::size_t b = 0; b < scans.beams(); ++b) {
       const long src = scans.source(k, b);
-      if (src < 0 || !fast_[static_cast<std::size_t>(src)]) continue;  // free, background or slow
+      if (!fast_[static_cast<std::size_t>(src + kShift)]) continue;  // free, background or slow
       points_.push_back(scans.point(k, b));
       reach_.push_back(scans.reach(k, b));
       velocity_.push_back(dynamics[static_cast<std::size_t>(src)].velocity);

@@ -44,7 +44,7 @@ class MovingObstacles {
   std::vector<Vec2> velocity_;         // beside points_
   double min_speed_ = 0.0;
   std::vector<std::size_t> begin_;     // K + 2 offsets into points_
-  std::vector<char> fast_;             // per beam of L_0: its model is faster than min_speed_
+  std::vector<char> fast_;             // per source (beam of L_0, shifted by 2): faster than min_speed_
 };
 
 }  // namespace dynamic_gap
