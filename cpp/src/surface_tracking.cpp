@@ -81,6 +81,11 @@ double fast_atan2(double y, double x) {
   return y < 0.0 ? -r : r;
 }
 
+/// The beam after b on a scan of n beams, wrapping (a run of a full circle crosses its end):
+/// the runs are walked so, not as (first + k) % n, whose integer division per return was a
+/// fifth of measure().
+std::size_t after(std::size_t b, std::size_t n) { return b + 1 == n ? 0 : b + 1; }
+
 /// Eigenvalues of a symmetric 2x2 matrix in closed form, ascending, and the projector onto the
 /// eigenvector of the larger (P = v v'), for capped and observed_only: Eigen's iterative
 /// SelfAdjointEigenSolver, run for every matched surface every scan, was a sixth of measure().
@@ -181,8 +186,7 @@ void SurfaceTracker::segment(const PolarScan& scan) {
       t.first_beam = run_first;
       t.beams = run_beams;
       Vec2 sum = Vec2::Zero();
-      for (std::size_t k = 0; k < run_beams; ++k) {
-        const std::size_t b = (run_first + k) % n;
+      for (std::size_t k = 0, b = run_first; k < run_beams; ++k, b = after(b, n)) {
         s.surface_of[b] = static_cast<long>(s.surfaces.size());
         sum += s.points[b];
       }
@@ -191,8 +195,7 @@ void SurfaceTracker::segment(const PolarScan& scan) {
     }
     run_beams = 0;
   };
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = (start + k) % n;
+  for (std::size_t k = 0, i = start; k < n; ++k, i = after(i, n)) {
     if (!returns_point(scan.kind(i)) || scan.range(i) > far) {
       close_run();
       continue;
@@ -332,8 +335,9 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
     // where it starts).
     const Vec2& first = previous_.points[t.first_beam];
     double extent = 0.0;
-    for (std::size_t k = 1; k < t.beams && extent < kReferenceExtent; ++k) {
-      extent = std::max(extent, (previous_.points[(t.first_beam + k) % m] - first).norm());
+    for (std::size_t k = 1, b = after(t.first_beam, m); k < t.beams && extent < kReferenceExtent;
+         ++k, b = after(b, m)) {
+      extent = std::max(extent, (previous_.points[b] - first).norm());
     }
     reference[s] = extent >= kReferenceExtent;
   }
@@ -405,8 +409,7 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
     std::array<std::pair<long, std::size_t>, 8> votes{};
     std::size_t distinct = 0;
     if (carry) {
-      for (std::size_t k = 0; k < t.beams; ++k) {
-        const std::size_t b = (t.first_beam + k) % n;
+      for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) {
         const Predicted& z = predicted_[b];
         if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
         std::size_t v = 0;
@@ -454,8 +457,7 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
         Mat2 h = Mat2::Zero();
         Vec2 g = Vec2::Zero();
         std::size_t used = 0;
-        for (std::size_t k = 0; k < t.beams; ++k) {
-          const std::size_t b = (t.first_beam + k) % n;
+        for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) {
           const Predicted& z = predicted_[b];
           if (z.surface != source || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
           const double e = residual(scan, b);
@@ -506,7 +508,7 @@ void SurfaceTracker::track(const PolarScan& scan, const Displacement& step, doub
     m.moving = t.moving;
     m.velocity = t.velocity;
     m.velocity_std = std::sqrt(std::max(0.0, largest_eigenvalue(t.covariance)));
-    for (std::size_t k = 0; k < t.beams; ++k) motion[(t.first_beam + k) % n] = m;
+    for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) motion[b] = m;
   }
 }
 

@@ -34,8 +34,11 @@ class ScanSurfaces {
       const long j = next(i);
       if (j < 0) continue;
       const auto u = static_cast<std::size_t>(j);
-      joined_[i] = returns_point(scan.kind(i)) && returns_point(scan.kind(u)) &&
-                   std::abs(scan.range(i) - scan.range(u)) < jump;
+      // Bitwise, not short-circuit: whether a beam returns alternates along a scan and the
+      // branches of && were mispredicted (the range test of a non-return, masked by its kind,
+      // reads a double and has no side effect).
+      joined_[i] = static_cast<char>(returns_point(scan.kind(i)) & returns_point(scan.kind(u)) &
+                                     (std::abs(scan.range(i) - scan.range(u)) < jump));
     }
   }
   ScanSurfaces(const ScanSurfaces&) = delete;
