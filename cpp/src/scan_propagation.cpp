@@ -330,6 +330,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
   vacated_background_of(scan, surfaces, dyn, moving, config, ws.done, ws.background);
   const std::vector<Background>& background = ws.background;
   out.hidden_begin_.assign(steps + 1, 0);
+  out.moved_.assign(steps * n, 0);
 
   const long max_fill = std::max<long>(1, static_cast<long>(n) / 4);
   std::vector<ScanPropagationWorkspace::Landing>& land = ws.land;
@@ -338,6 +339,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
     double* const rng = out.ranges_.data() + k * n;
     Vec2* const pts = out.points_.data() + k * n;
     std::int32_t* const src = out.source_.data() + k * n;
+    std::uint8_t* const moved = out.moved_.data() + k * n;
     const double t = out.times_[k];
     // The point's velocity is its source beam's model: PropagatedScans::velocity.
     auto deposit = [&](long beam, const Vec2& p, double r, long source) {
@@ -348,6 +350,7 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
       rng[b] = std::min(r, out.range_max_);
       pts[b] = p;
       src[b] = static_cast<std::int32_t>(source);
+      moved[b] = 1;
     };
     if (k == 0) {
       // L_0 is the input scan, bit for bit: every moving point is still in its own beam.

@@ -109,6 +109,40 @@ TEST(ScanPropagationWorkspace, ReusedWorkspaceGivesTheValueFunctionsScans) {
   }
 }
 
+TEST(ScanPropagationWorkspace, MovedBeamsAreTheBeamsHoldingAMovingPoint) {
+  // Seeded property: moved(k) (what MovingObstacles::gather reads instead of every beam's
+  // source) flags exactly the beams of L_k whose point came from a dynamic beam of L_0; with
+  // a reused workspace, across beam counts.
+  std::mt19937 rng(41);
+  ScanPropagationWorkspace workspace;
+  PropagatedScans scans;
+  const int beam_counts[] = {512, 360, 1024};
+  std::size_t moved_total = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Case c = random_case(rng, beam_counts[trial % 3]);
+    propagate_scan(c.scan, c.points, ScanPropagationConfig{}, workspace, scans);
+    SCOPED_TRACE(trial);
+    for (std::size_t k = 0; k < scans.steps(); ++k) {
+      std::vector<std::int32_t> expected;
+      for (std::size_t b = 0; b < scans.beams(); ++b) {
+        const long src = scans.source(k, b);
+        if (src >= 0 && scans.dynamics()[static_cast<std::size_t>(src)].dynamic) {
+          expected.push_back(static_cast<std::int32_t>(b));
+        }
+      }
+      std::vector<std::int32_t> listed;
+      for (std::size_t b = 0; b < scans.beams(); ++b) {
+        const std::uint8_t flag = scans.moved(k)[b];
+        ASSERT_LE(flag, 1) << "k " << k << " beam " << b;
+        if (flag) listed.push_back(static_cast<std::int32_t>(b));
+      }
+      ASSERT_EQ(listed, expected) << "k " << k;
+      moved_total += listed.size();
+    }
+  }
+  EXPECT_GT(moved_total, 1000u);  // the scenes move: the property is not vacuous
+}
+
 TEST(ScanPropagationWorkspace, WarmWorkspaceAllocatesNothing) {
   if (!kAllocationCounterAvailable) GTEST_SKIP() << "AddressSanitizer owns malloc";
   // Two cycles of one scene, the disc moved a little: the second call reuses every buffer.

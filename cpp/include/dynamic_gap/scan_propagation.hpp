@@ -170,6 +170,11 @@ class PropagatedScans {
   std::size_t hidden_count(std::size_t k) const {
     return hidden_begin_[k + 1] - hidden_begin_[k];
   }
+  /// @brief One byte per beam of L_k, 1 where the beam holds a moving point (one a moving
+  ///        beam of L_0 was deposited in, see propagate_scan), else 0: every other beam holds a
+  ///        static point, background or nothing, so a reader of the moving points can skip
+  ///        eight beams at a time where the bytes are all 0.
+  const std::uint8_t* moved(std::size_t k) const { return moved_.data() + k * beam_count_; }
   /// @brief The scan dynamics (L-dot) the scans were built from.
   const std::vector<BeamDynamics>& dynamics() const { return dynamics_; }
   /// @brief Number of beams with a model (diagnostics).
@@ -220,6 +225,7 @@ class PropagatedScans {
   double max_reach_rate_ = 0.0, reach_cap_ = 0.0;
   std::vector<Vec2> hidden_;               // all steps' hidden points, step by step
   std::vector<std::size_t> hidden_begin_;  // K + 2 offsets into hidden_
+  std::vector<std::uint8_t> moved_;        // [k * beams() + b]: see moved()
   std::shared_ptr<const BeamTable> table_;
 };
 
