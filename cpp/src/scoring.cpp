@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "dynamic_gap/errors.hpp"
 
@@ -190,12 +192,41 @@ void BlockRanges::reset(const PropagatedScans& scans) {
   built_.assign(scans.steps(), 0);
 }
 
+namespace {
+
+/// Whether any of the `count` bytes from `flags` is non-zero, eight at a time.
+bool any_flag(const std::uint8_t* flags, std::size_t count) {
+  std::size_t b = 0;
+  for (; b + 8 <= count; b += 8) {
+    std::uint64_t eight;
+    std::memcpy(&eight, flags + b, sizeof eight);
+    if (eight != 0) return true;
+  }
+  for (; b < count; ++b) {
+    if (flags[b]) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 void BlockRanges::build(std::size_t k) const {
   // A margin far above rounding (range and |point| agree to a few ulp).
   constexpr double kMargin = 1e-6;
   const std::size_t n = scans_->beams();
   const double* range = scans_->ranges(k);
+  // L_k is L_0 but in the beams a moving point lands in at t_k and in those the moving points
+  // of L_0 leave (which hold them in L_0: PropagatedScans::moved(0)): a block with neither
+  // has L_0's bounds, copied, not gathered again (each step's gathering over every beam was
+  // a fifth of scoring, and most blocks of a scene are static structure).
+  if (k > 0 && !built_[0]) build(0);
   for (std::size_t j = 0; j < blocks_; ++j) {
+    const std::size_t first = j * kBlock, count = std::min(n, first + kBlock) - first;
+    if (k > 0 && !any_flag(scans_->moved(0) + first, count) && !any_flag(scans_->moved(k) + first, count)) {
+      lo_[k * blocks_ + j] = lo_[j];
+      hi_[k * blocks_ + j] = hi_[j];
+      continue;
+    }
     double lo = kInf, hi = -kInf;
     // Without a branch per beam (selects instead): this loop was half of scoring.
     for (std::size_t b = j * kBlock, end = std::min(n, b + kBlock); b < end; ++b) {
