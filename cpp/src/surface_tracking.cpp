@@ -289,7 +289,10 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
     for (long q = first; q <= last; ++q) {
       long beam = q;
       if (scan.full_circle()) {
-        beam = ((q % count) + count) % count;
+        // ((q % count) + count) % count without its two divisions per crossed beam: q lies
+        // within a turn or two of [0, count).
+        while (beam < 0) beam += count;
+        while (beam >= count) beam -= count;
       } else if (q < 0 || q >= count) {
         continue;
       }
