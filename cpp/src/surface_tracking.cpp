@@ -7,7 +7,7 @@
 #include <limits>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>  // Matrix2d::inverse
 
 #include "dynamic_gap/errors.hpp"
 #include "dynamic_gap/scan_surfaces.hpp"
@@ -81,6 +81,30 @@ double fast_atan2(double y, double x) {
   return y < 0.0 ? -r : r;
 }
 
+/// The beam after b on a scan of n beams, wrapping (a run of a full circle crosses its end):
+/// the runs are walked so, not as (first + k) % n, whose integer division per return was a
+/// fifth of measure().
+std::size_t after(std::size_t b, std::size_t n) { return b + 1 == n ? 0 : b + 1; }
+
+/// Eigenvalues of a symmetric 2x2 matrix in closed form, ascending, and the projector onto the
+/// eigenvector of the larger (P = v v'), for capped and observed_only: Eigen's iterative
+/// SelfAdjointEigenSolver, run for every matched surface every scan, was a sixth of measure().
+struct Eigen2 {
+  double small = 0.0, large = 0.0;
+  Mat2 onto_large = Mat2::Zero();  ///< P = (m - small I) / (large - small); zero if equal
+};
+
+Eigen2 eigen2(const Mat2& m) {
+  Eigen2 e;
+  const double mean = 0.5 * (m(0, 0) + m(1, 1));
+  const double half = 0.5 * (m(0, 0) - m(1, 1));
+  const double root = std::sqrt(half * half + m(0, 1) * m(0, 1));
+  e.small = mean - root;
+  e.large = mean + root;
+  if (root > 0.0) e.onto_large = (m - e.small * Mat2::Identity()) / (2.0 * root);
+  return e;
+}
+
 /// Largest eigenvalue of a symmetric 2x2 matrix.
 double largest_eigenvalue(const Mat2& m) {
   const double mean = 0.5 * (m(0, 0) + m(1, 1));
@@ -93,9 +117,10 @@ double largest_eigenvalue(const Mat2& m) {
 /// surface's prior.
 Mat2 capped(const Mat2& m, double cap) {
   if (largest_eigenvalue(m) <= cap) return m;
-  Eigen::SelfAdjointEigenSolver<Mat2> eig(m);
-  const Eigen::Vector2d values = eig.eigenvalues().cwiseMin(cap);
-  return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen2 e = eigen2(m);
+  if (e.small >= cap) return cap * Mat2::Identity();
+  // small (I - P) + cap P: only the larger eigenvalue is above the cap.
+  return e.small * Mat2::Identity() + (cap - e.small) * e.onto_large;
 }
 
 /// The measurements h (sum of n n'), g (sum of e n) of one surface restricted to the directions
@@ -104,12 +129,10 @@ Mat2 capped(const Mat2& m, double cap) {
 /// information, and the estimate followed that noise (a still corridor wall at 0.2-0.4 m/s
 /// along itself, sigma 0.3 m/s, in the Hospital).
 void observed_only(Mat2& h, Vec2& g) {
-  Eigen::SelfAdjointEigenSolver<Mat2> eig(h);
-  const Eigen::Vector2d values = eig.eigenvalues();  // ascending
-  if (!(values(0) < kObserved * values(1))) return;
-  const Vec2 axis = eig.eigenvectors().col(1);
-  h = values(1) * axis * axis.transpose();
-  g = axis.dot(g) * axis;
+  const Eigen2 e = eigen2(h);
+  if (!(e.small < kObserved * e.large)) return;
+  h = e.large * e.onto_large;
+  g = e.onto_large * g;
 }
 
 }  // namespace
@@ -168,8 +191,7 @@ void SurfaceTracker::segment(const PolarScan& scan) {
       t.first_beam = run_first;
       t.beams = run_beams;
       Vec2 sum = Vec2::Zero();
-      for (std::size_t k = 0; k < run_beams; ++k) {
-        const std::size_t b = (run_first + k) % n;
+      for (std::size_t k = 0, b = run_first; k < run_beams; ++k, b = after(b, n)) {
         s.surface_of[b] = static_cast<long>(s.surfaces.size());
         sum += s.points[b];
       }
@@ -178,8 +200,7 @@ void SurfaceTracker::segment(const PolarScan& scan) {
     }
     run_beams = 0;
   };
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = (start + k) % n;
+  for (std::size_t k = 0, i = start; k < n; ++k, i = after(i, n)) {
     if (!returns_point(scan.kind(i)) || scan.range(i) > far) {
       close_run();
       continue;
@@ -192,21 +213,25 @@ void SurfaceTracker::segment(const PolarScan& scan) {
 }
 
 std::size_t SurfaceTracker::along_surface(std::size_t j, int steps) const {
+  // A surface is one run of consecutive beams (segment()), so the beam `steps` along it is
+  // found from j's place in the run, clamped to its ends, in O(1) (the walk beam by beam, six
+  // steps per predicted segment, was a tenth of draw_prediction). Only a surface all round a
+  // full circle has no ends: there the walk goes on round it.
   const State& p = previous_;
   const std::size_t m = p.points.size();
-  std::size_t at = j;
-  for (int s = 0; s < std::abs(steps); ++s) {
-    std::size_t next = at;
-    if (steps > 0) {
-      if (at + 1 < m) next = at + 1;
-      else if (p.full_circle) next = 0;
-    } else {
-      if (at > 0) next = at - 1;
-      else if (p.full_circle) next = m - 1;
-    }
-    if (next == at || p.surface_of[next] != p.surface_of[j]) break;
-    at = next;
+  const TrackedSurface& t = p.surfaces[static_cast<std::size_t>(p.surface_of[j])];
+  const std::size_t place = j >= t.first_beam ? j - t.first_beam : j + m - t.first_beam;
+  const std::size_t reach = static_cast<std::size_t>(std::abs(steps));
+  std::size_t to = 0;
+  if (p.full_circle && t.beams == m) {
+    to = steps > 0 ? place + reach % m : place + m - reach % m;
+  } else if (steps > 0) {
+    to = std::min(place + reach, t.beams - 1);
+  } else {
+    to = place > reach ? place - reach : 0;
   }
+  std::size_t at = t.first_beam + to;
+  while (at >= m) at -= m;
   return at;
 }
 
@@ -269,7 +294,10 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
     for (long q = first; q <= last; ++q) {
       long beam = q;
       if (scan.full_circle()) {
-        beam = ((q % count) + count) % count;
+        // ((q % count) + count) % count without its two divisions per crossed beam: q lies
+        // within a turn or two of [0, count).
+        while (beam < 0) beam += count;
+        while (beam >= count) beam -= count;
       } else if (q < 0 || q >= count) {
         continue;
       }
@@ -315,8 +343,9 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
     // where it starts).
     const Vec2& first = previous_.points[t.first_beam];
     double extent = 0.0;
-    for (std::size_t k = 1; k < t.beams && extent < kReferenceExtent; ++k) {
-      extent = std::max(extent, (previous_.points[(t.first_beam + k) % m] - first).norm());
+    for (std::size_t k = 1, b = after(t.first_beam, m); k < t.beams && extent < kReferenceExtent;
+         ++k, b = after(b, m)) {
+      extent = std::max(extent, (previous_.points[b] - first).norm());
     }
     reference[s] = extent >= kReferenceExtent;
   }
@@ -388,8 +417,7 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
     std::array<std::pair<long, std::size_t>, 8> votes{};
     std::size_t distinct = 0;
     if (carry) {
-      for (std::size_t k = 0; k < t.beams; ++k) {
-        const std::size_t b = (t.first_beam + k) % n;
+      for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) {
         const Predicted& z = predicted_[b];
         if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
         std::size_t v = 0;
@@ -437,8 +465,7 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
         Mat2 h = Mat2::Zero();
         Vec2 g = Vec2::Zero();
         std::size_t used = 0;
-        for (std::size_t k = 0; k < t.beams; ++k) {
-          const std::size_t b = (t.first_beam + k) % n;
+        for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) {
           const Predicted& z = predicted_[b];
           if (z.surface != source || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
           const double e = residual(scan, b);
@@ -492,7 +519,7 @@ void SurfaceTracker::track(const PolarScan& scan, const Displacement& step, doub
     m.moving = t.moving;
     m.velocity = t.velocity;
     m.velocity_std = std::sqrt(std::max(0.0, largest_eigenvalue(t.covariance)));
-    for (std::size_t k = 0; k < t.beams; ++k) motion[(t.first_beam + k) % n] = m;
+    for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) motion[b] = m;
   }
 }
 
