@@ -42,6 +42,7 @@ struct Frame {
   std::vector<SurfaceMotion> motion;
   std::vector<Vec2> walker_velocity;  ///< robot frame
   std::vector<Vec2> walker_center;    ///< robot frame
+  std::vector<Vec2> points;           ///< per beam, its return (robot frame)
   double range_noise = 0.0;           ///< what the tracker assumed (m)
 };
 
@@ -76,6 +77,7 @@ std::vector<Frame> run(const std::vector<Segment>& walls, const std::vector<Walk
       if (std::isfinite(r)) r += noise * gauss(rng);
     }
     const PolarScan scan(ls);
+    for (std::size_t i = 0; i < scan.size(); ++i) f.points.push_back(scan.point(i));
     const Displacement step = integrate_twist(v, w, 1.0 / kRate);
     tracker.track(scan, step, 1.0 / kRate, k > 0, f.motion);
     tracker.commit();
@@ -183,6 +185,49 @@ TEST(SurfaceTracking, AWalkingPersonGetsItsVelocity) {
       EXPECT_LT(error / count, 0.15) << "walk " << walk.transpose() << ", twist " << tw.v.transpose();
       EXPECT_EQ(moving, count) << "walk " << walk.transpose() << ", twist " << tw.v.transpose();
     }
+  }
+}
+
+/// Mean velocity of the beams whose returns lie on walker i (robot frame); false when none does.
+bool walker_beams_velocity(const Frame& f, std::size_t i, double radius, Vec2& mean) {
+  Vec2 sum = Vec2::Zero();
+  int count = 0;
+  for (std::size_t b = 0; b < f.points.size(); ++b) {
+    if (f.motion[b].surface < 0 || !((f.points[b] - f.walker_center[i]).norm() < radius + 0.02)) continue;
+    sum += f.motion[b].velocity;
+    ++count;
+  }
+  if (count == 0) return false;
+  mean = sum / count;
+  return true;
+}
+
+TEST(SurfaceTracking, TwoPeoplePassingShoulderToShoulderKeepTheirOwnVelocities) {
+  // One walks away from the robot at 0.5 m/s, the other at it at 0.9 m/s, 0.52 m apart
+  // side by side: for about half a second around their passing they are at one range and
+  // the scan shows them as one surface. Hospital, holonomic (issue 12): a person walking at
+  // the robot merged so with one walking away, took the other's velocity and read as walking
+  // away for a second, and the robot stopped in their path.
+  for (const Twist& tw : {Twist{{0.0, 0.0}, 0.0}, Twist{{0.3, 0.0}, 0.2}}) {
+    const Walker away{{0.5, -0.3}, 0.25, {0.5, 0.0}};
+    const Walker toward{{3.2, 0.22}, 0.25, {-0.9, 0.0}};
+    const std::vector<Frame> frames = run(room(), {away, toward}, tw.v, tw.w, 3.0, 0.01, 7);
+    int checked = 0;
+    // From 1.2 s: the one walking at the robot is first seen 3.7 m away and its sideways
+    // velocity, seen over 14 returns, takes that long to settle (0.3-0.5 m/s off before).
+    for (std::size_t k = 30; k < frames.size(); ++k) {
+      const Frame& f = frames[k];
+      Vec2 va, vt;
+      if (!walker_beams_velocity(f, 0, away.radius, va) || !walker_beams_velocity(f, 1, toward.radius, vt)) continue;
+      // Each person's returns move with that person: within 0.35 m/s of their velocity.
+      EXPECT_LT((va - f.walker_velocity[0]).norm(), 0.35)
+          << "frame " << k << ": walking away at " << f.walker_velocity[0].transpose() << ", read " << va.transpose();
+      EXPECT_LT((vt - f.walker_velocity[1]).norm(), 0.35)
+          << "frame " << k << ": walking at the robot at " << f.walker_velocity[1].transpose() << ", read "
+          << vt.transpose();
+      ++checked;
+    }
+    EXPECT_GE(checked, 40) << "both people in view";
   }
 }
 
