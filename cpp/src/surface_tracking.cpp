@@ -507,7 +507,10 @@ void SurfaceTracker::track(const PolarScan& scan, const Displacement& step, doub
   pending_noise_ = noise_.scan_variance(scan, next_.surface_of, config_.surface_jump);
   range_noise_ = std::max(config_.range_noise, noise_.std_with(pending_noise_));
   const bool associate = carry && previous_.valid && dt > 0.0;
-  if (associate) draw_prediction(scan, step, dt);
+  if (associate) {
+    draw_prediction(scan, step, dt);
+    split_merged(scan);
+  }
   measure(scan, step, dt, associate);
   next_.valid = true;
   const std::size_t n = scan.size();

@@ -143,6 +143,13 @@ class SurfaceTracker {
   };
   void segment(const PolarScan& scan);
   void draw_prediction(const PolarScan& scan, const Displacement& step, double dt);
+  /// Cuts a surface whose returns match several predicted surfaces (surface_merges.cpp).
+  void split_merged(const PolarScan& scan);
+  /// split_merged's steps: run `from` joins run `into` (adjacent); neighbouring runs of one
+  /// label (by_motion: of surfaces that move alike) join.
+  void join(std::size_t from, std::size_t into);
+  void join_alike(bool by_motion);
+  bool move_alike(long a, long b) const;
   void measure(const PolarScan& scan, const Displacement& step, double dt, bool carry);
   void correct_odometry(const PolarScan& scan);
   /// The previous scan's beam `steps` beams from j along j's surface (as far as it goes).
@@ -158,6 +165,12 @@ class SurfaceTracker {
   std::vector<Vec2> moved_;            // per previous beam: its return moved into the current frame
   std::vector<double> position_;       // per previous beam: its moved return's beam position
   std::vector<char> joined_;           // the current scan's surface adjacency
+  struct Run {
+    long label;                        // the predicted surface its returns match
+    std::size_t first, last, count;    // offsets into the surface; matched returns
+  };
+  std::vector<Run> runs_;              // split_merged's runs of one surface
+  std::vector<TrackedSurface> split_;  // split_merged's output, swapped with next_.surfaces
   std::vector<char> reference_;        // per previous surface: static reference for the correction
   struct Row {
     Eigen::Vector3d j;  // d residual / d (x, y, yaw) of the odometry correction
