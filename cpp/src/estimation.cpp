@@ -24,10 +24,14 @@ void EstimationConfig::validate() const {
 }
 
 Mat2 measurement_covariance(const Vec2& z, const EstimationConfig& c) {
+  return measurement_covariance(z, c.range_noise, c);
+}
+
+Mat2 measurement_covariance(const Vec2& z, double range_noise, const EstimationConfig& c) {
   const double r = z.norm(), b = bearing_of(z);
   Mat2 j;  // d(x, y) / d(r, beta)
   j << std::cos(b), -r * std::sin(b), std::sin(b), r * std::cos(b);
-  const Vec2 var(c.range_noise * c.range_noise, c.bearing_noise * c.bearing_noise);
+  const Vec2 var(range_noise * range_noise, c.bearing_noise * c.bearing_noise);
   const Mat2 m = j * var.asDiagonal() * j.transpose();
   return 0.5 * (m + m.transpose());  // the product is symmetric only up to rounding
 }
@@ -97,9 +101,12 @@ void GapPointFilter::predict(double dt, double omega, const Vec2& a) {
   p_ = 0.5 * (p + p.transpose());
 }
 
-void GapPointFilter::update(const Vec2& z) {
+void GapPointFilter::update(const Vec2& z) { update(z, config_.range_noise); }
+
+void GapPointFilter::update(const Vec2& z, double range_noise) {
   require_input(z.allFinite(), "measured position", "finite", z.transpose());
-  const Mat2 r = measurement_covariance(z, config_);
+  require_input(std::isfinite(range_noise) && range_noise > 0.0, "range noise", "finite and > 0", range_noise);
+  const Mat2 r = measurement_covariance(z, range_noise, config_);
   // H = [I 0]: the gain is computed from this cycle's prior (the authors' code used the
   // previous cycle's gain).
   const Mat2 s = p_.block<2, 2>(0, 0) + r;

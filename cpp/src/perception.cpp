@@ -1,5 +1,6 @@
 #include "dynamic_gap/perception.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -20,7 +21,8 @@ void PerceptionConfig::validate() const {
 }
 
 GapPerception::GapPerception(const PerceptionConfig& config)
-    : config_(config), acceleration_(config.ego_acceleration), surfaces_(config.surfaces) {
+    : config_(config), acceleration_(config.ego_acceleration), surfaces_(config.surfaces),
+      range_noise_(config.estimation.range_noise) {
   config_.validate();
 }
 
@@ -29,6 +31,7 @@ void GapPerception::reset() {
   has_previous_ = false;
   acceleration_.reset();
   surfaces_.reset();
+  range_noise_ = config_.estimation.range_noise;
 }
 
 PerceptionOutput GapPerception::update(const PerceptionInput& in) {
@@ -152,6 +155,10 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
   const double w_mid = 0.5 * (previous_ego_.angular_velocity + ego.angular_velocity);
   const Displacement step = carry ? surface_step(previous_ego_, ego, dt, config_.surfaces) : Displacement{};
   surfaces_.track(scan, step, dt, carry, out.surface_motion);
+  // The gap points' range noise: the configured floor, or what the scans show when more (one
+  // estimate, the surface tracker's, for both kinds of filter; the larger of the two, not
+  // their sum, since both describe the same sensor).
+  const double range_noise = std::max(config_.estimation.range_noise, surfaces_.measured_range_noise());
   if (carry) {
     w.previous.clear();
     for (const Track& t : tracks) w.previous.push_back(t.filter.position());
@@ -170,7 +177,7 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
     const long i = assoc.previous_of_current[j];
     if (i >= 0) {
       Track t = tracks[static_cast<std::size_t>(i)];
-      t.filter.update(current[j]);
+      t.filter.update(current[j], range_noise);
       next.push_back(t);
     } else {
       next.push_back({next_id++, GapPointFilter(current[j], ego.linear_velocity, config_.estimation)});
@@ -212,6 +219,7 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
   surfaces_.commit();
   tracks_.swap(next);  // the successors become the tracks; the old buffer is reused next scan
   next_id_ = next_id;
+  range_noise_ = range_noise;
   has_previous_ = true;
   previous_time_ = time;
   previous_ego_ = ego;

@@ -149,6 +149,7 @@ void SurfaceTracker::reset() {
   next_.surfaces.clear();
   noise_.reset();
   pending_noise_ = RangeNoiseEstimate::kNone;
+  measured_noise_ = 0.0;
   range_noise_ = config_.range_noise;
 }
 
@@ -505,7 +506,8 @@ void SurfaceTracker::track(const PolarScan& scan, const Displacement& step, doub
   segment(scan);
   // The noise the filters assume: the configured floor, or what the scans show when more.
   pending_noise_ = noise_.scan_variance(scan, next_.surface_of, config_.surface_jump);
-  range_noise_ = std::max(config_.range_noise, noise_.std_with(pending_noise_));
+  measured_noise_ = noise_.std_with(pending_noise_);
+  range_noise_ = std::max(config_.range_noise, measured_noise_);
   const bool associate = carry && previous_.valid && dt > 0.0;
   if (associate) draw_prediction(scan, step, dt);
   measure(scan, step, dt, associate);

@@ -18,7 +18,12 @@ void bind_estimation(py::module_& m) {
       .def_readwrite("initial_position_std", &EstimationConfig::initial_position_std)
       .def_readwrite("initial_velocity_std", &EstimationConfig::initial_velocity_std)
       .def("validate", &EstimationConfig::validate);
-  m.def("measurement_covariance", &measurement_covariance, py::arg("measured"), py::arg("config"));
+  m.def("measurement_covariance", py::overload_cast<const Vec2&, const EstimationConfig&>(&measurement_covariance),
+        py::arg("measured"), py::arg("config"));
+  m.def("measurement_covariance",
+        py::overload_cast<const Vec2&, double, const EstimationConfig&>(&measurement_covariance),
+        py::arg("measured"), py::arg("range_noise"), py::arg("config"),
+        "with a range noise (m) instead of config.range_noise");
   m.def("transition", [](double dt, double omega, const Vec2& a) {
           Vec4 u;
           const Mat4 f = transition(dt, omega, a, &u);
@@ -31,7 +36,9 @@ void bind_estimation(py::module_& m) {
            py::arg("ego_velocity"), py::arg("config") = EstimationConfig{})
       .def("predict", &GapPointFilter::predict, py::arg("dt"), py::arg("omega"),
            py::arg("ego_acceleration"))
-      .def("update", &GapPointFilter::update, py::arg("measured"))
+      .def("update", py::overload_cast<const Vec2&>(&GapPointFilter::update), py::arg("measured"))
+      .def("update", py::overload_cast<const Vec2&, double>(&GapPointFilter::update), py::arg("measured"),
+           py::arg("range_noise"), "corrects with a measurement whose range noise is range_noise (m)")
       // Copies, not views: state() and covariance() return references into the filter, and
       // a numpy view of them would change under the caller's feet at the next predict/update.
       .def_property_readonly("state", [](const GapPointFilter& f) { return Vec4(f.state()); })

@@ -45,7 +45,10 @@ void bind_perception(py::module_& m) {
       .def("update", py::overload_cast<const PerceptionInput&>(&GapPerception::update), py::arg("input"))
       .def("reset", &GapPerception::reset)
       .def_property_readonly("config", &GapPerception::config)
-      .def_property_readonly("track_count", &GapPerception::track_count);
+      .def_property_readonly("track_count", &GapPerception::track_count)
+      .def_property_readonly("range_noise", &GapPerception::range_noise,
+                             "the range noise the gap-point filters assumed in the last update (m): "
+                             "config.estimation.range_noise, or the scans' measured noise when larger");
 }
 
 }  // namespace dynamic_gap::python

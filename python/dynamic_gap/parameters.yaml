@@ -67,7 +67,7 @@ core:
   perception.association.max_point_speed: {type: double, default: 3.0, unit: m/s, range: "[0, inf)", run_time: restarts_tracks, description: "fastest a gap point moves (speed gate; 0 = off)"}
   perception.association.gate_margin: {type: double, default: 0.15, unit: m, range: "[0, inf)", run_time: restarts_tracks, description: "measurement slack of the speed gate"}
   perception.estimation.process_noise: {type: double, default: 0.1, unit: m^2/s^3, range: "[0, inf)", run_time: restarts_tracks, description: "EKF white-acceleration spectral density (how fast a point may change velocity)"}
-  perception.estimation.range_noise: {type: double, default: 0.03, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "EKF range measurement std"}
+  perception.estimation.range_noise: {type: double, default: 0.03, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "EKF range measurement std, at least: the noise the scans show (the surface tracker's measurement) is used when larger"}
   perception.estimation.bearing_noise: {type: double, default: 0.012, unit: rad, range: "(0, inf)", run_time: restarts_tracks, description: "EKF bearing measurement std"}
   perception.estimation.initial_position_std: {type: double, default: 0.1, unit: m, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new filter's position"}
   perception.estimation.initial_velocity_std: {type: double, default: 1.0, unit: m/s, range: "(0, inf)", run_time: restarts_tracks, description: "std of a new filter's velocity about the static prior"}

@@ -226,6 +226,27 @@ TEST(GapPointFilter, UpdateByHand) {
   EXPECT_NEAR(f.covariance()(2, 2), 1.0, 1e-14);
 }
 
+TEST(GapPointFilter, UpdateWithAGivenRangeNoiseByHand) {
+  // The scan's range noise replaces the config's: 0.2 m instead of 0.1, so the x gain is
+  // 0.04 / (0.04 + 0.04) = 0.5; the bearing's part (y) is unchanged.
+  EstimationConfig c;
+  c.range_noise = 0.1;
+  c.bearing_noise = 0.02;
+  c.initial_position_std = 0.2;
+  GapPointFilter f({2.0, 0.0}, {0.3, 0.0}, c);
+  f.update({2.5, 0.0}, 0.2);
+  const double ry = 2.5 * 2.5 * 0.02 * 0.02, ky = 0.04 / (0.04 + ry);
+  EXPECT_NEAR(f.position().x(), 2.25, 1e-12);
+  EXPECT_NEAR(f.covariance()(0, 0), 0.02, 1e-14);
+  EXPECT_NEAR(f.covariance()(1, 1), 0.04 * (1.0 - ky), 1e-14);
+  // The config's own value gives update(z) exactly.
+  GapPointFilter a({2.0, 0.0}, {0.3, 0.0}, c), b = a;
+  a.update({2.5, 0.1});
+  b.update({2.5, 0.1}, c.range_noise);
+  EXPECT_EQ(a.state(), b.state());
+  EXPECT_EQ(a.covariance(), b.covariance());
+}
+
 TEST(GapPointFilter, NoiseFreeStaticWorldStaysExact) {
   // A correct prior and the exact model: a static point seen from a robot driving a circle
   // (1 m/s, 1.2 rad/s) keeps world velocity 0 and the measured position, to round-off.
@@ -441,6 +462,14 @@ TEST(GapPointFilter, InvalidInputs) {
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(f.update({nan, 0.0}), InvalidInput);
+  for (double noise : {0.0, -0.03, nan, std::numeric_limits<double>::infinity()}) {
+    try {
+      f.update({1.0, 1.0}, noise);
+      FAIL() << noise;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("range noise must be finite and > 0", 0), 0u) << e.what();
+    }
+  }
   EXPECT_THROW(f.predict(0.04, nan, Vec2::Zero()), InvalidInput);
   EXPECT_THROW(f.predict(0.04, 0.0, Vec2(nan, 0.0)), InvalidInput);
   EXPECT_THROW(GapPointFilter(Vec2(nan, 0.0), Vec2::Zero(), {}), InvalidInput);

@@ -39,6 +39,7 @@ struct Errors {
   double nees = 0.0;           ///< mean of sum_axis (v / sigma_v)^2: 2 for a consistent filter
   std::size_t false_ungaps = 0;  ///< receding ungaps between the (static) wall ends
   std::size_t scans = 0;
+  double assumed = 0.0;        ///< the range noise the gap-point filters assumed, last scan (m)
   /// Share of the estimates at or above `speed` (m/s).
   double share_at_least(double speed) const {
     const auto n = std::count_if(speeds.begin(), speeds.end(), [&](double s) { return s >= speed; });
@@ -82,6 +83,7 @@ Errors run(const PerceptionConfig& config, double noise, const Vec2& v, unsigned
       }
     }
     for (const Ungap& u : out.ungaps) e.false_ungaps += u.receding;
+    e.assumed = perception.range_noise();
   }
   e.nees /= static_cast<double>(counted);
   return e;
@@ -116,4 +118,21 @@ TEST(PerceptionRangeNoise, ANoisierSensorThanConfiguredLeavesWallEndsStatic) {
   }
   EXPECT_LE(default_ungaps, truth_ungaps + truth_ungaps / 4 + 2) << "false receding ungaps, told the truth: "
                                                                  << truth_ungaps;
+}
+
+TEST(PerceptionRangeNoise, GapPointFiltersAssumeTheMeasuredNoiseWithTheConfiguredFloor) {
+  struct Case {
+    double sensor, configured, expected, tolerance;
+  };
+  // A noisier sensor: its noise, as SurfaceTracker measures it (within 15 %, as there). A quieter
+  // one, or the same: the configured value exactly (a floor, not a sum of the two).
+  for (const Case& c : {Case{0.05, 0.03, 0.05, 0.0075}, Case{0.08, 0.03, 0.08, 0.012},
+                        Case{0.01, 0.03, 0.03, 0.0}, Case{0.0, 0.03, 0.03, 0.0},
+                        Case{0.05, 0.08, 0.08, 0.0}}) {
+    PerceptionConfig config;
+    config.estimation.range_noise = c.configured;
+    const Errors e = run(config, c.sensor, Vec2(0.3, 0.0), 0, 4.0);
+    EXPECT_NEAR(e.assumed, c.expected, c.tolerance)
+        << "sensor " << c.sensor << " m, estimation.range_noise " << c.configured;
+  }
 }

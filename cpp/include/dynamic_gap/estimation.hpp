@@ -26,7 +26,10 @@ struct EstimationConfig {
   /// benchmarks/estimation_tuning.py measured, on the demo scene, false receding ungaps per
   /// frame 0.009 (0.1) vs 0.079 (0.5) and moving-edge velocity error 0.073 vs 0.115 m/s.
   double process_noise = 0.1;
-  /// Standard deviation of a range reading (m).
+  /// Standard deviation of a range reading (m): a floor. GapPerception gives the filters the
+  /// range noise the scans show when that is larger (SurfaceTracker's RangeNoiseEstimate, the
+  /// same figure the surface filters assume): told 3 cm by a 5 cm sensor, the filters read the
+  /// extra noise as velocity (static corners above v_min, false ungaps).
   double range_noise = 0.03;
   /// Standard deviation of a bearing (rad): about one beam of a 512-beam scan, since a
   /// gap edge is only known to the beam.
@@ -42,6 +45,8 @@ struct EstimationConfig {
 /// @brief Measurement covariance of a point measured at (range, bearing) with the polar
 ///        noise of the config, mapped to x, y by the polar-to-Cartesian Jacobian.
 Mat2 measurement_covariance(const Vec2& measured, const EstimationConfig& config);
+/// @brief The same with a range noise of `range_noise` (m) instead of the config's.
+Mat2 measurement_covariance(const Vec2& measured, double range_noise, const EstimationConfig& config);
 
 /// @brief Closed-form transition of the rotating-frame model over dt with inputs held.
 ///        Returns F (the exact Jacobian); `input_effect` receives the term due to a_e.
@@ -57,6 +62,9 @@ class GapPointFilter {
   void predict(double dt, double omega, const Vec2& ego_acceleration);
   /// @brief Corrects with a measured position (Joseph form, keeps P symmetric PD).
   void update(const Vec2& measured);
+  /// @brief update() for a scan whose ranges have a standard deviation of `range_noise` (m,
+  ///        finite and > 0) rather than the config's.
+  void update(const Vec2& measured, double range_noise);
 
   const Vec4& state() const { return x_; }
   const Mat4& covariance() const { return p_; }

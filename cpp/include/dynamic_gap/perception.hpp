@@ -77,6 +77,9 @@ class GapPerception {
   /// @brief Number of gap points currently tracked (a return ending two gaps counts once).
   std::size_t track_count() const { return tracks_.size(); }
   const SurfaceTracker& surface_tracker() const { return surfaces_; }
+  /// @brief The range noise the gap-point filters assumed in the last update (m):
+  ///        estimation.range_noise, or the scans' measured noise when that is larger.
+  double range_noise() const { return range_noise_; }
 
  private:
   struct Track {
@@ -95,6 +98,7 @@ class GapPerception {
   EgoMotion previous_ego_;
   std::vector<Track> tracks_;  ///< one per distinct return of the previous scan's gap points
   long next_id_ = 0;
+  double range_noise_;  ///< what the gap-point filters assumed in the last update (m)
   /// Per-scan buffers of commit(), kept so that a scan allocates nothing once warm.
   struct Scratch {
     std::vector<Track> tracks, next;                  ///< the tracks being updated, and their successors

@@ -125,6 +125,10 @@ class SurfaceTracker {
   /// @brief The range noise the last track() assumed (m): config().range_noise, or the scans'
   ///        measured noise when that is larger.
   double range_noise() const { return range_noise_; }
+  /// @brief The scans' measured range noise (m) with the last track()'s scan included, before
+  ///        any floor: 0 until a scan had enough surface returns to measure (never with
+  ///        tracking off). GapPerception's gap-point filters take it with their own floor.
+  double measured_range_noise() const { return measured_noise_; }
 
  private:
   /// What one scan leaves for the next.
@@ -167,6 +171,7 @@ class SurfaceTracker {
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();  // odometry error of the step: x, y (m), yaw (rad)
   RangeNoiseEstimate noise_;           // the scans' measured range noise
   double pending_noise_ = RangeNoiseEstimate::kNone;  // the last track()'s scan, until commit()
+  double measured_noise_ = 0.0;        // noise_ with the last track()'s scan (m)
   double range_noise_;                 // what the filters assume this scan (m)
 };
 
