@@ -46,6 +46,8 @@ void bind_perception(py::module_& m) {
       .def("reset", &GapPerception::reset)
       .def_property_readonly("config", &GapPerception::config)
       .def_property_readonly("track_count", &GapPerception::track_count)
+      .def_property_readonly("surface_tracker", &GapPerception::surface_tracker,
+                             py::return_value_policy::reference_internal)
       .def_property_readonly("range_noise", &GapPerception::range_noise,
                              "the range noise the gap-point filters assumed in the last update (m): "
                              "config.estimation.range_noise, or the scans' measured noise when larger");

@@ -139,6 +139,19 @@ def test_static_world_velocity_std_shrinks_and_stays_positive():
     assert 0.0 < last < 0.5 * first
 
 
+def test_gap_point_filters_take_the_measured_range_noise_above_the_configured_floor():
+    # mirrors PerceptionRangeNoise.GapPointFiltersAssumeTheMeasuredNoiseWithTheConfiguredFloor
+    scene = Scene(walls=corner_room(), twist=Twist(0.3, 0.0, 0.0))
+    perception = dg.GapPerception(dg.PerceptionConfig())
+    assert perception.range_noise == pytest.approx(0.03)  # before any scan: the configured value
+    for noise, expected, tol in ((0.05, 0.05, 0.0075), (0.01, 0.03, 0.0)):
+        perception = dg.GapPerception(dg.PerceptionConfig())
+        for frame in scene.simulate(FULL, 2.0, RATE, noise, 0):
+            assert perception.update(dg.PerceptionInput(frame.scan, frame.ego, frame.time)).status == dg.Status.OK
+        assert perception.range_noise == pytest.approx(expected, abs=tol)
+        assert perception.range_noise == pytest.approx(max(0.03, perception.surface_tracker.measured_range_noise))
+
+
 # --- moving disc --------------------------------------------------------------------------
 
 DISC_CASES = {
