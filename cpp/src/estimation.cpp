@@ -105,7 +105,8 @@ void GapPointFilter::update(const Vec2& z) { update(z, config_.range_noise); }
 
 void GapPointFilter::update(const Vec2& z, double range_noise) {
   require_input(z.allFinite(), "measured position", "finite", z.transpose());
-  require_input(std::isfinite(range_noise) && range_noise > 0.0, "range noise", "finite and > 0", range_noise);
+  require_input(std::isfinite(range_noise) && range_noise > 0.0, "range noise", "finite and > 0",
+                range_noise);
   const Mat2 r = measurement_covariance(z, range_noise, config_);
   // H = [I 0]: the gain is computed from this cycle's prior (the authors' code used the
   // previous cycle's gain).

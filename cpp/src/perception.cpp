@@ -158,7 +158,8 @@ void GapPerception::commit(const EgoMotion& ego, double time, double dt, Percept
   // The gap points' range noise: the configured floor, or what the scans show when more (one
   // estimate, the surface tracker's, for both kinds of filter; the larger of the two, not
   // their sum, since both describe the same sensor).
-  const double range_noise = std::max(config_.estimation.range_noise, surfaces_.measured_range_noise());
+  const double range_noise =
+      std::max(config_.estimation.range_noise, surfaces_.measured_range_noise());
   if (carry) {
     w.previous.clear();
     for (const Track& t : tracks) w.previous.push_back(t.filter.position());

@@ -18,7 +18,8 @@ void bind_estimation(py::module_& m) {
       .def_readwrite("initial_position_std", &EstimationConfig::initial_position_std)
       .def_readwrite("initial_velocity_std", &EstimationConfig::initial_velocity_std)
       .def("validate", &EstimationConfig::validate);
-  m.def("measurement_covariance", py::overload_cast<const Vec2&, const EstimationConfig&>(&measurement_covariance),
+  m.def("measurement_covariance",
+        py::overload_cast<const Vec2&, const EstimationConfig&>(&measurement_covariance),
         py::arg("measured"), py::arg("config"));
   m.def("measurement_covariance",
         py::overload_cast<const Vec2&, double, const EstimationConfig&>(&measurement_covariance),
@@ -37,8 +38,9 @@ void bind_estimation(py::module_& m) {
       .def("predict", &GapPointFilter::predict, py::arg("dt"), py::arg("omega"),
            py::arg("ego_acceleration"))
       .def("update", py::overload_cast<const Vec2&>(&GapPointFilter::update), py::arg("measured"))
-      .def("update", py::overload_cast<const Vec2&, double>(&GapPointFilter::update), py::arg("measured"),
-           py::arg("range_noise"), "corrects with a measurement whose range noise is range_noise (m)")
+      .def("update", py::overload_cast<const Vec2&, double>(&GapPointFilter::update),
+           py::arg("measured"), py::arg("range_noise"),
+           "corrects with a measurement whose range noise is range_noise (m)")
       // Copies, not views: state() and covariance() return references into the filter, and
       // a numpy view of them would change under the caller's feet at the next predict/update.
       .def_property_readonly("state", [](const GapPointFilter& f) { return Vec4(f.state()); })

@@ -49,8 +49,9 @@ void bind_perception(py::module_& m) {
       .def_property_readonly("surface_tracker", &GapPerception::surface_tracker,
                              py::return_value_policy::reference_internal)
       .def_property_readonly("range_noise", &GapPerception::range_noise,
-                             "the range noise the gap-point filters assumed in the last update (m): "
-                             "config.estimation.range_noise, or the scans' measured noise when larger");
+                             "the range noise the gap-point filters assumed in the last update "
+                             "(m): config.estimation.range_noise, or the scans' measured noise "
+                             "when larger");
 }
 
 }  // namespace dynamic_gap::python

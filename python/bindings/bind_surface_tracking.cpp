@@ -66,8 +66,8 @@ void bind_surface_tracking(py::module_& m) {
                              "the range noise the last track() assumed (m): config.range_noise, or the "
                              "scans' measured noise when larger")
       .def_property_readonly("measured_range_noise", &SurfaceTracker::measured_range_noise,
-                             "the scans' measured range noise with the last track()'s scan (m), no floor; "
-                             "0 before any scan could be measured");
+                             "the scans' measured range noise with the last track()'s scan (m), "
+                             "no floor; 0 before any scan could be measured");
 }
 
 }  // namespace dynamic_gap::python

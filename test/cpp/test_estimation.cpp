@@ -467,7 +467,8 @@ TEST(GapPointFilter, InvalidInputs) {
       f.update({1.0, 1.0}, noise);
       FAIL() << noise;
     } catch (const InvalidInput& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("range noise must be finite and > 0", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("range noise must be finite and > 0", 0), 0u)
+          << e.what();
     }
   }
   EXPECT_THROW(f.predict(0.04, nan, Vec2::Zero()), InvalidInput);

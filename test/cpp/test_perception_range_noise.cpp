@@ -42,7 +42,8 @@ struct Errors {
   double assumed = 0.0;        ///< the range noise the gap-point filters assumed, last scan (m)
   /// Share of the estimates at or above `speed` (m/s).
   double share_at_least(double speed) const {
-    const auto n = std::count_if(speeds.begin(), speeds.end(), [&](double s) { return s >= speed; });
+    const auto n =
+        std::count_if(speeds.begin(), speeds.end(), [&](double s) { return s >= speed; });
     return static_cast<double>(n) / static_cast<double>(speeds.size());
   }
 };
@@ -108,7 +109,8 @@ TEST(PerceptionRangeNoise, ANoisierSensorThanConfiguredLeavesWallEndsStatic) {
     for (unsigned seed = 0; seed < 3; ++seed) {
       const Errors truth = run(told(0.05), 0.05, v, seed);
       const Errors defaults = run(PerceptionConfig{}, 0.05, v, seed);
-      ASSERT_GE(defaults.speeds.size(), 7 * defaults.scans) << "the eight wall ends, nearly every scan";
+      ASSERT_GE(defaults.speeds.size(), 7 * defaults.scans)
+          << "the eight wall ends, nearly every scan";
       EXPECT_LE(defaults.share_at_least(0.1), truth.share_at_least(0.1) + 0.05)
           << "v " << v.x() << " seed " << seed << ": share of estimates >= 0.1 m/s, told the truth "
           << truth.share_at_least(0.1);
@@ -116,8 +118,8 @@ TEST(PerceptionRangeNoise, ANoisierSensorThanConfiguredLeavesWallEndsStatic) {
       default_ungaps += defaults.false_ungaps;
     }
   }
-  EXPECT_LE(default_ungaps, truth_ungaps + truth_ungaps / 4 + 2) << "false receding ungaps, told the truth: "
-                                                                 << truth_ungaps;
+  EXPECT_LE(default_ungaps, truth_ungaps + truth_ungaps / 4 + 2)
+      << "false receding ungaps, told the truth: " << truth_ungaps;
 }
 
 TEST(PerceptionRangeNoise, GapPointFiltersAssumeTheMeasuredNoiseWithTheConfiguredFloor) {

@@ -46,7 +46,8 @@ struct EstimationConfig {
 ///        noise of the config, mapped to x, y by the polar-to-Cartesian Jacobian.
 Mat2 measurement_covariance(const Vec2& measured, const EstimationConfig& config);
 /// @brief The same with a range noise of `range_noise` (m) instead of the config's.
-Mat2 measurement_covariance(const Vec2& measured, double range_noise, const EstimationConfig& config);
+Mat2 measurement_covariance(const Vec2& measured, double range_noise,
+                            const EstimationConfig& config);
 
 /// @brief Closed-form transition of the rotating-frame model over dt with inputs held.
 ///        Returns F (the exact Jacobian); `input_effect` receives the term due to a_e.
