@@ -244,6 +244,7 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
   position_.resize(m);
   const double middle = 0.5 * static_cast<double>(n > 0 ? n - 1 : 0) * scan.angle_increment();
   const Mat2 turn = rotation(-step.rotation);
+  const double inverse_increment = 1.0 / scan.angle_increment();
   for (std::size_t j = 0; j < m; ++j) {
     const long s = p.surface_of[j];
     if (s < 0) continue;
@@ -254,7 +255,9 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
     // below 0 or above n - 1 alike (a mirrored scene gives the mirrored prediction).
     const double offset =
         wrap_angle(fast_atan2(moved_[j].y(), moved_[j].x()) - scan.angle_min() - middle) + middle;
-    position_[j] = offset / scan.angle_increment();
+    // A product, not a quotient: the positions only pick the beams to test (widened by a
+    // hundredth of a beam), and the division per return was a tenth of this function.
+    position_[j] = offset * inverse_increment;
   }
   const double span = 2.0 * kPi / scan.angle_increment();  // beams all round
   const long count = static_cast<long>(n);
@@ -275,10 +278,17 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
     // not from the segment itself: with 1 cm range noise on returns 2.5 cm apart the
     // segment's own direction is mostly noise, and it is correlated with the noise of the
     // returns the prediction is drawn from, which biased a still wall to 0.15 m/s along itself.
-    const Vec2 chord = moved_[along_surface(k, 3)] - moved_[along_surface(j, -3)];
-    const double length = chord.norm();
-    if (!(length > 0.0)) continue;
-    const Vec2 normal(-chord.y() / length, chord.x() / length);
+    // Made when the segment first is the nearest in a beam (its square root and divisions
+    // were a fifth of this function, and a segment crossing no beam needs none).
+    Vec2 normal = Vec2::Zero();
+    bool has_normal = false;
+    auto make_normal = [&]() {
+      const Vec2 chord = moved_[along_surface(k, 3)] - moved_[along_surface(j, -3)];
+      const double length = chord.norm();
+      if (!(length > 0.0)) return false;  // no direction: the segment predicts nothing
+      normal = Vec2(-chord.y() / length, chord.x() / length);
+      return has_normal = true;
+    };
     double lo = std::min(position_[j], position_[k]);
     double hi = std::max(position_[j], position_[k]);
     if (scan.full_circle() && hi - lo > 0.5 * span) {  // the short way round crosses the origin
@@ -308,7 +318,9 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
       const double range = cross(a, ab) / denominator;
       if (along < -1e-9 || along > 1.0 + 1e-9 || !(range > 0.0)) continue;
       Predicted& z = predicted_[static_cast<std::size_t>(beam)];
-      if (range < z.range) z = Predicted{range, normal, s};
+      if (!(range < z.range)) continue;
+      if (!has_normal && !make_normal()) break;
+      z = Predicted{range, normal, s};
     }
   }
 }
@@ -356,30 +368,12 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
   const double variance = 2.0 * range_noise_ * range_noise_;
   const Eigen::Vector3d prior(1.0 / (kOdometryStd * kOdometryStd), 1.0 / (kOdometryStd * kOdometryStd),
                               1.0 / (kOdometryYawStd * kOdometryYawStd));
-  // The matched reference returns once: their Jacobian row and residual.
-  std::vector<Row>& rows = rows_;
-  rows.reserve(n);
-  rows.clear();
-  for (std::size_t b = 0; b < n; ++b) {
-    const Predicted& z = predicted_[b];
-    if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
-    if (!reference[static_cast<std::size_t>(z.surface)]) continue;
-    const Vec2 q = z.range * scan.axis(b);
-    rows.push_back({Eigen::Vector3d(z.normal.x(), z.normal.y(), cross(q, z.normal)),
-                    z.normal.dot(scan.point(b) - q)});
-  }
-  const double inverse_spread = 1.0 / spread;
-  for (int pass = 0; pass < 2; ++pass) {
-    // The six entries of the symmetric normal matrix, summed by hand (Eigen's rank update of a
-    // 3 x 3 was a quarter of this stage's time).
+  // The six entries of the symmetric normal matrix and the gradient, summed by hand (Eigen's
+  // rank update of a 3 x 3 was a quarter of this stage's time).
+  struct Sums {
     double xx = 0.0, xy = 0.0, xt = 0.0, yy = 0.0, yt = 0.0, tt = 0.0;
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    for (const Row& row : rows) {
-      double w = 1.0;  // least squares, then Cauchy weights about that solution
-      if (pass > 0) {
-        const double r = (row.e - row.j.dot(correction_)) * inverse_spread;
-        w = 1.0 / (1.0 + r * r);
-      }
+    void add(const Row& row, double w) {
       const double jx = w * row.j.x(), jy = w * row.j.y(), jt = w * row.j.z();
       xx += jx * row.j.x();
       xy += jx * row.j.y();
@@ -389,11 +383,37 @@ void SurfaceTracker::correct_odometry(const PolarScan& scan) {
       tt += jt * row.j.z();
       g += row.e * Eigen::Vector3d(jx, jy, jt);
     }
+  };
+  const auto solve = [&](const Sums& sums) {
     Eigen::Matrix3d h;
-    h << xx, xy, xt, xy, yy, yt, xt, yt, tt;
+    h << sums.xx, sums.xy, sums.xt, sums.xy, sums.yy, sums.yt, sums.xt, sums.yt, sums.tt;
     h += variance * Eigen::Matrix3d(prior.asDiagonal());
-    correction_ = h.ldlt().solve(g);
+    correction_ = h.ldlt().solve(sums.g);
+  };
+  // The matched reference returns once: their Jacobian row and residual, summed for the least
+  // squares as they are found (a pass of its own over the rows was a fifth of this function).
+  std::vector<Row>& rows = rows_;
+  rows.reserve(n);
+  rows.clear();
+  Sums least_squares;
+  for (std::size_t b = 0; b < n; ++b) {
+    const Predicted& z = predicted_[b];
+    if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+    if (!reference[static_cast<std::size_t>(z.surface)]) continue;
+    const Vec2 q = z.range * scan.axis(b);
+    rows.push_back({Eigen::Vector3d(z.normal.x(), z.normal.y(), cross(q, z.normal)),
+                    z.normal.dot(scan.point(b) - q)});
+    least_squares.add(rows.back(), 1.0);
   }
+  solve(least_squares);
+  // Then Cauchy weights about that solution.
+  const double inverse_spread = 1.0 / spread;
+  Sums weighted;
+  for (const Row& row : rows) {
+    const double r = (row.e - row.j.dot(correction_)) * inverse_spread;
+    weighted.add(row, 1.0 / (1.0 + r * r));
+  }
+  solve(weighted);
 }
 
 double SurfaceTracker::residual(const PolarScan& scan, std::size_t b) const {
@@ -461,23 +481,32 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
       Vec2 correction = Vec2::Zero();  // velocity beyond the prediction (m/s)
       Mat2 covariance = predicted_covariance;
       const double spread = 3.0 * std::sqrt(residual_variance);
+      // The matched returns' residuals are computed once, in the first pass, and the second
+      // reads them back (computing them again for the reweighting was a fifth of measure()).
+      std::vector<Match>& matches = matches_;
+      matches.reserve(n);  // as the states: no growth in steady state
+      matches.clear();
       for (int pass = 0; pass < 2; ++pass) {
         Mat2 h = Mat2::Zero();
         Vec2 g = Vec2::Zero();
-        std::size_t used = 0;
-        for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) {
-          const Predicted& z = predicted_[b];
-          if (z.surface != source || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
-          const double e = residual(scan, b);
-          double w = 1.0;
-          if (pass == 1) {
-            const double r = (e - z.normal.dot(correction) * dt) / spread;
-            w = 1.0 / (1.0 + r * r);
+        auto add = [&](const Vec2& normal, double e, double w) {
+          h += w * normal * normal.transpose();
+          g += w * e * normal;
+        };
+        if (pass == 0) {  // least squares
+          for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) {
+            const Predicted& z = predicted_[b];
+            if (z.surface != source || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+            matches.push_back({z.normal, residual(scan, b)});
+            add(z.normal, matches.back().e, 1.0);
           }
-          h += w * z.normal * z.normal.transpose();
-          g += w * e * z.normal;
-          ++used;
+        } else {
+          for (const Match& match : matches) {
+            const double r = (match.e - match.normal.dot(correction) * dt) / spread;
+            add(match.normal, match.e, 1.0 / (1.0 + r * r));
+          }
         }
+        const std::size_t used = matches.size();
         observed_only(h, g);
         const double independent =
             std::min(1.0, static_cast<double>(config_.max_independent_beams) / static_cast<double>(used));

@@ -164,6 +164,11 @@ class SurfaceTracker {
     double e;           // residual (m)
   };
   std::vector<Row> rows_;              // the correction's matched reference returns
+  struct Match {
+    Vec2 normal;  // of the predicted segment in the return's beam
+    double e;     // residual(): beyond the prediction, less the odometry correction (m)
+  };
+  std::vector<Match> matches_;         // one surface's returns matched to its source, in beam order
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();  // odometry error of the step: x, y (m), yaw (rad)
   RangeNoiseEstimate noise_;           // the scans' measured range noise
   double pending_noise_ = RangeNoiseEstimate::kNone;  // the last track()'s scan, until commit()
