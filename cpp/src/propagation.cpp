@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 
+#include "dynamic_gap/accurate_atan2.hpp"
 #include "dynamic_gap/assignment.hpp"
 #include "dynamic_gap/errors.hpp"
 
@@ -82,7 +83,9 @@ class Points {
     position[id] = at(id, t);
     if (!same_bits(position[id], w.atan2_input[id])) {
       w.atan2_input[id] = position[id];
-      w.atan2_output[id] = bearing_of(position[id]);
+      // Within 1e-15 rad of std::atan2 at a third of its cost; every bearing this stage
+      // compares (t = 0 included) comes from it.
+      w.atan2_output[id] = accurate_atan2(position[id].y(), position[id].x());
     }
     bearing[id] = w.atan2_output[id];
   }

@@ -160,10 +160,16 @@ TEST(PropagationWorkspace, ReusedWorkspaceGivesTheFreshResult) {
       }
     }
   }
-  // What the implementation before the workspace (commit 143b3d2) gave on these scenes.
-  EXPECT_EQ(segments, 9479u);
-  EXPECT_EQ(closed, 4022u);
-  EXPECT_NEAR(starts, 12532.512097168, 1e-6);
+  // What the implementation before the workspace (commit 143b3d2) gave on these scenes, with
+  // the bearings of accurate_atan2 instead of std::atan2 (issue 14; 9479, 4022 and
+  // 12532.512097168 with std::atan2). The tubes of 46 of the 400 scenes differ, and in each
+  // the first difference is the order of a shared point's two copies, which lie an ulp apart
+  // (gap_point_at rebuilds the position from its range and bearing): the two functions'
+  // bearings of them differ in the last bit, which orders them (equal bearings put the Left
+  // point first), and the tubes follow the other order from there on.
+  EXPECT_EQ(segments, 9490u);
+  EXPECT_EQ(closed, 4027u);
+  EXPECT_NEAR(starts, 12539.487780761716, 1e-6);
 }
 
 TEST(PropagationWorkspace, EmptyInputEmptiesTheTubes) {
