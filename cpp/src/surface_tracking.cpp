@@ -244,7 +244,6 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
   position_.resize(m);
   const double middle = 0.5 * static_cast<double>(n > 0 ? n - 1 : 0) * scan.angle_increment();
   const Mat2 turn = rotation(-step.rotation);
-  const double inverse_increment = 1.0 / scan.angle_increment();
   for (std::size_t j = 0; j < m; ++j) {
     const long s = p.surface_of[j];
     if (s < 0) continue;
@@ -255,9 +254,7 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
     // below 0 or above n - 1 alike (a mirrored scene gives the mirrored prediction).
     const double offset =
         wrap_angle(fast_atan2(moved_[j].y(), moved_[j].x()) - scan.angle_min() - middle) + middle;
-    // A product, not a quotient: the positions only pick the beams to test (widened by a
-    // hundredth of a beam), and the division per return was a tenth of this function.
-    position_[j] = offset * inverse_increment;
+    position_[j] = offset / scan.angle_increment();
   }
   const double span = 2.0 * kPi / scan.angle_increment();  // beams all round
   const long count = static_cast<long>(n);
@@ -278,17 +275,10 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
     // not from the segment itself: with 1 cm range noise on returns 2.5 cm apart the
     // segment's own direction is mostly noise, and it is correlated with the noise of the
     // returns the prediction is drawn from, which biased a still wall to 0.15 m/s along itself.
-    // Made when the segment first is the nearest in a beam (its square root and divisions
-    // were a fifth of this function, and a segment crossing no beam needs none).
-    Vec2 normal = Vec2::Zero();
-    bool has_normal = false;
-    auto make_normal = [&]() {
-      const Vec2 chord = moved_[along_surface(k, 3)] - moved_[along_surface(j, -3)];
-      const double length = chord.norm();
-      if (!(length > 0.0)) return false;  // no direction: the segment predicts nothing
-      normal = Vec2(-chord.y() / length, chord.x() / length);
-      return has_normal = true;
-    };
+    const Vec2 chord = moved_[along_surface(k, 3)] - moved_[along_surface(j, -3)];
+    const double length = chord.norm();
+    if (!(length > 0.0)) continue;
+    const Vec2 normal(-chord.y() / length, chord.x() / length);
     double lo = std::min(position_[j], position_[k]);
     double hi = std::max(position_[j], position_[k]);
     if (scan.full_circle() && hi - lo > 0.5 * span) {  // the short way round crosses the origin
@@ -318,9 +308,7 @@ void SurfaceTracker::draw_prediction(const PolarScan& scan, const Displacement& 
       const double range = cross(a, ab) / denominator;
       if (along < -1e-9 || along > 1.0 + 1e-9 || !(range > 0.0)) continue;
       Predicted& z = predicted_[static_cast<std::size_t>(beam)];
-      if (!(range < z.range)) continue;
-      if (!has_normal && !make_normal()) break;
-      z = Predicted{range, normal, s};
+      if (range < z.range) z = Predicted{range, normal, s};
     }
   }
 }
