@@ -484,7 +484,9 @@ void SurfaceTracker::measure(const PolarScan& scan, const Displacement& step, do
         if (pass == 0) {  // least squares
           for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = after(b, n)) {
             const Predicted& z = predicted_[b];
-            if (z.surface != source || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
+            if (z.surface != source || !(std::abs(scan.range(b) - z.range) < config_.gate)) {
+              continue;
+            }
             matches.push_back({z.normal, residual(scan, b)});
             add(z.normal, matches.back().e, 1.0);
           }
