@@ -1,9 +1,9 @@
 // Range noise from the scans themselves (see range_noise.hpp).
 #include "dynamic_gap/range_noise.hpp"
 
-#include <algorithm>
 #include <cmath>
 
+#include "dynamic_gap/order_statistic.hpp"
 #include "dynamic_gap/scan_surfaces.hpp"
 
 namespace dynamic_gap {
@@ -23,9 +23,9 @@ double RangeNoiseEstimate::scan_variance(const PolarScan& scan, const std::vecto
     samples_.push_back(std::abs(a - 2.0 * b + c));
   }
   if (samples_.size() < kMinimumSamples) return kNone;
-  const auto middle = samples_.begin() + static_cast<std::ptrdiff_t>(samples_.size() / 2);
-  std::nth_element(samples_.begin(), middle, samples_.end());
-  const double sigma = 1.4826 * *middle / std::sqrt(6.0);
+  scratch_.reserve(n);  // as samples_
+  const double median = kth_smallest(samples_, samples_.size() / 2, scratch_);
+  const double sigma = 1.4826 * median / std::sqrt(6.0);
   return sigma * sigma;
 }
 

@@ -50,6 +50,7 @@ class RangeNoiseEstimate {
  private:
   double blended(double variance) const;
   std::vector<double> samples_;  ///< |second differences| of the latest scan (reused)
+  std::vector<double> scratch_;  ///< kth_smallest's buffer (reused)
   double variance_ = 0.0;
   bool measured_ = false;
 };
