@@ -1,8 +1,9 @@
 /// @file order_statistic.hpp
 /// @brief The k-th smallest of an array of doubles, by a quickselect whose partition has no
 ///        data-dependent branch: the range-noise estimate takes the median of a few hundred
-///        second differences every scan, and std::nth_element (whose comparisons mispredict
-///        about every other time on such data) was about 4.5 us of the scan stage (issue 14).
+///        second differences every scan, and std::nth_element, whose comparisons mispredict
+///        about every other time on such data, takes 4.5 us for 420 values on the 2-core
+///        machine against 1.35 us for this one (issue 14).
 #pragma once
 
 #include <algorithm>
