@@ -15,7 +15,9 @@ and a stop) and two-phase (36 first directions, held 0.5/1/1.5 s, then 18 second
 driven within the robot's speed and acceleration limits (holonomic point model). None from
 every lead is the physical bound; some from a lead the planner had is a planning failure.
 The summary groups the contacts by agent and time (2 s bins): a cluster is one encounter of
-the scenario that many start/goal pairs share.
+the scenario that many start/goal pairs share; it also gives how far the constant-velocity
+prediction of the agents near the robot, from their tracked surfaces, is from the truth 1 s
+and 2 s later over these trials (what turning people cost the planner's model).
 """
 
 import argparse
@@ -34,6 +36,8 @@ from dynamic_gap.trial import make_simulator, run_trial, trial_config
 STEP = 0.05
 AFTER = 2.0
 LEADS = (0.5, 1.0, 1.5, 2.0)
+#: How far ahead the constant-velocity prediction of the agents near the robot is checked (s).
+PREDICTION_TIMES = (1.0, 2.0)
 
 
 def escape_family(v_max: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -120,6 +124,7 @@ def trace(spec: tuple) -> tuple[tuple, dict | None]:
             errors.append(float(np.linalg.norm(velocity - to_body @ velocities[agent])))
     times = np.array([f[0] for f in frames])
     paths = np.array([f[4] for f in frames])
+    prediction = prediction_errors(frames, times, radii)
 
     def agents_at(t):
         i = min(max(int(np.searchsorted(times, t)) - 1, 0), len(times) - 2)
@@ -136,7 +141,32 @@ def trace(spec: tuple) -> tuple[tuple, dict | None]:
                                             radii, walls[:, 0, :], walls[:, 1, :],
                                             scenario.robot.max_linear_velocity, scenario.robot.max_linear_acceleration)
     return spec, dict(contact=round(contact, 1), agent=agent, seen=len(errors),
-                      velocity_error=round(float(np.median(errors)), 2) if errors else None, escapes=avoidable)
+                      velocity_error=round(float(np.median(errors)), 2) if errors else None, escapes=avoidable,
+                      prediction=prediction)
+
+
+def prediction_errors(frames, times, radii, near: float = 3.0) -> dict:
+    """Over the whole trial: for each agent within `near` m whose tracked surface is found, how
+    far the constant-velocity prediction from that surface's velocity is from where the agent
+    truly is PREDICTION_TIMES s later (m)."""
+    out = {h: [] for h in PREDICTION_TIMES}
+    for time, pos, yaw, _, positions, _, _, surfaces in frames:
+        if not surfaces:
+            continue
+        c, s = math.cos(yaw), math.sin(yaw)
+        to_world = np.array([[c, -s], [s, c]])
+        for i, a in enumerate(positions):
+            if np.linalg.norm(a - pos) > near:
+                continue
+            centre = to_world.T @ (a - pos)
+            centroid, velocity = min(surfaces, key=lambda f: np.linalg.norm(f[0] - centre))
+            if np.linalg.norm(centroid - centre) >= radii[i] + 0.1:
+                continue
+            for h in PREDICTION_TIMES:
+                j = int(np.searchsorted(times, time + h - 1e-6))
+                if j < len(frames):
+                    out[h].append(float(np.linalg.norm(a + to_world @ velocity * h - frames[j][4][i])))
+    return out
 
 
 def main(argv: list[str]) -> int:
@@ -154,7 +184,8 @@ def main(argv: list[str]) -> int:
     classes = []
     with Pool(args.workers) as pool:
         for spec, info in pool.imap(trace, specs):
-            print(f"start {spec[3]} goal {spec[4]} seed {spec[5]}: {info}", flush=True)
+            shown = {k: v for k, v in info.items() if k != "prediction"} if info else info
+            print(f"start {spec[3]} goal {spec[4]} seed {spec[5]}: {shown}", flush=True)
             if info:
                 classes.append(info)
     print(f"\n{len(classes)} of {len(specs)} failures reproduced")
@@ -168,6 +199,11 @@ def main(argv: list[str]) -> int:
     if errs:
         print(f"median velocity error of the agent that hit, over the 2 s before: {np.median(errs):.2f} m/s "
               f"(per trial, median of medians; max {max(errs):.2f})")
+    for h in PREDICTION_TIMES:
+        e = np.concatenate([np.asarray(c["prediction"][h]) for c in classes]) if classes else np.zeros(0)
+        if len(e):
+            print(f"constant-velocity prediction of agents within 3 m, {h:.0f} s ahead (these trials): "
+                  f"median error {np.median(e):.2f} m, 90th percentile {np.percentile(e, 90):.2f} m ({len(e)} cases)")
     return 0
 
 
