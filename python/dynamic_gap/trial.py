@@ -22,7 +22,7 @@ from dynamic_gap.metrics import TrialMetrics, TrialRecorder
 from dynamic_gap.modes import planner_config
 from dynamic_gap.parameter_overrides import apply_overrides
 from dynamic_gap.scenarios import Scenario
-from dynamic_gap.scenarios.global_path import PathFollower
+from dynamic_gap.scenarios.global_path import ReplanningFollower
 
 if TYPE_CHECKING:
     from dynamic_gap.sim import Observation
@@ -117,7 +117,7 @@ def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: st
     dynamic_gap.sim.sensors profile."""
     config = trial_config(scenario, planner, robot, overrides, sensor=sensor)
     sim = make_simulator(scenario, start, robot, config, seed, agent_model, sensor)
-    follower = PathFollower(scenario.global_path(start, goal))
+    follower = ReplanningFollower(scenario.global_path(start, goal), lambda x, y: scenario.path_from((x, y), goal))
     limit = scenario.time_limit if time_limit is None else time_limit
     dt = 1.0 / rate
     plan = Planner(config)
@@ -129,7 +129,7 @@ def run_trial(scenario: Scenario, start: int, goal: int, planner: str, robot: st
     steps = int(math.floor(limit * rate + 1e-9))
     for _ in range(steps + 1):
         x, y, yaw = obs.pose
-        path = follower.remaining(x, y, yaw)
+        path = follower.remaining(x, y, yaw, obs.time)
         t0 = wallclock.perf_counter()
         out = plan.update(PlannerInput(obs.scan, obs.odom_twist, obs.odom_pose, path, obs.time))
         elapsed = wallclock.perf_counter() - t0

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 from dynamic_gap.scenarios import CANONICAL, ENVIRONMENTS, MAX_SPEED, ScenarioError, list_scenarios, load_scenario
-from dynamic_gap.scenarios.global_path import Geometry, PathFollower, astar, make_grid, plan_path
+from dynamic_gap.scenarios.global_path import Geometry, PathFollower, ReplanningFollower, astar, make_grid, plan_path
 
 
 def test_every_paper_scenario_is_shipped():
@@ -114,3 +114,52 @@ def test_follower_gives_the_remaining_path_in_the_robot_frame():
     # never moves backwards along the path
     body2 = f.remaining(1.0, 0.0, 0.0)
     assert len(body2) == 31
+
+
+def _room_with_a_door():
+    """A 10 x 6 m map cut at x = 5 by a wall with a 1 m door (y from 4.5 to 5.5)."""
+    boundary = np.array([[0, 0], [10, 0], [10, 6], [0, 6]], float)
+    segments = np.vstack([np.hstack([boundary, np.roll(boundary, -1, axis=0)]),
+                          [[5, 0, 5, 4.5]], [[5, 5.5, 5, 6]]])
+    return Geometry(segments, [], boundary)
+
+
+def test_replanning_follower_plans_again_once_the_robot_left_the_path():
+    # The path runs along y = 1 on the left of the wall; the robot stands 3 m off it, beyond the
+    # wall's door. The rest of the old path lies behind the wall: a new one must lead through
+    # the door, within the robot radius' clearance of nothing.
+    geo = _room_with_a_door()
+    goal = np.array([4.0, 1.0])
+    path = plan_path(geo, (1.0, 1.0), goal, 0.2, (0, 0), (10, 6))
+    calls = []
+
+    def plan(x, y):
+        calls.append((x, y))
+        return plan_path(geo, (x, y), goal, 0.2, (0, 0), (10, 6))
+
+    f = ReplanningFollower(path, plan, period=1.0, deviation=1.0)
+    f.remaining(1.0, 1.0, 0.0, 0.0)
+    assert calls == [] and f.replans == 0  # on the path: the old one stays
+    body = f.remaining(7.0, 2.0, 0.0, 1.0)  # in the right room
+    assert calls == [(7.0, 2.0)] and f.replans == 1
+    world = body + [7.0, 2.0]  # yaw 0: the robot frame is the world's, shifted
+    assert np.linalg.norm(world[0] - [7.0, 2.0]) < 0.15
+    assert np.linalg.norm(world[-1] - goal) < 1e-9
+    through = world[np.abs(world[:, 0] - 5.0) < 0.05]
+    assert len(through) and np.all((through[:, 1] > 4.5) & (through[:, 1] < 5.5))  # by the door
+    assert np.all(geo.clearance(world) > 0.2 - 1e-9)
+
+
+def test_replanning_follower_replans_at_most_once_a_period_and_keeps_a_path_when_none_is_found():
+    geo = _room_with_a_door()
+    path = plan_path(geo, (1.0, 1.0), (4.0, 1.0), 0.2, (0, 0), (10, 6))
+    calls = []
+    f = ReplanningFollower(path, lambda x, y: calls.append((x, y)), period=1.0, deviation=1.0)
+    for t in (0.0, 0.3, 0.6, 0.9):
+        body = f.remaining(7.0, 2.0, 0.0, t)
+    assert len(calls) == 1 and f.replans == 0  # the plan gave None: the old path stays
+    assert np.allclose(body[-1] + [7.0, 2.0], [4.0, 1.0])
+    f.remaining(7.0, 2.0, 0.0, 1.0)
+    assert len(calls) == 2
+    with pytest.raises(ValueError, match="period"):
+        ReplanningFollower(path, lambda x, y: None, period=0.0)

@@ -110,6 +110,13 @@ class Scenario:
         inflated by the robot radius)."""
         return _robot_path(self, start_index, goal_index)
 
+    def path_from(self, position, goal_index: int) -> np.ndarray | None:
+        """As global_path, from a world position (a re-plan); None when there is no path (the
+        position within the robot radius of a wall)."""
+        lo, hi = self.bounds
+        return plan_path(self.geometry, np.asarray(position, float), self.goals[goal_index], self.robot.radius, lo, hi,
+                         grid=_grid(self, self.robot.radius))
+
     def validate(self) -> None:
         """Raises ScenarioError if a start or goal is in collision or an agent path leaves the map."""
         geo = self.geometry

@@ -239,3 +239,43 @@ class PathFollower:
         rest = self.path[self.index:] - [x, y]
         c, s = math.cos(yaw), math.sin(yaw)
         return rest @ np.array([[c, -s], [s, c]])
+
+    def deviation(self, x: float, y: float) -> float:
+        """Distance (m) from world (x, y) to the path point remaining() last took as nearest."""
+        return float(np.hypot(*(self.path[self.index] - [x, y])))
+
+
+class ReplanningFollower:
+    """A PathFollower whose path is planned again from the robot's position once the robot has
+    left it, as move_base re-plans its global path (``planner_frequency``, 1 Hz in
+    launch_configs/turtlebot2): every `period` s, when the robot is farther than `deviation` m
+    from the path, `plan(x, y)` gives a new path (None: keep the old one).
+
+    Re-planning only off the path stands in for re-planning every second: from a point on the
+    path the new path is the rest of the old one, and an A* a second tripled a benchmark's run
+    time. Without it a robot that an escape took through a door into a side room had no way
+    back: the rest of the old path lay behind a wall, and the local planner, which sees no
+    farther than its scan, drove round the room until the time limit (bench envs, Hospital,
+    15 agents: all 8 timeouts of seeds 0-4, 5-8 m off the path)."""
+
+    def __init__(self, path: np.ndarray, plan, period: float = 1.0, deviation: float = 1.0):
+        if not (period > 0.0) or not (deviation > 0.0):
+            raise ValueError(f"need period > 0 and deviation > 0 (got {period}, {deviation})")
+        self.follower = PathFollower(path)
+        self.plan = plan
+        self.period = float(period)
+        self.max_deviation = float(deviation)
+        self.replans = 0
+        self._next = -math.inf
+
+    def remaining(self, x: float, y: float, yaw: float, time: float) -> np.ndarray:
+        """As PathFollower.remaining, after a re-plan when one is due (`time` in s)."""
+        if time >= self._next:
+            self._next = time + self.period
+            self.follower.remaining(x, y, yaw)  # where on the path the robot now is
+            if self.follower.deviation(x, y) > self.max_deviation:
+                path = self.plan(x, y)
+                if path is not None and len(path):
+                    self.follower = PathFollower(path)
+                    self.replans += 1
+        return self.follower.remaining(x, y, yaw)
