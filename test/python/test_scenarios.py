@@ -139,8 +139,10 @@ def test_replanning_follower_plans_again_once_the_robot_left_the_path():
 
     f = ReplanningFollower(path, plan, period=1.0, deviation=1.0)
     f.remaining(1.0, 1.0, 0.0, 0.0)
+    f.remaining(3.0, 1.0, 0.0, 1.0)
+    f.remaining(1.0, 1.0, 0.0, 2.0)  # backing along the path 2 m: still on it
     assert calls == [] and f.replans == 0  # on the path: the old one stays
-    body = f.remaining(7.0, 2.0, 0.0, 1.0)  # in the right room
+    body = f.remaining(7.0, 2.0, 0.0, 3.0)  # in the right room
     assert calls == [(7.0, 2.0)] and f.replans == 1
     world = body + [7.0, 2.0]  # yaw 0: the robot frame is the world's, shifted
     assert np.linalg.norm(world[0] - [7.0, 2.0]) < 0.15

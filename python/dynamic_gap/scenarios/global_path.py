@@ -241,8 +241,9 @@ class PathFollower:
         return rest @ np.array([[c, -s], [s, c]])
 
     def deviation(self, x: float, y: float) -> float:
-        """Distance (m) from world (x, y) to the path point remaining() last took as nearest."""
-        return float(np.hypot(*(self.path[self.index] - [x, y])))
+        """Distance (m) from world (x, y) to the nearest point of the whole path: a robot that
+        backs along its path has not left it (remaining() never moves back along it)."""
+        return float(np.min(np.linalg.norm(self.path - [x, y], axis=1)))
 
 
 class ReplanningFollower:
@@ -272,7 +273,6 @@ class ReplanningFollower:
         """As PathFollower.remaining, after a re-plan when one is due (`time` in s)."""
         if time >= self._next:
             self._next = time + self.period
-            self.follower.remaining(x, y, yaw)  # where on the path the robot now is
             if self.follower.deviation(x, y) > self.max_deviation:
                 path = self.plan(x, y)
                 if path is not None and len(path):
