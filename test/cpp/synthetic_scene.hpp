@@ -88,4 +88,15 @@ struct Scene {
   }
 };
 
+/// A convex 5.5 x 4.4 m room with a 1 m doorway in the middle of every side and nothing
+/// outside: every gap point is a wall end, a fixed world point, so every tracked velocity is
+/// an error.
+inline std::vector<Segment> doorway_room() {
+  const double x0 = -2.5, x1 = 3.0, y0 = -2.2, y1 = 2.2, h = 0.5;
+  const double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
+  return {{{x0, y0}, {xm - h, y0}}, {{xm + h, y0}, {x1, y0}}, {{x1, y0}, {x1, ym - h}},
+          {{x1, ym + h}, {x1, y1}}, {{x1, y1}, {xm + h, y1}}, {{xm - h, y1}, {x0, y1}},
+          {{x0, y1}, {x0, ym + h}}, {{x0, ym - h}, {x0, y0}}};
+}
+
 }  // namespace dynamic_gap::testing

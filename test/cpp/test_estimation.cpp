@@ -207,14 +207,22 @@ TEST(GapPointFilter, PredictCovarianceByHand) {
   }
 }
 
-TEST(GapPointFilter, UpdateByHand) {
-  // With no position-velocity correlation, an update straight ahead blends the x position
-  // with weight sp^2 / (sp^2 + sr^2) and leaves the velocity alone.
+namespace {
+/// The filter of the hand-derived updates: at (2, 0) m, closing at 0.3 m/s, sigma_p 0.2 m,
+/// range noise 0.1 m, bearing noise 0.02 rad.
+GapPointFilter hand_filter() {
   EstimationConfig c;
   c.range_noise = 0.1;
   c.bearing_noise = 0.02;
   c.initial_position_std = 0.2;
-  GapPointFilter f({2.0, 0.0}, {0.3, 0.0}, c);
+  return GapPointFilter({2.0, 0.0}, {0.3, 0.0}, c);
+}
+}  // namespace
+
+TEST(GapPointFilter, UpdateByHand) {
+  // With no position-velocity correlation, an update straight ahead blends the x position
+  // with weight sp^2 / (sp^2 + sr^2) and leaves the velocity alone.
+  GapPointFilter f = hand_filter();
   f.update({2.5, 0.0});
   const double kx = 0.04 / (0.04 + 0.01);
   const double ry = 2.5 * 2.5 * 0.02 * 0.02, ky = 0.04 / (0.04 + ry);
@@ -229,20 +237,16 @@ TEST(GapPointFilter, UpdateByHand) {
 TEST(GapPointFilter, UpdateWithAGivenRangeNoiseByHand) {
   // The scan's range noise replaces the config's: 0.2 m instead of 0.1, so the x gain is
   // 0.04 / (0.04 + 0.04) = 0.5; the bearing's part (y) is unchanged.
-  EstimationConfig c;
-  c.range_noise = 0.1;
-  c.bearing_noise = 0.02;
-  c.initial_position_std = 0.2;
-  GapPointFilter f({2.0, 0.0}, {0.3, 0.0}, c);
+  GapPointFilter f = hand_filter();
   f.update({2.5, 0.0}, 0.2);
   const double ry = 2.5 * 2.5 * 0.02 * 0.02, ky = 0.04 / (0.04 + ry);
   EXPECT_NEAR(f.position().x(), 2.25, 1e-12);
   EXPECT_NEAR(f.covariance()(0, 0), 0.02, 1e-14);
   EXPECT_NEAR(f.covariance()(1, 1), 0.04 * (1.0 - ky), 1e-14);
   // The config's own value gives update(z) exactly.
-  GapPointFilter a({2.0, 0.0}, {0.3, 0.0}, c), b = a;
+  GapPointFilter a = hand_filter(), b = a;
   a.update({2.5, 0.1});
-  b.update({2.5, 0.1}, c.range_noise);
+  b.update({2.5, 0.1}, 0.1);
   EXPECT_EQ(a.state(), b.state());
   EXPECT_EQ(a.covariance(), b.covariance());
 }

@@ -117,16 +117,6 @@ std::vector<long> ids(const PerceptionOutput& out) {
   return v;
 }
 
-/// Convex room with a 1 m doorway in the middle of every side and nothing outside: every
-/// gap point is a wall end, a fixed world point.
-std::vector<Segment> corner_room() {
-  const double x0 = -2.5, x1 = 3.0, y0 = -2.2, y1 = 2.2, h = 0.5;
-  const double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
-  return {{{x0, y0}, {xm - h, y0}}, {{xm + h, y0}, {x1, y0}}, {{x1, y0}, {x1, ym - h}},
-          {{x1, ym + h}, {x1, y1}}, {{x1, y1}, {xm + h, y1}}, {{xm - h, y1}, {x0, y1}},
-          {{x0, y1}, {x0, ym + h}}, {{x0, ym - h}, {x0, y0}}};
-}
-
 struct TwistCase {
   const char* name;
   Vec2 v;
@@ -139,7 +129,7 @@ class StaticWorld : public ::testing::TestWithParam<TwistCase> {};
 
 TEST_P(StaticWorld, GapOnlyVelocityStaysNearZero) {
   const TwistCase& c = GetParam();
-  World world{corner_room(), {}, c.v, c.w, c.forward_acceleration, c.start};
+  World world{dynamic_gap::testing::doorway_room(), {}, c.v, c.w, c.forward_acceleration, c.start};
   for (const Beams& beams : {Beams::full(720), Beams::symmetric(541, 1.5 * kPi)}) {
     const std::vector<Step> steps = run(world, beams, 3.0);
     std::vector<double> speeds;
@@ -197,7 +187,7 @@ TEST(Perception, MovingDiscEdgeVelocityConvergesToTruth) {
 }
 
 TEST(Perception, TrackIdsPersistInAStaticScene) {
-  World world{corner_room(), {}, {0.2, 0.0}, 0.3};
+  World world{dynamic_gap::testing::doorway_room(), {}, {0.2, 0.0}, 0.3};
   const std::vector<Step> steps = run(world, Beams::full(720), 2.0);
   const std::vector<long> first = ids(steps[0].out);
   ASSERT_GE(first.size(), 4u);

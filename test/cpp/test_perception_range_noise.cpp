@@ -24,16 +24,6 @@ namespace {
 /// The planner's cycle in the benchmarks (bench faults, bench envs): one scan per 0.1 s.
 constexpr double kRate = 10.0;
 
-/// A 5.5 x 4.4 m room with a 1 m doorway in the middle of every side and nothing outside:
-/// every gap point is a wall end, a fixed world point, so every tracked velocity is an error.
-std::vector<Segment> doorway_room() {
-  const double x0 = -2.5, x1 = 3.0, y0 = -2.2, y1 = 2.2, h = 0.5;
-  const double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
-  return {{{x0, y0}, {xm - h, y0}}, {{xm + h, y0}, {x1, y0}}, {{x1, y0}, {x1, ym - h}},
-          {{x1, ym + h}, {x1, y1}}, {{x1, y1}, {xm + h, y1}}, {{xm - h, y1}, {x0, y1}},
-          {{x0, y1}, {x0, ym + h}}, {{x0, ym - h}, {x0, y0}}};
-}
-
 struct Errors {
   std::vector<double> speeds;  ///< |world velocity| of every gap point estimate (m/s)
   double nees = 0.0;           ///< mean of sum_axis (v / sigma_v)^2: 2 for a consistent filter
@@ -57,7 +47,7 @@ Errors run(const PerceptionConfig& config, double noise, const Vec2& v, unsigned
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   Scene scene;
-  scene.segments = doorway_room();
+  scene.segments = dynamic_gap::testing::doorway_room();
   Vec2 pos(-0.8, -0.3);
   Errors e;
   std::size_t counted = 0;
