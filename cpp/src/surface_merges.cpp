@@ -61,8 +61,9 @@ void SurfaceTracker::split_merged(const PolarScan& scan) {
     // The runs of consecutive matched returns that match one predicted surface (unmatched
     // returns between them do not end a run), as offsets into the surface.
     runs_.clear();
-    for (std::size_t k = 0; k < t.beams; ++k) {
-      const std::size_t b = (t.first_beam + k) % n;
+    // Every return of every scan passes here: the beam is stepped, not taken modulo n (an
+    // integer division per return was a fifth of measure()); the cutting below is rare.
+    for (std::size_t k = 0, b = t.first_beam; k < t.beams; ++k, b = b + 1 == n ? 0 : b + 1) {
       const Predicted& z = predicted_[b];
       if (z.surface < 0 || !(std::abs(scan.range(b) - z.range) < config_.gate)) continue;
       if (!runs_.empty() && runs_.back().label == z.surface) {
