@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
+
+#include "dynamic_gap/moved_beams.hpp"
 
 namespace dynamic_gap {
 
@@ -40,26 +40,15 @@ void MovingObstacles::gather(const PropagatedScans& scans, double min_speed) {
     begin_.push_back(points_.size());
     if (!any) continue;
     // Only the beams a moving point landed in (the others hold static points, background or
-    // nothing), eight flags at a time, in increasing order as a sweep of every beam was: the
-    // same points in the same order. The sweep of all steps x beams was a third of scoring.
-    const std::uint8_t* moved = scans.moved(k);
-    const std::size_t n = scans.beams();
-    for (std::size_t b = 0; b < n; ++b) {
-      if (b % 8 == 0 && b + 8 <= n) {
-        std::uint64_t eight;
-        std::memcpy(&eight, moved + b, sizeof eight);
-        if (eight == 0) {
-          b += 7;
-          continue;
-        }
-      }
-      if (!moved[b]) continue;
+    // nothing), in increasing order as a sweep of every beam was: the same points in the same
+    // order. The sweep of all steps x beams was a third of scoring.
+    for_each_moved_beam(scans, k, [&](std::size_t b) {
       const long src = scans.source(k, b);
-      if (!fast_[static_cast<std::size_t>(src + kShift)]) continue;  // free, background or slow
+      if (!fast_[static_cast<std::size_t>(src + kShift)]) return;  // free, background or slow
       points_.push_back(scans.point(k, b));
       reach_.push_back(scans.reach(k, b));
       velocity_.push_back(dynamics[static_cast<std::size_t>(src)].velocity);
-    }
+    });
   }
   begin_.push_back(points_.size());
 }

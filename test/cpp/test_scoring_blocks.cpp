@@ -11,6 +11,7 @@
 #include "dynamic_gap/scan_propagation.hpp"
 #include "dynamic_gap/scoring.hpp"
 #include "gap_factories.hpp"
+#include "swept_reference.hpp"
 #include "synthetic_scene.hpp"
 // Last: it declares the C allocators, which the headers above declare first (mm_malloc.h).
 #include "allocation_counter.hpp"
@@ -74,7 +75,8 @@ Trajectory random_trajectory(std::mt19937& rng) {
   return t;
 }
 
-/// eq. traj_cost's obstacle term pose by pose with scan_distance (no blocks skipped).
+/// eq. traj_cost's obstacle term pose by pose with scan_distance (no blocks skipped), and
+/// the collisions between poses over every point.
 TrajectoryCost reference_cost(const PropagatedScans& s, const Trajectory& t,
                               const ScoringConfig& config) {
   TrajectoryCost cost;
@@ -85,7 +87,8 @@ TrajectoryCost reference_cost(const PropagatedScans& s, const Trajectory& t,
                                    config.max_distance);
     cost.min_distance = std::min(cost.min_distance, d);
     const double c = obstacle_cost(d, config);
-    if (c == kInf) {
+    if (c == kInf || dynamic_gap::testing::step_enters_any(s, s.index_at(t.points[k].time), t, k,
+                                                           config.inflated_radius)) {
       cost.first_collision = static_cast<long>(k);
       cost.obstacle = kInf;
       return cost;

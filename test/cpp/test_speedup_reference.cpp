@@ -14,6 +14,7 @@
 #include "dynamic_gap/scan.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
 #include "dynamic_gap/scoring.hpp"
+#include "swept_reference.hpp"
 
 using namespace dynamic_gap;
 
@@ -66,7 +67,8 @@ Trajectory random_trajectory(std::mt19937& rng, double horizon) {
   return t;
 }
 
-/// eq. traj_cost and the social term by brute force: every beam of the scan of each pose.
+/// eq. traj_cost and the social term by brute force: every beam of the scan of each pose;
+/// collisions between poses over every point too.
 TrajectoryCost reference_cost(const PropagatedScans& scans, const Trajectory& t,
                               const Vec2& waypoint, const ScoringConfig& c) {
   TrajectoryCost cost;
@@ -88,7 +90,8 @@ TrajectoryCost reference_cost(const PropagatedScans& scans, const Trajectory& t,
     }
     if (d >= c.max_distance) d = kInf;
     cost.min_distance = std::min(cost.min_distance, d);
-    if (d <= c.inflated_radius) {
+    if (d <= c.inflated_radius ||
+        dynamic_gap::testing::step_enters_any(scans, at, t, k, c.inflated_radius)) {
       cost.first_collision = static_cast<long>(k);
       cost.obstacle = kInf;
       collided = true;

@@ -11,6 +11,7 @@
 
 #include "dynamic_gap/geometry.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
+#include "dynamic_gap/swept_collision.hpp"
 #include "dynamic_gap/trajectory.hpp"
 
 namespace dynamic_gap {
@@ -64,6 +65,7 @@ class NearBeams {
   void reset(const PropagatedScans& scans, double radius);
   /// @brief Beams of L_k within the radius, in beam order.
   const std::vector<std::size_t>& beams(std::size_t k) const;
+  double radius() const { return radius_; }
 
  private:
   const PropagatedScans* scans_ = nullptr;
@@ -109,7 +111,9 @@ struct TrajectoryCost {
   double obstacle = 0.0;  ///< (1/N) sum_k C(d(p[k]; L[k])); inf on a collision
   double social = 0.0;    ///< social_weight * (1/N) sum_k max_h rel_vel_cost; 0 when off
   double total = 0.0;
-  long first_collision = -1;  ///< first pose k >= 1 with d <= r_infl, -1 if none
+  /// First pose k >= 1 with d <= r_infl, or whose step from pose k - 1 comes within r_infl
+  /// of an obstacle point (swept_collision.hpp); -1 if none.
+  long first_collision = -1;
   /// @brief Smallest d(p[k]; L[k]) over k >= 1 below r_max, +inf if none (m; diagnostics).
   double min_distance = std::numeric_limits<double>::infinity();
   bool safe() const {
@@ -143,6 +147,11 @@ class Scorer {
 /// Pose k (k = 1..N, p[0] being the robot now, as in the paper's sum) is scored against
 /// the propagated scan nearest in time to the pose's time (scans beyond the horizon: the
 /// last one). N = 0 (a single point) has no obstacle term.
+///
+/// Beyond the paper, a trajectory also collides where the robot's straight step from pose
+/// k - 1 to pose k comes within r_infl of a point of that scan, static or moving at its
+/// velocity (swept_collision.hpp): the samples alone missed a person passing through the
+/// robot between two of them.
 class PoseWiseScorer : public Scorer {
  public:
   explicit PoseWiseScorer(const ScoringConfig& config = {});
@@ -151,9 +160,19 @@ class PoseWiseScorer : public Scorer {
   void score(const Trajectory& trajectory, TrajectoryCost& cost) const override;
 
  private:
+  /// d(p; L_k) below max_distance (+inf if none), over the beams near_ and blocks_ allow.
+  double pose_distance(std::size_t k, const Vec2& p) const;
+  /// Whether the step enters r_infl of a static point of L_k (returns, background, hidden).
+  bool static_entered(std::size_t k, const RobotStep& step) const;
   ScoringConfig config_;
   NearBeams near_;  ///< within 2 (max_distance + the largest reach of the scans)
   BlockRanges blocks_;
+  MovingGroups moving_;
+  // d(p[0]; L_{k(t0)}) of the last trajectory: most candidates of a cycle start where the
+  // robot stands now, and the first step's static check needs it.
+  mutable Vec2 start_position_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  mutable std::size_t start_index_ = 0;
+  mutable double start_distance_ = 0.0;
 };
 
 /// @brief DGap+Social: mean over poses k = 1..N of the largest rel_vel_cost between the

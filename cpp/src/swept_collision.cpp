@@ -1,0 +1,109 @@
+#include "dynamic_gap/swept_collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dynamic_gap/moved_beams.hpp"
+
+namespace dynamic_gap {
+
+double closest_approach(const Vec2& a, const Vec2& d) {
+  const double dd = d.squaredNorm();
+  if (!(dd > 0.0)) return a.norm();
+  const double s = std::clamp(-a.dot(d) / dd, 0.0, 1.0);
+  return (a + s * d).norm();
+}
+
+bool enters(const RobotStep& step, const Vec2& q, const Vec2& v, double tq, double reach,
+            double radius) {
+  // Relative position robot - point: a at t0, a + d at t1.
+  const Vec2 a = step.from - (q + v * (step.t0 - tq));
+  const Vec2 d = (step.to - step.from) - v * (step.t1 - step.t0);
+  if (a.norm() - reach <= radius) return false;
+  return closest_approach(a, d) - reach <= radius;
+}
+
+void MovingGroups::gather(const PropagatedScans& scans) {
+  scans_ = &scans;
+  // At most one point per beam and scan: room for that once per scan size.
+  const std::size_t bound = scans.beams() * scans.steps();
+  points_.reserve(bound);
+  velocities_.reserve(bound);
+  reach_.reserve(bound);
+  groups_.reserve(bound);
+  points_.clear();
+  velocities_.clear();
+  reach_.clear();
+  groups_.clear();
+  group_begin_.clear();
+  const std::vector<BeamDynamics>& dynamics = scans.dynamics();
+  for (std::size_t k = 0; k < scans.steps(); ++k) {
+    group_begin_.push_back(groups_.size());
+    std::uint32_t begin = static_cast<std::uint32_t>(points_.size());
+    std::size_t last = 0;
+    for_each_moved_beam(scans, k, [&](std::size_t b) {
+      const long src = scans.source(k, b);
+      if (src < 0) return;
+      // A new group past a beam without a moving point (another surface) or once full.
+      const std::size_t size = points_.size() - begin;
+      if (size > 0 && (b > last + 1 || size == kGroupSize)) {
+        close_group(begin);
+        begin = static_cast<std::uint32_t>(points_.size());
+      }
+      points_.push_back(scans.point(k, b));
+      velocities_.push_back(dynamics[static_cast<std::size_t>(src)].velocity);
+      reach_.push_back(scans.reach(k, b));
+      last = b;
+    });
+    if (points_.size() > begin) close_group(begin);
+  }
+  group_begin_.push_back(groups_.size());
+}
+
+void MovingGroups::close_group(std::uint32_t begin) {
+  const std::uint32_t end = static_cast<std::uint32_t>(points_.size());
+  Vec2 lo = points_[begin], hi = lo, vlo = velocities_[begin], vhi = vlo;
+  for (std::uint32_t j = begin + 1; j < end; ++j) {
+    lo = lo.cwiseMin(points_[j]);
+    hi = hi.cwiseMax(points_[j]);
+    vlo = vlo.cwiseMin(velocities_[j]);
+    vhi = vhi.cwiseMax(velocities_[j]);
+  }
+  Group g;
+  g.center = 0.5 * (lo + hi);
+  g.velocity = 0.5 * (vlo + vhi);
+  for (std::uint32_t j = begin; j < end; ++j) {
+    g.radius = std::max(g.radius, (points_[j] - g.center).norm());
+    g.spread = std::max(g.spread, (velocities_[j] - g.velocity).norm());
+    g.reach = std::max(g.reach, reach_[j]);
+  }
+  g.begin = begin;
+  g.end = end;
+  groups_.push_back(g);
+}
+
+bool MovingGroups::entered(std::size_t k, const RobotStep& step, double radius) const {
+  if (scans_ == nullptr || groups(k) == 0) return false;
+  const double tk = scans_->time(k);
+  const Vec2 moved = step.to - step.from;
+  const double dt = step.t1 - step.t0;
+  // Longest time between t_k and an instant of the step: how far a point's velocity spread
+  // can carry it from its group's circle.
+  const double apart = std::max(std::abs(step.t0 - tk), std::abs(step.t1 - tk));
+  for (std::size_t i = group_begin_[k]; i < group_begin_[k + 1]; ++i) {
+    const Group& g = groups_[i];
+    // Every point of the group is within this of the centre moving at the group's velocity.
+    const double slack = radius + g.radius + g.spread * apart + g.reach;
+    const Vec2 end = step.to - (g.center + g.velocity * (step.t1 - tk));
+    const Vec2 change = moved - g.velocity * dt;
+    // The centre's distance over the step is at least |end| - |change|; then exactly.
+    if (end.norm() - change.norm() > slack) continue;
+    if (closest_approach(end - change, change) > slack) continue;
+    for (std::uint32_t j = g.begin; j < g.end; ++j) {
+      if (enters(step, points_[j], velocities_[j], tk, reach_[j], radius)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace dynamic_gap
