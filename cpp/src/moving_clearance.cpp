@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dynamic_gap/moved_beams.hpp"
 
 namespace dynamic_gap {
 
 void MovingObstacles::gather(const PropagatedScans& scans, double min_speed) {
+  own_.gather(scans);
+  gather(own_, scans, min_speed);
+}
+
+void MovingObstacles::gather(const MovingGroups& groups, const PropagatedScans& scans,
+                             double min_speed) {
   scans_ = &scans;
   min_speed_ = min_speed;
   // Every beam of every L_k holds at most one point: room for that bound once per scan size,
@@ -20,35 +25,18 @@ void MovingObstacles::gather(const PropagatedScans& scans, double min_speed) {
   reach_.clear();
   velocity_.clear();
   begin_.clear();
-  // Which beams of L_0 move fast enough: every point of every L_k carries the model of the
-  // beam it came from, so the steps need only look up their points' sources. Most cycles
-  // of a static scene end here.
-  const std::vector<BeamDynamics>& dynamics = scans.dynamics();
+  // The moving points of each L_k, in beam order, that move faster than min_speed (each
+  // carries the model of the beam of L_0 it came from).
   const double min2 = min_speed * min_speed;
-  // fast_[src + kShift] for every source a beam can hold, free (-1) and background (-2)
-  // included: one look-up per beam and a branch that is almost never taken. The test
-  // "src < 0 || ..." branched on free against occupied, which alternates along a scan, and
-  // was mispredicted enough to be most of this function's time.
-  constexpr long kShift = -PropagatedScans::kBackground;
-  static_assert(kShift == 2, "sources below -2 would index before fast_");
-  fast_.assign(dynamics.size() + kShift, 0);
-  bool any = false;
-  for (std::size_t b = 0; b < dynamics.size(); ++b) {
-    if (dynamics[b].velocity.squaredNorm() > min2) fast_[b + kShift] = 1, any = true;
-  }
+  const std::vector<Vec2>& velocity = groups.velocities();
   for (std::size_t k = 0; k < scans.steps(); ++k) {
     begin_.push_back(points_.size());
-    if (!any) continue;
-    // Only the beams a moving point landed in (the others hold static points, background or
-    // nothing), in increasing order as a sweep of every beam was: the same points in the same
-    // order. The sweep of all steps x beams was a third of scoring.
-    for_each_moved_beam(scans, k, [&](std::size_t b) {
-      const long src = scans.source(k, b);
-      if (!fast_[static_cast<std::size_t>(src + kShift)]) return;  // free, background or slow
-      points_.push_back(scans.point(k, b));
-      reach_.push_back(scans.reach(k, b));
-      velocity_.push_back(dynamics[static_cast<std::size_t>(src)].velocity);
-    });
+    for (std::size_t j = groups.point_begin(k), end = groups.point_begin(k + 1); j < end; ++j) {
+      if (!(velocity[j].squaredNorm() > min2)) continue;
+      points_.push_back(groups.points()[j]);
+      reach_.push_back(groups.reach()[j]);
+      velocity_.push_back(velocity[j]);
+    }
   }
   begin_.push_back(points_.size());
 }
@@ -59,13 +47,30 @@ double MovingObstacles::clearance(const Trajectory& trajectory, double until) co
   const auto& pts = trajectory.points;
   for (std::size_t k = 1; k < pts.size() && pts[k].time <= until; ++k) {
     const std::size_t at = scans_->index_at(pts[k].time);
-    const Vec2& p = pts[k].position;
+    const double tk = scans_->time(at);
+    const Vec2& p0 = pts[k - 1].position;
+    const Vec2 moved = pts[k].position - p0;
+    const double t0 = pts[k - 1].time, dt = pts[k].time - t0;
     for (std::size_t j = begin_[at]; j < begin_[at + 1]; ++j) {
-      const Vec2 to_pose = p - points_[j];
-      const double d = to_pose.norm();
-      // Walking toward the pose: v . (p - q) / |p - q| > min_speed (a point on the pose counts).
-      if (d > 0.0 && velocity_[j].dot(to_pose) <= min_speed_ * d) continue;
-      nearest = std::min(nearest, d - reach_[j]);
+      // Robot minus point over the step, both moving uniformly: a at its start, a + d at its
+      // end (swept_collision.hpp). Nearest within the step where the two close at its start
+      // (a person passing through the robot between two samples), else at its end, the pose:
+      // never its start, which is the previous pose, or the robot now (it would cap every
+      // candidate's clearance at the distance of a person near now).
+      const Vec2& v = velocity_[j];
+      const Vec2 a = p0 - (points_[j] + v * (t0 - tk));
+      const Vec2 d = moved - v * dt;
+      const double dd = d.squaredNorm();
+      const double s = dd > 0.0 ? std::min(1.0, -a.dot(d) / dd) : 1.0;
+      const bool within = s > 0.0 && s < 1.0;
+      const Vec2 nearest_at = within ? Vec2(a + s * d) : Vec2(a + d);
+      // Walking toward the robot, v . (p - q) / |p - q| > min_speed (a point on it counts):
+      // at the step's start when the nearest is within it (at the nearest instant itself
+      // the point walks across the line between them), else at the pose.
+      const Vec2& toward = within ? a : nearest_at;
+      const double apart = toward.norm();
+      if (apart > 0.0 && v.dot(toward) <= min_speed_ * apart) continue;
+      nearest = std::min(nearest, nearest_at.norm() - reach_[j]);
     }
   }
   return nearest;

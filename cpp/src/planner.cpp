@@ -834,7 +834,7 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   const double wanted_clearance = config_.switching.evasion_clearance;
   const double lookahead = config_.switching.evasion_lookahead;
   MovingObstacles& moving = scratch_.moving;
-  moving.gather(scans, config_.switching.evasion_speed);
+  moving.gather(scorer_.moving_groups(), scans, config_.switching.evasion_speed);
   const bool evasion_on = wanted_clearance > 0.0 && moving.any();
   const double best_clearance = evasion_on && best_safe
                                     ? moving.clearance(out.candidates[static_cast<std::size_t>(best)], lookahead)

@@ -277,9 +277,9 @@ double PoseWiseScorer::pose_distance(std::size_t k, const Vec2& p) const {
 bool PoseWiseScorer::static_entered(std::size_t k, const RobotStep& step) const {
   const PropagatedScans& scans = *context_.scans;
   const double r = config_.inflated_radius;
-  // A point within r_infl (+ reach) of the step is within that + the step's length of its end.
-  const double radius = r + (step.to - step.from).norm() + scans.max_reach(k);
-  const Vec2& p = step.to;
+  // A point within r_infl (+ reach) of the step is within that + half its length of its middle.
+  const Vec2 p = 0.5 * (step.from + step.to);
+  const double radius = r + 0.5 * (step.to - step.from).norm() + scans.max_reach(k);
   const double rp = p.norm();
   bool hit = false;
   auto judge = [&](std::size_t b) {
@@ -333,6 +333,8 @@ void PoseWiseScorer::score(const Trajectory& trajectory, TrajectoryCost& cost) c
     const double near = std::min({before, d, config_.max_distance});
     const double half = 0.5 * (step.to - step.from).norm();
     const bool static_clear = near > r && near * near - half * half > r * r;
+    // (A point nearer one end than `near` is a point within max_distance of it, which the
+    // end's distance has seen: the bound holds for every static point of L_k.)
     if (c == kInf || moving_.entered(at, step, r) || (!static_clear && static_entered(at, step))) {
       cost.first_collision = static_cast<long>(k);
       cost.obstacle = kInf;

@@ -25,43 +25,45 @@ bool enters(const RobotStep& step, const Vec2& q, const Vec2& v, double tq, doub
 
 void MovingGroups::gather(const PropagatedScans& scans) {
   scans_ = &scans;
-  // At most one point per beam and scan: room for that once per scan size.
+  // At most one point per beam and scan: room for that once per scan size. The buffers are
+  // written by index, not pushed (this gathering, once per cycle over every moving point of
+  // every step, was most of what the check between samples added to a cycle).
   const std::size_t bound = scans.beams() * scans.steps();
-  points_.reserve(bound);
-  velocities_.reserve(bound);
-  reach_.reserve(bound);
+  points_.resize(bound);
+  velocities_.resize(bound);
+  reach_.resize(bound);
   groups_.reserve(bound);
-  points_.clear();
-  velocities_.clear();
-  reach_.clear();
   groups_.clear();
   group_begin_.clear();
+  point_begin_.clear();
   const std::vector<BeamDynamics>& dynamics = scans.dynamics();
+  std::uint32_t count = 0;
   for (std::size_t k = 0; k < scans.steps(); ++k) {
     group_begin_.push_back(groups_.size());
-    std::uint32_t begin = static_cast<std::uint32_t>(points_.size());
+    point_begin_.push_back(count);
+    std::uint32_t begin = count;
     std::size_t last = 0;
     for_each_moved_beam(scans, k, [&](std::size_t b) {
       const long src = scans.source(k, b);
       if (src < 0) return;
       // A new group past a beam without a moving point (another surface) or once full.
-      const std::size_t size = points_.size() - begin;
-      if (size > 0 && (b > last + 1 || size == kGroupSize)) {
-        close_group(begin);
-        begin = static_cast<std::uint32_t>(points_.size());
+      if (count > begin && (b > last + 1 || count - begin == kGroupSize)) {
+        close_group(begin, count);
+        begin = count;
       }
-      points_.push_back(scans.point(k, b));
-      velocities_.push_back(dynamics[static_cast<std::size_t>(src)].velocity);
-      reach_.push_back(scans.reach(k, b));
+      points_[count] = scans.point(k, b);
+      velocities_[count] = dynamics[static_cast<std::size_t>(src)].velocity;
+      reach_[count] = scans.reach(k, b);
+      ++count;
       last = b;
     });
-    if (points_.size() > begin) close_group(begin);
+    if (count > begin) close_group(begin, count);
   }
   group_begin_.push_back(groups_.size());
+  point_begin_.push_back(count);
 }
 
-void MovingGroups::close_group(std::uint32_t begin) {
-  const std::uint32_t end = static_cast<std::uint32_t>(points_.size());
+void MovingGroups::close_group(std::uint32_t begin, std::uint32_t end) {
   Vec2 lo = points_[begin], hi = lo, vlo = velocities_[begin], vhi = vlo;
   for (std::uint32_t j = begin + 1; j < end; ++j) {
     lo = lo.cwiseMin(points_[j]);
@@ -72,11 +74,14 @@ void MovingGroups::close_group(std::uint32_t begin) {
   Group g;
   g.center = 0.5 * (lo + hi);
   g.velocity = 0.5 * (vlo + vhi);
+  double radius2 = 0.0, spread2 = 0.0;  // one square root each, not one per point
   for (std::uint32_t j = begin; j < end; ++j) {
-    g.radius = std::max(g.radius, (points_[j] - g.center).norm());
-    g.spread = std::max(g.spread, (velocities_[j] - g.velocity).norm());
+    radius2 = std::max(radius2, (points_[j] - g.center).squaredNorm());
+    spread2 = std::max(spread2, (velocities_[j] - g.velocity).squaredNorm());
     g.reach = std::max(g.reach, reach_[j]);
   }
+  g.radius = std::sqrt(radius2);
+  g.spread = std::sqrt(spread2);
   g.begin = begin;
   g.end = end;
   groups_.push_back(g);

@@ -10,6 +10,7 @@
 #include "dynamic_gap/scan.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
 #include "gap_factories.hpp"
+#include "synthetic_scene.hpp"
 
 using namespace dynamic_gap;
 using dynamic_gap::testing::at_beam;
@@ -107,4 +108,21 @@ TEST(MovingObstacles, SomeoneWalkingAwayOrAlongsideIsNoThreat) {
   ASSERT_TRUE(moving.any());
   EXPECT_EQ(moving.clearance(standing_at(Vec2::Zero())), std::numeric_limits<double>::infinity());
   EXPECT_LT(moving.clearance(standing_at(Vec2(2.0, 2.0))), 2.0);
+}
+
+TEST(MovingObstacles, APersonPassingThroughBetweenSamplesIsNoClearance) {
+  // A pole (r = 0.05) walks down through the standing robot at 1.6 m/s: centre
+  // (0, 1.2 - 1.6 t), over the robot at t = 0.75, between the samples of 0.5 s steps. At
+  // t = 0.5 its near side is 0.35 m away and walking at the robot; at t = 1 it is 0.35 m past,
+  // walking away (no threat). Its points pass within 0.05 m (their offsets across the line).
+  const PolarScan scan(dynamic_gap::testing::Scene{{{{0.0, 1.2}, 0.05}}, {}}.full_scan(1440));
+  const PropagatedScans scans =
+      propagate_scan(scan, dynamic_gap::testing::run_edges(scan, {0.0, -1.6}), ScanPropagationConfig{});
+  MovingObstacles moving;
+  moving.gather(scans, 0.1);
+  Trajectory standing;
+  for (int k = 0; k <= 4; ++k) standing.points.push_back({0.5 * k, Vec2::Zero(), 0.0, Vec2::Zero()});
+  EXPECT_LE(moving.clearance(standing), 0.05);
+  // Looking no further than the first sample, only the approach to it counts: 0.35 m.
+  EXPECT_NEAR(moving.clearance(standing, 0.5), 0.35, 0.01);
 }

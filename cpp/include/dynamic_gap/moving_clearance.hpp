@@ -9,6 +9,7 @@
 
 #include "dynamic_gap/geometry.hpp"
 #include "dynamic_gap/scan_propagation.hpp"
+#include "dynamic_gap/swept_collision.hpp"
 #include "dynamic_gap/trajectory.hpp"
 
 namespace dynamic_gap {
@@ -21,16 +22,22 @@ namespace dynamic_gap {
 /// pose faster than that threshold: someone walking ahead of the robot, away or alongside,
 /// is no threat to evade (counted, they kept the robot evading in a busy corridor until it
 /// timed out). Clearance is measured as scoring measures obstacle distance: from pose k
-/// (k >= 1) to the points of L_k, less their reach (unconverged tracks).
+/// (k >= 1) to the points of L_k, less their reach (unconverged tracks), and between poses
+/// as scoring checks collisions (swept_collision.hpp): over the straight step from pose
+/// k - 1 to pose k against each point moving at its velocity, where the two close at the
+/// step's start (a person who passes the robot between two samples came nearer than either).
 /// Buffers are kept across cycles (no allocation once warmed up).
 class MovingObstacles {
  public:
   /// @brief Forgets the last cycle's points and gathers those of `scans` whose velocity
   ///        exceeds `min_speed` (m/s); `scans` must outlive the calls to clearance().
   void gather(const PropagatedScans& scans, double min_speed);
+  /// @brief The same from the moving points `groups` gathered of `scans` (the scorer's, so
+  ///        that a cycle reads the scans' moving beams once); both must outlive clearance().
+  void gather(const MovingGroups& groups, const PropagatedScans& scans, double min_speed);
   /// @brief Smallest distance (m) from a pose k >= 1 of `trajectory` at most `until` seconds
-  ///        ahead to a moving point of L_k, less the point's reach; +inf when no moving point
-  ///        exists (or no such pose).
+  ///        ahead, or from the step that ends there, to a moving point of L_k walking toward
+  ///        it, less the point's reach; +inf when no moving point exists (or no such pose).
   double clearance(const Trajectory& trajectory,
                    double until = std::numeric_limits<double>::infinity()) const;
   /// @brief Moving points gathered in L_k (diagnostics, tests).
@@ -44,7 +51,7 @@ class MovingObstacles {
   std::vector<Vec2> velocity_;         // beside points_
   double min_speed_ = 0.0;
   std::vector<std::size_t> begin_;     // K + 2 offsets into points_
-  std::vector<char> fast_;             // per source (beam of L_0, shifted by 2): faster than min_speed_
+  MovingGroups own_;                   // gather(scans, ...) gathers into these
 };
 
 }  // namespace dynamic_gap

@@ -158,6 +158,8 @@ class PoseWiseScorer : public Scorer {
   std::string name() const override { return "pose_wise"; }
   void prepare(const ScoringContext& context) override;
   void score(const Trajectory& trajectory, TrajectoryCost& cost) const override;
+  /// @brief The moving points of this cycle's scans, gathered in prepare().
+  const MovingGroups& moving_groups() const { return moving_; }
 
  private:
   /// d(p; L_k) below max_distance (+inf if none), over the beams near_ and blocks_ allow.
@@ -209,6 +211,8 @@ class TrajectoryScorer {
   /// @brief Index of the lowest finite total (first on ties), -1 when none is finite.
   static long best(const std::vector<TrajectoryCost>& costs);
   const ScoringConfig& config() const { return config_; }
+  /// @brief The moving points of the scans of the last prepare() (MovingObstacles reads them).
+  const MovingGroups& moving_groups() const { return pose_wise_.moving_groups(); }
 
  private:
   ScoringConfig config_;

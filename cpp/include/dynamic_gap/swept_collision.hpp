@@ -53,6 +53,12 @@ class MovingGroups {
   bool entered(std::size_t k, const RobotStep& step, double radius) const;
   /// @brief Groups of L_k (diagnostics, tests).
   std::size_t groups(std::size_t k) const { return group_begin_[k + 1] - group_begin_[k]; }
+  /// @brief The moving points of L_k are [point_begin(k), point_begin(k + 1)) of points(),
+  ///        in beam order, with their velocities and reach beside them.
+  std::size_t point_begin(std::size_t k) const { return point_begin_[k]; }
+  const std::vector<Vec2>& points() const { return points_; }
+  const std::vector<Vec2>& velocities() const { return velocities_; }
+  const std::vector<double>& reach() const { return reach_; }
 
   /// @brief At most this many points per group: a bound stays tight along a person's outline.
   static constexpr std::size_t kGroupSize = 16;
@@ -66,12 +72,13 @@ class MovingGroups {
     double reach = 0.0;            ///< largest reach of a point (m)
     std::uint32_t begin = 0, end = 0;  ///< points [begin, end)
   };
-  void close_group(std::uint32_t begin);
+  void close_group(std::uint32_t begin, std::uint32_t end);
   const PropagatedScans* scans_ = nullptr;
-  std::vector<Vec2> points_, velocities_;
+  std::vector<Vec2> points_, velocities_;  // [point_begin_.back()] and beyond: unused room
   std::vector<double> reach_;
   std::vector<Group> groups_;           // all steps' groups, step by step
   std::vector<std::size_t> group_begin_;  // K + 2 offsets into groups_
+  std::vector<std::size_t> point_begin_;  // K + 2 offsets into points_
 };
 
 }  // namespace dynamic_gap
