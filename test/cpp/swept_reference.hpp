@@ -1,6 +1,6 @@
 /// @file swept_reference.hpp
 /// @brief Test utility: the between-samples collision of a robot step by brute force, every
-///        point of the scan (no groups, no bounds), for the references of the scoring tests.
+///        moving point of the scan (no groups, no bounds), for the references of the scoring tests.
 #pragma once
 
 #include "dynamic_gap/scan_propagation.hpp"
@@ -9,20 +9,17 @@
 
 namespace dynamic_gap::testing {
 
-/// True when the step from pose k - 1 to pose k of t enters radius of any point of L_at
-/// (each at its velocity from its position at t_at; hidden points are static).
+/// True when the step from pose k - 1 to pose k of t enters radius of any moving point of
+/// L_at (each at its velocity from its position at t_at; static points count at the samples).
 inline bool step_enters_any(const PropagatedScans& scans, std::size_t at, const Trajectory& t,
                             std::size_t k, double radius) {
   const RobotStep step{t.points[k - 1].position, t.points[k].position, t.points[k - 1].time,
                        t.points[k].time};
   for (std::size_t b = 0; b < scans.beams(); ++b) {
-    if (scans.occupied(at, b) && enters(step, scans.point(at, b), scans.velocity(at, b),
+    if (scans.occupied(at, b) && scans.moved(at)[b] && enters(step, scans.point(at, b), scans.velocity(at, b),
                                         scans.time(at), scans.reach(at, b), radius)) {
       return true;
     }
-  }
-  for (std::size_t j = 0; j < scans.hidden_count(at); ++j) {
-    if (enters(step, scans.hidden(at)[j], Vec2::Zero(), 0.0, 0.0, radius)) return true;
   }
   return false;
 }

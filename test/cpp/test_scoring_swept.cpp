@@ -1,7 +1,8 @@
-// Collisions between a trajectory's samples (issue 12): the robot and every obstacle point
-// move in straight lines from one sample to the next (the points at their constant
+// Collisions between a trajectory's samples (issue 12): the robot and every moving obstacle
+// point move in straight lines from one sample to the next (the points at their constant
 // velocity, as scan propagation moves them), and a trajectory collides where the robot comes
-// within r_infl of a point at any time of that motion, not only at the samples, 0.5 s apart.
+// within r_infl of such a point at any time of that motion, not only at the samples, 0.5 s
+// apart; static structure is judged at the samples.
 // Defaults: r_infl = 0.3 m, r_max = 0.5 m.
 #include <gtest/gtest.h>
 
@@ -92,23 +93,28 @@ TEST(SweptCollision, StandingStillIsStruckBetweenSamples) {
   EXPECT_EQ(c.first_collision, 2);
 }
 
-TEST(SweptCollision, StaticPointBesideALongStepCollides) {
+TEST(SweptCollision, StaticStructureIsJudgedAtTheSamples) {
   // A robot at 1 m/s steps 0.5 m from (0, 0) to (0.5, 0) in the first 0.5 s. A post
   // (r = 0.01) at (0.25, 0.29) is 0.373 m from both ends of that step (|(0.25, 0.29)| - 0.01)
-  // but 0.28 m from its middle: a collision in the first step.
+  // and 0.28 m from its middle. Static structure is scored at the samples, as the paper
+  // does (scoring.cpp says why): no collision, and the pose cost of 0.373 m.
   const PropagatedScans scans = propagated({{{{0.25, 0.29}, 0.01}, Vec2::Zero()}});
   const TrajectoryCost c = scored(scans, straight({1.0, 0.0}, Vec2::Zero(), 0.5, 2.0));
-  EXPECT_EQ(c.first_collision, 1);
-  // 0.32 m beside the line (0.31 m from the surface): no collision.
-  const PropagatedScans beside = propagated({{{{0.25, 0.32}, 0.01}, Vec2::Zero()}});
-  EXPECT_TRUE(scored(beside, straight({1.0, 0.0}, Vec2::Zero(), 0.5, 2.0)).safe());
+  EXPECT_TRUE(c.safe());
+  EXPECT_NEAR(c.min_distance, std::hypot(0.25, 0.29) - 0.01, 0.01);
+  // The same post walking toward the line at 0.2 m/s (a person's edge): 0.23 m from the
+  // robot at t = 0.25 (centre (0.25, 0.24)), 0.304 m at the sample (robot (0.5, 0), centre
+  // (0.25, 0.19)): the step enters it.
+  const PropagatedScans moving = propagated({{{{0.25, 0.29}, 0.01}, {0.0, -0.2}}});
+  EXPECT_EQ(scored(moving, straight({1.0, 0.0}, Vec2::Zero(), 0.5, 2.0)).first_collision, 1);
 }
 
 TEST(SweptCollision, LeavingWhatTheRobotIsAlreadyNearIsNoCollision) {
-  // A post 0.2 m behind the robot now (within r_infl): driving away from it, the robot is
-  // 0.39 m from it at the first sample (0.2 m + 0.2 m, less r = 0.01). The motion starts
-  // inside r_infl and leaves it: only entering counts, as the samples alone judged it before.
-  const PropagatedScans scans = propagated({{{{-0.2, 0.0}, 0.01}, Vec2::Zero()}});
+  // A pole 0.2 m behind the robot now (within r_infl), following it at 0.1 m/s while the
+  // robot drives away at 0.4 m/s: 0.34 m from it at the first sample (0.2 m - (-0.15 m), less
+  // r = 0.01), farther after. The first step starts inside r_infl and leaves it: only
+  // entering counts, and the samples judge it as they did before.
+  const PropagatedScans scans = propagated({{{{-0.2, 0.0}, 0.01}, {0.1, 0.0}}});
   EXPECT_TRUE(scored(scans, straight({0.4, 0.0})).safe());
 }
 
@@ -145,7 +151,8 @@ TEST(SweptCollision, FirstCollisionAgreesWithDenseSamplingOfTheSameMotion) {
       const Vec2 p0 = t.points[k - 1].position, p1 = t.points[k].position;
       bool at_sample = false, in_between = false;
       // One point (reach, velocity zero for a static one) against the step.
-      auto judge = [&](const Vec2& q, const Vec2& v, double reach) {
+      // Static points (moving = false) count at the samples only.
+      auto judge = [&](const Vec2& q, const Vec2& v, double reach, bool moving) {
         auto gap_at = [&](double s) {
           const Vec2 p = p0 + s * (p1 - p0);
           return (p - (q + v * (t0 + s * (t1 - t0) - scans.time(at)))).norm() - reach - r_infl;
@@ -157,12 +164,14 @@ TEST(SweptCollision, FirstCollisionAgreesWithDenseSamplingOfTheSameMotion) {
         for (int j = 0; j <= 400; ++j) lowest = std::min(lowest, gap_at(j / 400.0));
         if (std::abs(lowest) < 1e-3 || std::abs(end) < 1e-3) ambiguous = true;
         at_sample = at_sample || end <= 0.0;
-        in_between = in_between || (start > 0.0 && lowest <= 0.0);
+        in_between = in_between || (moving && start > 0.0 && lowest <= 0.0);
       };
       for (std::size_t b = 0; b < scans.beams(); ++b) {
-        if (scans.occupied(at, b)) judge(scans.point(at, b), scans.velocity(at, b), scans.reach(at, b));
+        if (scans.occupied(at, b)) {
+          judge(scans.point(at, b), scans.velocity(at, b), scans.reach(at, b), scans.moved(at)[b] != 0);
+        }
       }
-      for (std::size_t j = 0; j < scans.hidden_count(at); ++j) judge(scans.hidden(at)[j], Vec2::Zero(), 0.0);
+      for (std::size_t j = 0; j < scans.hidden_count(at); ++j) judge(scans.hidden(at)[j], Vec2::Zero(), 0.0, false);
       if (at_sample || in_between) expected = static_cast<long>(k);
       only_between = in_between && !at_sample;
     }

@@ -112,7 +112,7 @@ struct TrajectoryCost {
   double social = 0.0;    ///< social_weight * (1/N) sum_k max_h rel_vel_cost; 0 when off
   double total = 0.0;
   /// First pose k >= 1 with d <= r_infl, or whose step from pose k - 1 comes within r_infl
-  /// of an obstacle point (swept_collision.hpp); -1 if none.
+  /// of a moving obstacle point (swept_collision.hpp); -1 if none.
   long first_collision = -1;
   /// @brief Smallest d(p[k]; L[k]) over k >= 1 below r_max, +inf if none (m; diagnostics).
   double min_distance = std::numeric_limits<double>::infinity();
@@ -149,9 +149,9 @@ class Scorer {
 /// last one). N = 0 (a single point) has no obstacle term.
 ///
 /// Beyond the paper, a trajectory also collides where the robot's straight step from pose
-/// k - 1 to pose k comes within r_infl of a point of that scan, static or moving at its
+/// k - 1 to pose k comes within r_infl of a moving point of that scan, moving at its
 /// velocity (swept_collision.hpp): the samples alone missed a person passing through the
-/// robot between two of them.
+/// robot between two of them. Static structure is judged at the samples (see score()).
 class PoseWiseScorer : public Scorer {
  public:
   explicit PoseWiseScorer(const ScoringConfig& config = {});
@@ -164,17 +164,10 @@ class PoseWiseScorer : public Scorer {
  private:
   /// d(p; L_k) below max_distance (+inf if none), over the beams near_ and blocks_ allow.
   double pose_distance(std::size_t k, const Vec2& p) const;
-  /// Whether the step enters r_infl of a static point of L_k (returns, background, hidden).
-  bool static_entered(std::size_t k, const RobotStep& step) const;
   ScoringConfig config_;
   NearBeams near_;  ///< within 2 (max_distance + the largest reach of the scans)
   BlockRanges blocks_;
   MovingGroups moving_;
-  // d(p[0]; L_{k(t0)}) of the last trajectory: most candidates of a cycle start where the
-  // robot stands now, and the first step's static check needs it.
-  mutable Vec2 start_position_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-  mutable std::size_t start_index_ = 0;
-  mutable double start_distance_ = 0.0;
 };
 
 /// @brief DGap+Social: mean over poses k = 1..N of the largest rel_vel_cost between the
