@@ -60,8 +60,7 @@ double MovingObstacles::clearance(const Trajectory& trajectory, double until) co
       const Vec2& v = velocity_[j];
       const Vec2 a = p0 - (points_[j] + v * (t0 - tk));
       const Vec2 d = moved - v * dt;
-      const double dd = d.squaredNorm();
-      const double s = dd > 0.0 ? std::min(1.0, -a.dot(d) / dd) : 1.0;
+      const double s = closest_fraction(a, d);
       const bool within = s > 0.0 && s < 1.0;
       const Vec2 nearest_at = within ? Vec2(a + s * d) : Vec2(a + d);
       // Walking toward the robot, v . (p - q) / |p - q| > min_speed (a point on it counts):

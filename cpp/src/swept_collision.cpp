@@ -2,16 +2,42 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "dynamic_gap/moved_beams.hpp"
+#include <cstdint>
+#include <cstring>
 
 namespace dynamic_gap {
 
-double closest_approach(const Vec2& a, const Vec2& d) {
+namespace {
+
+/// Calls f(beam) for every beam of L_k that holds a moving point
+/// (PropagatedScans::moved), in increasing order, skipping eight beams at a time where
+/// none does (most beams of a scene are static structure or free).
+template <typename F>
+void for_each_moved_beam(const PropagatedScans& scans, std::size_t k, F&& f) {
+  const std::uint8_t* moved = scans.moved(k);
+  const std::size_t n = scans.beams();
+  for (std::size_t b = 0; b < n; ++b) {
+    if (b % 8 == 0 && b + 8 <= n) {
+      std::uint64_t eight;
+      std::memcpy(&eight, moved + b, sizeof eight);
+      if (eight == 0) {
+        b += 7;
+        continue;
+      }
+    }
+    if (moved[b]) f(b);
+  }
+}
+
+}  // namespace
+
+double closest_fraction(const Vec2& a, const Vec2& d) {
   const double dd = d.squaredNorm();
-  if (!(dd > 0.0)) return a.norm();
-  const double s = std::clamp(-a.dot(d) / dd, 0.0, 1.0);
-  return (a + s * d).norm();
+  return dd > 0.0 ? std::clamp(-a.dot(d) / dd, 0.0, 1.0) : 0.0;
+}
+
+double closest_approach(const Vec2& a, const Vec2& d) {
+  return (a + closest_fraction(a, d) * d).norm();
 }
 
 bool enters(const RobotStep& step, const Vec2& q, const Vec2& v, double tq, double reach,

@@ -215,3 +215,10 @@ TEST(SweptCollision, MovingGroupsAreBoundedByNeighbouringBeams) {
   EXPECT_TRUE(groups.entered(scans.index_at(1.0), {{1.0, 0.5}, {2.0, 0.5}, 0.5, 1.0}, 0.3));
   EXPECT_FALSE(groups.entered(scans.index_at(1.0), {{1.0, 1.2}, {2.0, 1.2}, 0.5, 1.0}, 0.3));
 }
+
+TEST(SweptCollision, ClosestFractionByHand) {
+  EXPECT_DOUBLE_EQ(closest_fraction({-1.0, 0.5}, {2.0, 0.0}), 0.5);   // the middle
+  EXPECT_DOUBLE_EQ(closest_fraction({1.0, 1.0}, {1.0, 0.0}), 0.0);    // moving away: the start
+  EXPECT_DOUBLE_EQ(closest_fraction({3.0, 4.0}, {-2.4, -3.2}), 1.0);  // still closing: the end
+  EXPECT_DOUBLE_EQ(closest_fraction({0.0, -2.0}, Vec2::Zero()), 0.0);  // no change
+}

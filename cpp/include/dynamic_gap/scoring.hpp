@@ -65,7 +65,6 @@ class NearBeams {
   void reset(const PropagatedScans& scans, double radius);
   /// @brief Beams of L_k within the radius, in beam order.
   const std::vector<std::size_t>& beams(std::size_t k) const;
-  double radius() const { return radius_; }
 
  private:
   const PropagatedScans* scans_ = nullptr;

@@ -20,8 +20,10 @@
 
 namespace dynamic_gap {
 
-/// @brief min over s in [0, 1] of |a + s d|: the closest approach of a relative position
-///        that changes uniformly from a to a + d.
+/// @brief The s in [0, 1] that minimises |a + s d| (0 when d = 0): where a relative position
+///        that changes uniformly from a to a + d comes closest.
+double closest_fraction(const Vec2& a, const Vec2& d);
+/// @brief min over s in [0, 1] of |a + s d|: that closest approach.
 double closest_approach(const Vec2& a, const Vec2& d);
 
 /// @brief The robot's motion between two samples: from `from` at time t0 to `to` at t1, in a
