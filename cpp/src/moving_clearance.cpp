@@ -75,4 +75,32 @@ double MovingObstacles::clearance(const Trajectory& trajectory, double until) co
   return nearest;
 }
 
+double MovingObstacles::clearance_at_rest(const Trajectory& trajectory, double wait) const {
+  // Slower than this (m/s) a pose is at rest (escapes end at exactly zero).
+  constexpr double kAtRest = 1e-3;
+  double nearest = std::numeric_limits<double>::infinity();
+  if (scans_ == nullptr || points_.empty() || trajectory.points.empty() || !(wait >= 0.0)) return nearest;
+  const auto& pts = trajectory.points;
+  // From where it comes to rest: an escape stops, then stands until the horizon, and a person
+  // walking through where it stands before then has walked on, away from it, by its end. A
+  // trajectory still moving at its end is left there at its end.
+  std::size_t stop = pts.size() - 1;
+  const auto at_rest = [&](std::size_t k) { return pts[k].velocity.norm() < kAtRest; };
+  while (at_rest(stop) && stop > 0 && at_rest(stop - 1)) --stop;
+  const TrajectoryPoint& rest = pts[stop];
+  const double standing = pts.back().time - rest.time + wait;
+  const std::size_t at = scans_->index_at(rest.time);
+  const double tk = scans_->time(at);
+  for (std::size_t j = begin_[at]; j < begin_[at + 1]; ++j) {
+    // Robot minus point when it stops, and while it stands: a - v s for s in [0, standing].
+    const Vec2& v = velocity_[j];
+    const Vec2 a = rest.position - (points_[j] + v * (rest.time - tk));
+    // Walking toward where the robot stops, as clearance() counts.
+    const double apart = a.norm();
+    if (apart > 0.0 && v.dot(a) <= min_speed_ * apart) continue;
+    nearest = std::min(nearest, closest_approach(a, -standing * v) - reach_[j]);
+  }
+  return nearest;
+}
+
 }  // namespace dynamic_gap

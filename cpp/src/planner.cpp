@@ -33,6 +33,11 @@ constexpr std::size_t kReasonCapacity = 256;
 constexpr long kReverseIndexOffset = kEvasiveDirections;
 /// Escapes shorter than this (m) are not worth a candidate.
 constexpr double kMinEvasiveRun = 0.1;
+/// How far short of r_infl from the return that ends its free run an escape stops (m). Run
+/// to r_infl exactly, an escape beside a wall collided when re-scored against the next scan
+/// (the wall sampled at other bearings, odometry noise: 1-8 mm nearer) and was dropped, and
+/// the robot flipped between escapes cycle after cycle (corridor_approaching, holonomic).
+constexpr double kEvasiveStopMargin = 0.05;
 /// Farther than this a path point is a corrupt value, not a place (m): distances to it
 /// overflow (a finite path point at 1e300 m made every terminal cost infinite).
 constexpr double kMaxPathDistance = 1e6;
@@ -40,10 +45,24 @@ constexpr double kMaxPathDistance = 1e6;
 /// How far the tracking reference may run ahead of the robot's progress along the plan (s).
 constexpr double kMaxReferenceLead = 0.2;
 
-/// Whether a candidate keeping `kept` clearance at `cost` beats the best so far: clearer
-/// first, then cheaper (the ranking of escapes and of early-evasion alternatives).
-bool clearer_then_cheaper(double kept, double cost, double best_kept, double best_cost) {
-  return kept > best_kept || (kept == best_kept && cost < best_cost);
+/// The ranking of escapes and of early-evasion alternatives: of the candidates i in
+/// [first, kept.size()) with a clearance kept[i] (NaN: not a candidate), the cheapest of those
+/// that keep within `tolerance` of the clearest; -1 when there is none. Clearances nearer
+/// than the tolerance are alike (see SwitchingConfig::evasion_tolerance): ranked by
+/// clearance alone, an escape that backed along the wall ahead of a person (keeping them
+/// beyond the lookahead a little longer) beat standing aside, cycle after cycle.
+long clearest_then_cheapest(const std::vector<double>& kept, const std::vector<TrajectoryCost>& costs,
+                            std::size_t first, double tolerance) {
+  double clearest = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = first; i < kept.size(); ++i) {
+    if (kept[i] > clearest) clearest = kept[i];
+  }
+  long best = -1;
+  for (std::size_t i = first; i < kept.size(); ++i) {
+    if (!(kept[i] >= clearest - tolerance)) continue;
+    if (best < 0 || costs[i].total < costs[static_cast<std::size_t>(best)].total) best = static_cast<long>(i);
+  }
+  return best;
 }
 
 /// Milliseconds since a start point; diagnostics only.
@@ -449,7 +468,7 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     const double run = free_run(scan, u, clearance, reach);
     const bool behind = may_reverse && u.x() < -1e-9;  // strictly more than 90 degrees off
     for (double fraction : kEvasiveStops) {
-      const double d = fraction * run;
+      const double d = std::min(fraction * run, run - kEvasiveStopMargin);
       if (d < kMinEvasiveRun) continue;
       // Only into space the scan sees: free_run finds no return outside a partial field of
       // view, so an escape there looked free. Retreating so from a person, a robot with a
@@ -475,19 +494,19 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   // Of the free escapes, the one that keeps farthest from everything (up to r_max, beyond
   // which every clearance is as good), then the cheapest: by cost alone the escape toward
   // the waypoint won, and with a person coming from there it ran toward the person
-  // (Hospital, differential drive: forward at 0.5 m/s into a person walking at it).
+  // (Hospital, differential drive: forward at 0.5 m/s into a person walking at it). Kept
+  // is also what it keeps standing at its end (rest_clearance): else the escape back
+  // along a person's line, far from every wall, won over one out of the line beside a wall.
   const double enough = config_.scoring.max_distance;
-  const auto kept_clear = [&](const TrajectoryCost& c) { return std::min(c.min_distance, enough); };
+  std::vector<double>& kept = scratch_.kept;
+  kept.assign(out.candidates.size(), std::numeric_limits<double>::quiet_NaN());
+  const std::size_t first = kept.size();
   for (std::size_t k = 0; k < evasive.size(); ++k) {
     if (!costs[k].safe()) continue;
-    const long index = take(k);
-    if (best < 0) {
-      best = index;
-      continue;
-    }
-    const TrajectoryCost& b = out.costs[static_cast<std::size_t>(best)];
-    if (clearer_then_cheaper(kept_clear(costs[k]), costs[k].total, kept_clear(b), b.total)) best = index;
+    take(k);
+    kept.push_back(std::min({costs[k].min_distance, rest_clearance(evasive[k]), enough}));
   }
+  best = clearest_then_cheapest(kept, out.costs, first, 0.0);
   if (best >= 0 || idle_safe || early) return best;
   // Standing still collides with someone walking in and no escape is free of collision: the
   // escape that collides latest, and of those the one that comes least near, rather than a
@@ -618,6 +637,10 @@ void Planner::update(const PlannerInput& in, PlannerOutput& out) {
     perceive(in.scan, ego, in.time);
   }
   plan(in.odom_pose, in.path, in.time, out, in.remembered);
+}
+
+double Planner::rest_clearance(const Trajectory& t) const {
+  return scratch_.moving.clearance_at_rest(t, config_.horizon.horizon);
 }
 
 TrajectoryCost Planner::scored(const Trajectory& t) const {
@@ -836,8 +859,14 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   MovingObstacles& moving = scratch_.moving;
   moving.gather(scorer_.moving_groups(), scans, config_.switching.evasion_speed);
   const bool evasion_on = wanted_clearance > 0.0 && moving.any();
+  // Over the lookahead as the trajectory drives (`scored`: it, or its continuation), and
+  // where it stops.
+  const auto evasion_clearance = [&](const Trajectory& t, const Trajectory& scored) {
+    return std::min(moving.clearance(scored, lookahead), rest_clearance(t));
+  };
   const double best_clearance = evasion_on && best_safe
-                                    ? moving.clearance(out.candidates[static_cast<std::size_t>(best)], lookahead)
+                                    ? evasion_clearance(out.candidates[static_cast<std::size_t>(best)],
+                                                        out.candidates[static_cast<std::size_t>(best)])
                                     : std::numeric_limits<double>::infinity();
 
   // Event-based switching [paper: Gap Trajectory Comparison]: the tracked trajectory is
@@ -875,8 +904,9 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
                      ? std::isfinite(c.cost) && (!best_safe || c.cost <= out.costs[static_cast<std::size_t>(best)].total ||
                                                  best_clearance < wanted_clearance)
                      : still_feasible(*current_, out);
-    c.moving_clearance = evasion_on && current_now.points.size() > 1 ? moving.clearance(scratch_.continued, lookahead)
-                                                                     : std::numeric_limits<double>::infinity();
+    c.moving_clearance = evasion_on && current_now.points.size() > 1
+                             ? evasion_clearance(current_now, scratch_.continued)
+                             : std::numeric_limits<double>::infinity();
     c.alternative_clearance = std::numeric_limits<double>::infinity();
   }
   // Threatened (the tracked plan, or with none the best candidate, passes a moving obstacle
@@ -886,18 +916,14 @@ void Planner::plan_on(const PerceptionOutput& perceived, const EgoMotion& motion
   const double threat = current_ ? current->moving_clearance : best_clearance;
   if (evasion_on && threat < wanted_clearance) {
     add_evasive_candidates(*perceived.scan, out, start, ids, true);
-    double clearest_kept = -std::numeric_limits<double>::infinity();
+    std::vector<double>& kept = scratch_.kept;
+    kept.assign(out.candidates.size(), std::numeric_limits<double>::quiet_NaN());
     for (std::size_t i = 0; i < out.candidates.size(); ++i) {
       if (!out.costs[i].safe()) continue;
-      const double kept = std::min(moving.clearance(out.candidates[i], lookahead), wanted_clearance);
-      if (clearest < 0 ||
-          clearer_then_cheaper(kept, out.costs[i].total, clearest_kept,
-                               out.costs[static_cast<std::size_t>(clearest)].total)) {
-        clearest = static_cast<long>(i);
-        clearest_kept = kept;
-      }
+      kept[i] = std::min(evasion_clearance(out.candidates[i], out.candidates[i]), wanted_clearance);
     }
-    if (current_ && clearest >= 0) current->alternative_clearance = clearest_kept;
+    clearest = clearest_then_cheapest(kept, out.costs, 0, config_.switching.evasion_tolerance);
+    if (current_ && clearest >= 0) current->alternative_clearance = kept[static_cast<std::size_t>(clearest)];
   }
   decide_switch(current_ ? current : none, config_.switching, out.switch_decision);
   out.timings.scoring = watch.lap();

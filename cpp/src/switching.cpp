@@ -22,6 +22,8 @@ void SwitchingConfig::validate() const {
                  "finite and > 0", evasion_lookahead);
   require_config(std::isfinite(evasion_speed) && evasion_speed >= 0.0, "switching.evasion_speed",
                  "finite and >= 0", evasion_speed);
+  require_config(std::isfinite(evasion_tolerance) && evasion_tolerance >= 0.0, "switching.evasion_tolerance",
+                 "finite and >= 0", evasion_tolerance);
 }
 
 namespace {
@@ -86,7 +88,9 @@ void decide_switch(const std::optional<CurrentTrajectory>& current, const Switch
                   config.finish_distance);
   }
   if (!std::isfinite(c.cost)) return decide(out, true, SwitchReason::CollisionCourse, "re-scored cost %g", c.cost);
-  if (c.moving_clearance < config.evasion_clearance && c.alternative_clearance > c.moving_clearance) {
+  const bool clearer = c.alternative_clearance > c.moving_clearance &&
+                       c.alternative_clearance >= c.moving_clearance + config.evasion_tolerance;
+  if (c.moving_clearance < config.evasion_clearance && clearer) {
     return decide(out, true, SwitchReason::Evade, "%g m from a moving obstacle < %g m; an alternative keeps %g m",
                   c.moving_clearance, config.evasion_clearance, c.alternative_clearance);
   }

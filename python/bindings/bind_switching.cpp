@@ -18,6 +18,7 @@ void bind_switching(py::module_& m) {
       .def_readwrite("evasion_clearance", &SwitchingConfig::evasion_clearance)
       .def_readwrite("evasion_lookahead", &SwitchingConfig::evasion_lookahead)
       .def_readwrite("evasion_speed", &SwitchingConfig::evasion_speed)
+      .def_readwrite("evasion_tolerance", &SwitchingConfig::evasion_tolerance)
       .def_readwrite("rescore_lookahead", &SwitchingConfig::rescore_lookahead)
       .def("validate", &SwitchingConfig::validate);
 

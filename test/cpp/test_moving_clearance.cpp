@@ -126,3 +126,67 @@ TEST(MovingObstacles, APersonPassingThroughBetweenSamplesIsNoClearance) {
   // Looking no further than the first sample, only the approach to it counts: 0.35 m.
   EXPECT_NEAR(moving.clearance(standing, 0.5), 0.35, 0.01);
 }
+
+namespace {
+/// Standing at `p` from `from` seconds (driving there before at 1 m/s from the origin, if
+/// elsewhere) until t = 2 s, one pose a second.
+Trajectory stopping_at(const Vec2& p, double from) {
+  Trajectory t;
+  for (double time : {0.0, 1.0, 2.0}) {
+    const bool stopped = time >= from;
+    const Vec2 at = stopped ? p : Vec2(p * (time / from));
+    t.points.push_back({time, at, 0.0, stopped ? Vec2::Zero() : Vec2(p / from)});
+  }
+  return t;
+}
+}  // namespace
+
+TEST(MovingObstacles, AtRestTheClearanceIsHowNearPeopleWalkOnPastWhereTheRobotStops) {
+  // The obstacle of scene() walks at the robot at 0.5 m/s along x: its points at bearing
+  // th in -5..5 deg keep their lateral offset 2 sin th. A robot that stops on that line
+  // (1 m back, at (-1, 0)) is walked into: beam 180's point comes to 0. One that stops 0.6 m
+  // aside keeps 0.6 - 2 sin 5 deg = 0.4257 m from the nearest point's line, reached at
+  // x = 0 at t = 2 cos 5 deg / 0.5 = 3.98 s: within the stop plus a 5 s wait, not within
+  // a 1 s one (then the nearest, at t = 3 s, is the point at bearing 5 deg, 2 cos 5 deg -
+  // 1.5 = 0.4924 m ahead and 0.4257 m across).
+  const PolarScan scan = scene();
+  const Vec2 toward(-0.5, 0.0);
+  const PropagatedScans scans =
+      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  MovingObstacles moving;
+  moving.gather(scans, 0.1);
+  const double offset = 2.0 * std::sin(5.0 * kDeg);
+  EXPECT_NEAR(moving.clearance_at_rest(standing_at(Vec2(-1.0, 0.0)), 5.0), 0.0, 1e-9);
+  EXPECT_NEAR(moving.clearance_at_rest(standing_at(Vec2(0.0, 0.6)), 5.0), 0.6 - offset, 1e-9);
+  EXPECT_NEAR(moving.clearance_at_rest(standing_at(Vec2(0.0, 0.6)), 1.0),
+              std::hypot(2.0 * std::cos(5.0 * kDeg) - 1.5, 0.6 - offset), 1e-9);
+  // What tells the two apart: driving back, the robot keeps the obstacle farther over the
+  // trajectory itself than stepping aside does.
+  EXPECT_GT(moving.clearance(stopping_at(Vec2(-1.0, 0.0), 1.0)), moving.clearance(stopping_at(Vec2(0.0, 0.6), 1.0)));
+  EXPECT_LT(moving.clearance_at_rest(stopping_at(Vec2(-1.0, 0.0), 1.0), 5.0),
+            moving.clearance_at_rest(stopping_at(Vec2(0.0, 0.6), 1.0), 5.0));
+  // Behind the obstacle (walking away from where the robot stops) nothing counts.
+  EXPECT_EQ(moving.clearance_at_rest(standing_at(Vec2(3.0, 0.0)), 5.0), std::numeric_limits<double>::infinity());
+  // A trajectory still driving back at its end (at (-2, 0) at t = 2, 1 m/s) is left there:
+  // beam 180's point, at 2 - 0.5 t, is 0.5 m short of it at t = 7 and walks through it at 8.
+  Trajectory driving;
+  for (double time : {0.0, 1.0, 2.0}) driving.points.push_back({time, Vec2(-time, 0.0), 0.0, Vec2(-1.0, 0.0)});
+  EXPECT_NEAR(moving.clearance_at_rest(driving, 5.0), 0.5, 1e-9);
+  EXPECT_NEAR(moving.clearance_at_rest(driving, 7.0), 0.0, 1e-9);
+}
+
+TEST(MovingObstacles, AtRestCountsFromWhereTheRobotStopsNotFromTheTrajectorysEnd) {
+  // Walking at 1.5 m/s, the obstacle passes x = 0 at t = 2 cos th / 1.5, 1.33 s: after a
+  // robot driving 0.6 m aside stops there at t = 1, before the trajectory's end at t = 2,
+  // by when it walks away from it. Counted from the stop: 0.6 - 2 sin 5 deg, to within the
+  // centimetre by which L_1's whole-degree beams sample the moved obstacle's edge (at
+  // bearing 19.5 deg, the outermost beam at 19 deg).
+  const PolarScan scan = scene();
+  const Vec2 toward(-1.5, 0.0);
+  const PropagatedScans scans =
+      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  MovingObstacles moving;
+  moving.gather(scans, 0.1);
+  EXPECT_NEAR(moving.clearance_at_rest(stopping_at(Vec2(0.0, 0.6), 1.0), 5.0), 0.6 - 2.0 * std::sin(5.0 * kDeg),
+              0.01);
+}

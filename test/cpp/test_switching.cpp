@@ -183,3 +183,29 @@ TEST(Switching, EvadesWhenAMovingObstacleComesTooNearAndAnAlternativeKeepsCleare
     EXPECT_STREQ(e.what(), "switching.evasion_clearance must be finite and >= 0 (got -0.1)");
   }
 }
+
+TEST(Switching, EvadesOnlyForAnAlternativeClearerByTheHysteresis) {
+  // Default evasion_tolerance 0.05 m. Passing 0.45 m from a moving point: an alternative that
+  // keeps 0.48 m (0.03 m more) is no reason to switch, one that keeps 0.52 m is; with 0 any
+  // clearer alternative is, and an equal one still is not.
+  CurrentTrajectory c = tracking(1.0);
+  c.moving_clearance = 0.45;
+  c.alternative_clearance = 0.48;
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Keep);
+  c.alternative_clearance = 0.52;
+  EXPECT_EQ(decide_switch(c, {}).reason, SwitchReason::Evade);
+  SwitchingConfig none;
+  none.evasion_tolerance = 0.0;
+  c.alternative_clearance = 0.46;
+  EXPECT_EQ(decide_switch(c, none).reason, SwitchReason::Evade);
+  c.alternative_clearance = 0.45;
+  EXPECT_EQ(decide_switch(c, none).reason, SwitchReason::Keep);
+  SwitchingConfig bad;
+  bad.evasion_tolerance = -0.01;
+  try {
+    bad.validate();
+    FAIL() << "no throw";
+  } catch (const InvalidConfig& e) {
+    EXPECT_STREQ(e.what(), "switching.evasion_tolerance must be finite and >= 0 (got -0.01)");
+  }
+}

@@ -40,6 +40,19 @@ class MovingObstacles {
   ///        it, less the point's reach; +inf when no moving point exists (or no such pose).
   double clearance(const Trajectory& trajectory,
                    double until = std::numeric_limits<double>::infinity()) const;
+  /// @brief Smallest distance (m) from where `trajectory` leaves the robot to a moving point
+  ///        walking toward it, the robot standing there from the first of its last poses at
+  ///        rest (or, still moving at its end, from its last pose: past its end a plan is
+  ///        taken to stop) until `wait` seconds past the trajectory's end, each point walking
+  ///        on at its velocity from the propagated scan of that time, less the point's reach;
+  ///        +inf when no moving point walks toward where it stops.
+  ///
+  /// An escape that retreats along a person's line of motion keeps its distance while it
+  /// drives, and is caught up with where it stops: this is what tells it from one that
+  /// steps out of the line (corridor_approaching: ranked by the clearance over the
+  /// lookahead alone, a robot retreating in front of the person backed down the corridor
+  /// until it timed out). A gap tube back down the corridor was such a retreat too.
+  double clearance_at_rest(const Trajectory& trajectory, double wait) const;
   /// @brief Moving points gathered in L_k (diagnostics, tests).
   std::size_t count(std::size_t k) const { return begin_[k + 1] - begin_[k]; }
   bool any() const { return !points_.empty(); }

@@ -232,6 +232,10 @@ class Planner {
   TrajectoryCost scored(const Trajectory& t) const;
   void scored(const std::vector<Trajectory>& ts, std::vector<TrajectoryCost>& costs) const;
   bool still_feasible(const Tracked& t, const PlannerOutput& out) const;
+  /// How near moving obstacles (scratch_.moving, gathered this cycle) come to where `t`
+  /// leaves the robot while it stands there one horizon past `t`'s end (the time a plan
+  /// looks ahead). See MovingObstacles::clearance_at_rest.
+  double rest_clearance(const Trajectory& t) const;
   struct CyclePeriod {
     double seconds;  ///< hold time the acceleration limits assume for this cycle's command
     bool measured;   ///< the time since the previous plan() (else control_period)
@@ -266,6 +270,7 @@ class Planner {
     Trajectory idle, continued;                 ///< standing still; the tracked plan continued
     std::vector<Trajectory> evasive;            ///< straight escapes (evasive_pool_'s)
     std::vector<TrajectoryCost> evasive_costs;
+    std::vector<double> kept;                   ///< per candidate, the clearance it keeps (ranking escapes)
     MovingObstacles moving;                     ///< this cycle's moving points (early evasion)
   };
   Scratch scratch_;

@@ -44,6 +44,13 @@ struct SwitchingConfig {
   /// threshold and set off evasions in an empty Factory, the robot flipping between an
   /// escape and its plan every cycle.
   double evasion_speed = 0.3;
+  /// Early evasion replaces the tracked trajectory only by an alternative that keeps at
+  /// least this much more clearance (m). Clearances to a person seen from a moving robot
+  /// change by centimetres from one cycle to the next (other parts of them in view, their
+  /// velocity re-estimated); replaced by any clearer alternative, the robot switched between
+  /// escapes cycle after cycle and drove none (corridor_approaching, holonomic, seeds 0-3:
+  /// 29-152 evasions in a trial; see docs/design.md, "Evasion").
+  double evasion_tolerance = 0.05;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -55,7 +62,7 @@ enum class SwitchReason {
   FinishedTime,     ///< the current trajectory's time is up
   FinishedDistance, ///< the robot reached the current trajectory's end
   CollisionCourse,  ///< re-scored under the current propagated scans, its cost is not finite
-  Evade,            ///< it passes a moving obstacle nearer than evasion_clearance, and another keeps clearer
+  Evade,            ///< it passes a moving obstacle nearer than evasion_clearance, and another keeps clearer by evasion_tolerance
   Infeasible,       ///< its gap tube / ungap is no longer feasible (pursuit guidance)
   Keep,             ///< none of the above: keep tracking it
 };
