@@ -34,6 +34,12 @@ ScanPropagationConfig one_second_steps() {
   return c;
 }
 
+/// scene()'s obstacle (its edge beams 175 and 185) moving at `velocity`, propagated over
+/// one-second steps.
+PropagatedScans obstacle_moving(const PolarScan& scan, const Vec2& velocity) {
+  return propagate_scan(scan, {at_beam(scan, 175, velocity), at_beam(scan, 185, velocity)}, one_second_steps());
+}
+
 /// The robot standing at `p` for 2 s, one pose a second.
 Trajectory standing_at(const Vec2& p) {
   Trajectory t;
@@ -45,8 +51,7 @@ Trajectory standing_at(const Vec2& p) {
 TEST(MovingObstacles, OnlyPointsFasterThanTheThresholdCount) {
   const PolarScan scan = scene();
   const Vec2 toward(-0.5, 0.0);  // the obstacle walks at the robot
-  const PropagatedScans scans =
-      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  const PropagatedScans scans = obstacle_moving(scan, toward);
   MovingObstacles moving;
   moving.gather(scans, 0.1);
   ASSERT_TRUE(moving.any());
@@ -63,8 +68,7 @@ TEST(MovingObstacles, OnlyPointsFasterThanTheThresholdCount) {
 TEST(MovingObstacles, ClearanceIsTheNearestMovingPointOverPosesAfterTheFirst) {
   const PolarScan scan = scene();
   const Vec2 toward(-0.5, 0.0);
-  const PropagatedScans scans =
-      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  const PropagatedScans scans = obstacle_moving(scan, toward);
   MovingObstacles moving;
   moving.gather(scans, 0.1);
   // Standing at the origin: the obstacle's nearest point (beam 180, straight ahead) is at
@@ -93,8 +97,7 @@ TEST(MovingObstacles, SomeoneWalkingAwayOrAlongsideIsNoThreat) {
   MovingObstacles moving;
   // Walking away at 0.5 m/s: never nearer than 2 m, and not toward the robot: no clearance.
   const Vec2 away(0.5, 0.0);
-  const PropagatedScans receding =
-      propagate_scan(scan, {at_beam(scan, 175, away), at_beam(scan, 185, away)}, one_second_steps());
+  const PropagatedScans receding = obstacle_moving(scan, away);
   moving.gather(receding, 0.1);
   ASSERT_TRUE(moving.any());
   EXPECT_EQ(moving.clearance(standing_at(Vec2::Zero())), std::numeric_limits<double>::infinity());
@@ -102,8 +105,7 @@ TEST(MovingObstacles, SomeoneWalkingAwayOrAlongsideIsNoThreat) {
   // 0.5 sin(angle of the point right of the line) < 0.1 m/s for all its points, no threat;
   // seen from a pose 1 m to its left, the crossing points walk at it.
   const Vec2 left(0.0, 0.5);
-  const PropagatedScans crossing =
-      propagate_scan(scan, {at_beam(scan, 175, left), at_beam(scan, 185, left)}, one_second_steps());
+  const PropagatedScans crossing = obstacle_moving(scan, left);
   moving.gather(crossing, 0.1);
   ASSERT_TRUE(moving.any());
   EXPECT_EQ(moving.clearance(standing_at(Vec2::Zero())), std::numeric_limits<double>::infinity());
@@ -151,8 +153,7 @@ TEST(MovingObstacles, AtRestTheClearanceIsHowNearPeopleWalkOnPastWhereTheRobotSt
   // 1.5 = 0.4924 m ahead and 0.4257 m across).
   const PolarScan scan = scene();
   const Vec2 toward(-0.5, 0.0);
-  const PropagatedScans scans =
-      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  const PropagatedScans scans = obstacle_moving(scan, toward);
   MovingObstacles moving;
   moving.gather(scans, 0.1);
   const double offset = 2.0 * std::sin(5.0 * kDeg);
@@ -183,8 +184,7 @@ TEST(MovingObstacles, AtRestCountsFromWhereTheRobotStopsNotFromTheTrajectorysEnd
   // bearing 19.5 deg, the outermost beam at 19 deg).
   const PolarScan scan = scene();
   const Vec2 toward(-1.5, 0.0);
-  const PropagatedScans scans =
-      propagate_scan(scan, {at_beam(scan, 175, toward), at_beam(scan, 185, toward)}, one_second_steps());
+  const PropagatedScans scans = obstacle_moving(scan, toward);
   MovingObstacles moving;
   moving.gather(scans, 0.1);
   EXPECT_NEAR(moving.clearance_at_rest(stopping_at(Vec2(0.0, 0.6), 1.0), 5.0), 0.6 - 2.0 * std::sin(5.0 * kDeg),
