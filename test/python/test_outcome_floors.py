@@ -19,15 +19,14 @@ from dynamic_gap.trial import TrialSpec
 ROBOTS = ("holonomic", "diffdrive")
 #: (start, goal) pairs of each environment used here: one per start, goals rotated
 ENV_PAIRS = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 0), (0, 3)]
-# Successes when the floors were set (the release that landed issue 11's scan propagation,
-# uncertainty reach, tracking feedback, measured control period and kinematic feasibility):
-# canonical scenarios of 16 trials per robot, environments of 18. Floors 8, 11, 10, 9.
-# corridor_approaching fails every holonomic trial of seeds 0-3 here (3 of 4 succeeded on the
-# release before); over seeds 0-19 both releases succeed in 6 of 20 (holonomic) and 7 vs 8
-# of 20 (diffdrive): the scenario's weak evasion (issue 12), not this change, and seeds 0-3
-# were the old release's luck.
-CANONICAL_ACHIEVED = {"holonomic": 12, "diffdrive": 14}
-ENVS_ACHIEVED = {"holonomic": 14, "diffdrive": 13}
+# Successes when the floors were set: the release in which early evasion counts where a plan
+# leaves the robot (issue 12), canonical scenarios of 16 trials per robot (floors 13 and 13),
+# environments of 18 (floors 16 and 16). Its canonical failures: corridor_approaching seed 2
+# (holonomic, a timeout) and closing_reopening seed 1 (diffdrive, a timeout). Before it the
+# holonomic robot timed out in corridor_approaching in all of seeds 0-3 (12 of 16), backing
+# down the corridor ahead of the person (test_escape_out_of_line.py).
+CANONICAL_ACHIEVED = {"holonomic": 15, "diffdrive": 15}
+ENVS_ACHIEVED = {"holonomic": 18, "diffdrive": 18}
 
 
 def floor(achieved: int, trials: int) -> int:
