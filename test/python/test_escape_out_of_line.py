@@ -50,3 +50,34 @@ def test_the_holonomic_robot_steps_aside_and_lets_the_person_pass():
     assert contacts == 0
     assert successes >= floor(ACHIEVED, len(SEEDS)), (successes, retreats)
     assert statistics.median(retreats) < 1.0, retreats
+
+
+def test_escapes_stop_short_of_the_inflated_radius_from_the_walls():
+    """An escape run to r_infl from a wall's nearest return ended inside r_infl of the true
+    wall (by up to 1 cm: the returns sample the wall at whole beams), collided when re-scored
+    against the next scan, was dropped, and the robot flipped between escapes cycle after
+    cycle. Escapes now stop 5 cm short along their direction (planner.cpp,
+    kEvasiveStopMargin): every one ends outside r_infl of the corridor's true walls (the
+    rectangle 0 <= x <= 14, |y| <= 1). Failed first: -0.010 m."""
+    import math
+
+    import dynamic_gap as dg
+    from dynamic_gap.trial import trial_config
+
+    scenario = load_scenario("corridor_approaching")
+    inflated = trial_config(scenario, "dgap+", "holonomic").manipulation.inflated_radius
+    nearest = []
+
+    def observe(obs, out):
+        x, y, yaw = obs.pose
+        for t in out.candidates:
+            if t.source != dg.TrajectorySource.EVASIVE:
+                continue
+            ex, ey = t.points[-1].position
+            wx = x + math.cos(yaw) * ex - math.sin(yaw) * ey
+            wy = y + math.sin(yaw) * ex + math.cos(yaw) * ey
+            nearest.append(min(1.0 - abs(wy), wx, 14.0 - wx) - inflated)
+
+    run_trial(scenario, 0, 0, "dgap+", "holonomic", 0, observer=observe)
+    assert len(nearest) > 100
+    assert min(nearest) > 0.0, sorted(nearest)[:5]
