@@ -184,7 +184,7 @@ TEST(Switching, EvadesWhenAMovingObstacleComesTooNearAndAnAlternativeKeepsCleare
   }
 }
 
-TEST(Switching, EvadesOnlyForAnAlternativeClearerByTheHysteresis) {
+TEST(Switching, EvadesOnlyForAnAlternativeClearerByTheTolerance) {
   // Default evasion_tolerance 0.05 m. Passing 0.45 m from a moving point: an alternative that
   // keeps 0.48 m (0.03 m more) is no reason to switch, one that keeps 0.52 m is; with 0 any
   // clearer alternative is, and an equal one still is not.
