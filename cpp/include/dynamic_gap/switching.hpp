@@ -44,12 +44,13 @@ struct SwitchingConfig {
   /// threshold and set off evasions in an empty Factory, the robot flipping between an
   /// escape and its plan every cycle.
   double evasion_speed = 0.3;
-  /// Early evasion replaces the tracked trajectory only by an alternative that keeps at
-  /// least this much more clearance (m). Clearances to a person seen from a moving robot
-  /// change by centimetres from one cycle to the next (other parts of them in view, their
-  /// velocity re-estimated); replaced by any clearer alternative, the robot switched between
-  /// escapes cycle after cycle and drove none (corridor_approaching, holonomic, seeds 0-3:
-  /// 29-152 evasions in a trial; see docs/design.md, "Evasion").
+  /// Clearances nearer than this (m) are alike for early evasion: the tracked trajectory is
+  /// replaced only by an alternative at least this much clearer, and of the alternatives
+  /// within this of the clearest the cheapest is taken. Clearances to a person seen from a
+  /// moving robot change by centimetres from one cycle to the next (other parts of them in
+  /// view, their velocity re-estimated); replaced by any clearer alternative, the robot
+  /// switched between escapes cycle after cycle and drove none (corridor_approaching,
+  /// holonomic, seeds 0-3: 29-152 evasions in a trial; see docs/design.md, "Evasion").
   double evasion_tolerance = 0.05;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
