@@ -457,7 +457,11 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     // Reached (at rest) from the present motion within the horizon, as for tubes: the
     // arrival rest_arrival probes, read off the rollout instead of rolled out twice (the
     // probe was a third of an evasive cycle).
-    if (!RolloutArrival{t.arrival_time, t.arrival_segment}.by(config_.horizon.horizon)) {
+    // Where the rollout stops, in view too (see below): rolled out from the present motion,
+    // a short escape can end a few centimetres off its aim, and that beside the edge of a
+    // partial field of view was out of it (test_escape_in_view.py, with escapes 5 cm shorter).
+    if (!RolloutArrival{t.arrival_time, t.arrival_segment}.by(config_.horizon.horizon) ||
+        !in_view(scan, t.points.back().position, clearance)) {
       evasive_pool_.resize(evasive, evasive.size() - 1);
       return;
     }
