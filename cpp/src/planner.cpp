@@ -501,6 +501,13 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
   // (Hospital, differential drive: forward at 0.5 m/s into a person walking at it). Kept
   // is also what it keeps standing at its end (rest_clearance): else the escape back
   // along a person's line, far from every wall, won over one out of the line beside a wall.
+  // Early, the caller ranks them with the other candidates (by early evasion's clearance).
+  if (early) {
+    for (std::size_t k = 0; k < evasive.size(); ++k) {
+      if (costs[k].safe()) take(k);
+    }
+    return -1;
+  }
   const double enough = config_.scoring.max_distance;
   std::vector<double>& kept = scratch_.kept;
   kept.assign(out.candidates.size(), std::numeric_limits<double>::quiet_NaN());
@@ -511,7 +518,7 @@ long Planner::add_evasive_candidates(const PolarScan& scan, PlannerOutput& out,
     kept.push_back(std::min({costs[k].min_distance, rest_clearance(evasive[k]), enough}));
   }
   best = clearest_then_cheapest(kept, out.costs, first, 0.0);
-  if (best >= 0 || idle_safe || early) return best;
+  if (best >= 0 || idle_safe) return best;
   // Standing still collides with someone walking in and no escape is free of collision: the
   // escape that collides latest, and of those the one that comes least near, rather than a
   // stop. A stopped robot is walked into for certain (bench headon: the differential drive

@@ -223,7 +223,8 @@ class Planner {
   /// escape driven tail-first (Drive::Reverse, at control.max_reverse_velocity), where the
   /// scan holds readings along it (never into a field of view's blind back).
   /// With `early` (a moving obstacle comes nearer than switching.evasion_clearance), the
-  /// safe escapes are added whether or not standing still would collide.
+  /// safe escapes are added whether or not standing still would collide, and -1 is returned:
+  /// the caller ranks them with the other candidates.
   long add_evasive_candidates(const PolarScan& scan, PlannerOutput& out, const StartMotion& start,
                               std::vector<std::array<long, 2>>& ids, bool early = false);
   void in_current_frame(const Tracked& t, const Pose2& now, double time, Trajectory& out) const;
