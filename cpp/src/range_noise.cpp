@@ -18,15 +18,22 @@ double RangeNoiseEstimate::scan_variance(const PolarScan& scan, const std::vecto
   };
   for (std::size_t i = 1; i + 1 < n; ++i) {
     if (!measured(i - 1) || !measured(i) || !measured(i + 1)) continue;
-    const double a = scan.range(i - 1), b = scan.range(i), c = scan.range(i + 1);
+    // As measured: smoothing (scan.smoothing_beams) shrinks the noise of the returns it
+    // averages, but not of the ones it leaves, the edges that make gap points.
+    const double a = scan.unsmoothed_range(i - 1), b = scan.unsmoothed_range(i), c = scan.unsmoothed_range(i + 1);
     if (!(std::abs(b - a) < jump && std::abs(c - b) < jump)) continue;
     samples_.push_back(std::abs(a - 2.0 * b + c));
   }
-  if (samples_.size() < kMinimumSamples) return kNone;
   scratch_.reserve(n);  // as samples_
-  const double median = kth_smallest(samples_, samples_.size() / 2, scratch_);
-  const double sigma = 1.4826 * median / std::sqrt(6.0);
-  return sigma * sigma;
+  const double sigma = std_of_second_differences(samples_, scratch_, kMinimumSamples);
+  return sigma * sigma;  // NaN stays NaN (kNone)
+}
+
+double std_of_second_differences(std::vector<double>& samples, std::vector<double>& scratch,
+                                 std::size_t minimum) {
+  if (samples.size() < minimum || samples.empty()) return RangeNoiseEstimate::kNone;
+  const double median = kth_smallest(samples, samples.size() / 2, scratch);
+  return 1.4826 * median / std::sqrt(6.0);
 }
 
 double RangeNoiseEstimate::blended(double variance) const {

@@ -19,6 +19,8 @@ void ScanConfig::validate() const {
   require_config(smoothing_beams >= 0, "scan.smoothing_beams", ">= 0", smoothing_beams);
   require_config(std::isfinite(smoothing_jump) && smoothing_jump > 0.0, "scan.smoothing_jump",
                  "finite and > 0", smoothing_jump);
+  require_config(std::isfinite(smoothing_min_noise) && smoothing_min_noise >= 0.0, "scan.smoothing_min_noise",
+                 "finite and >= 0", smoothing_min_noise);
 }
 
 PolarScan::PolarScan(const LaserScan& scan, const ScanConfig& config) { assign(scan, config); }

@@ -49,6 +49,7 @@ void bind_scan(py::module_& m) {
       .def_readwrite("isolated_jump", &ScanConfig::isolated_jump)
       .def_readwrite("smoothing_beams", &ScanConfig::smoothing_beams)
       .def_readwrite("smoothing_jump", &ScanConfig::smoothing_jump)
+      .def_readwrite("smoothing_min_noise", &ScanConfig::smoothing_min_noise)
       .def("validate", &ScanConfig::validate);
 
   py::class_<PolarScan>(m, "PolarScan", "A validated scan: finite ranges, classified beams.")

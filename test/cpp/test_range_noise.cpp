@@ -26,10 +26,10 @@ LaserScan round_room(double radius, double sigma, std::mt19937& rng) {
   return s;
 }
 
-double estimate(const std::vector<LaserScan>& scans) {
+double estimate(const std::vector<LaserScan>& scans, const ScanConfig& config = {}) {
   RangeNoiseEstimate e;
   for (const LaserScan& ls : scans) {
-    const PolarScan scan(ls);
+    const PolarScan scan(ls, config);
     const std::vector<long> surface_of(scan.size(), 0);  // one surface
     e.include(e.scan_variance(scan, surface_of, 0.3));
   }
@@ -46,6 +46,20 @@ TEST(RangeNoise, MeasuresTheNoiseOfARoundRoom) {
     std::vector<LaserScan> scans;
     for (int k = 0; k < 20; ++k) scans.push_back(round_room(3.0, sigma, rng));
     EXPECT_NEAR(estimate(scans), sigma, 0.06 * sigma) << "sigma " << sigma;
+  }
+}
+
+TEST(RangeNoise, MeasuresTheSensorNotTheSmoothedScan) {
+  // Smoothing averages the returns of a surface (scan.smoothing_beams), so their second
+  // differences say a fraction of the noise; the returns it leaves as measured (a surface's
+  // edges, the gap points) still have all of it, and so do the filters' measurements.
+  for (const int beams : {1, 2}) {
+    std::mt19937 rng(7);
+    std::vector<LaserScan> scans;
+    for (int k = 0; k < 20; ++k) scans.push_back(round_room(3.0, 0.05, rng));
+    ScanConfig smoothing;
+    smoothing.smoothing_beams = beams;
+    EXPECT_NEAR(estimate(scans, smoothing), 0.05, 0.003) << "smoothing_beams " << beams;
   }
 }
 

@@ -16,6 +16,12 @@
 
 namespace dynamic_gap {
 
+/// @brief The range noise (m) that |second differences| `samples` of one scan say: 1.4826
+///        median / sqrt(6) (see RangeNoiseEstimate); NaN for fewer than `minimum` samples.
+///        `samples` is left reordered; `scratch` is a reused buffer.
+double std_of_second_differences(std::vector<double>& samples, std::vector<double>& scratch,
+                                 std::size_t minimum);
+
 /// @brief Running estimate of the range noise from the roughness of smooth surfaces.
 ///
 /// Three consecutive returns r(i-1), r(i), r(i+1) of one surface (neighbours closer than the

@@ -64,13 +64,22 @@ struct ScanConfig {
   /// neighbour's range; no return if both are). An object wider than the beam spacing at its
   /// range hits two beams and is never isolated. 0 = off.
   double isolated_jump = 0.3;
-  /// Range noise: each return becomes the mean of the returns within this many beams on
-  /// either side that lie on its surface (within smoothing_jump of it), so a surface edge,
-  /// a thin object and a gap point stay where they are (scan_smoothing.cpp). 0 = off.
-  int smoothing_beams = 0;
+  /// Range noise: each return becomes the mean of a symmetric window of up to this many
+  /// beams on either side that lie on its surface (within smoothing_jump of the window's
+  /// median), so a surface edge, a thin object and a gap point stay where they are
+  /// (scan_smoothing.cpp). Only on noisy scans (smoothing_min_noise) and only where the
+  /// roughness is the noise's (a second difference within 3 of its sigmas). 0 = off. 1 by
+  /// default: 5 cm of noise falls to 2.9 cm and no longer blocks a corridor the robot fits
+  /// (bench faults' noise row), and a convex corner's apex moves away by at most 2/3 of the
+  /// range step from one beam to the next.
+  int smoothing_beams = 1;
   /// Neighbouring returns farther than this (m) from a return are another surface and are
   /// not averaged into it.
   double smoothing_jump = 0.15;
+  /// Smoothing acts only on a scan whose own range noise (its median second difference,
+  /// measured each scan) is above this (m): a sensor quiet enough that the nearest of its
+  /// returns blocks nothing keeps every return as measured. 0 = every scan.
+  double smoothing_min_noise = 0.02;
   /// @brief Throws InvalidConfig naming the field and value.
   void validate() const;
 };
@@ -101,6 +110,9 @@ class PolarScan {
 
   std::size_t size() const { return ranges_.size(); }
   double range(std::size_t i) const { return ranges_[i]; }
+  /// @brief A return's range before scan.smoothing_beams averaged it (range(i) when smoothing
+  ///        is off): the sensor's own noise, which the range-noise estimate measures.
+  double unsmoothed_range(std::size_t i) const { return unsmoothed_.empty() ? ranges_[i] : unsmoothed_[i]; }
   BeamKind kind(std::size_t i) const { return kinds_[i]; }
   /// @brief True for beams gap detection treats as free: no return (free up to range_max)
   ///        and unknown (free up to the stored range, unknown_range).
@@ -144,6 +156,7 @@ class PolarScan {
   double angle_min_ = 0.0, angle_increment_ = 0.0, range_min_ = 0.0, range_max_ = 0.0;
   bool full_circle_ = false;
   std::vector<double> ranges_;
+  std::vector<double> unsmoothed_;  ///< ranges_ before smoothing; empty when it is off
   std::vector<BeamKind> kinds_;
   std::shared_ptr<const BeamTable> table_;
 };
