@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "dynamic_gap/errors.hpp"
+#include "config_testing.hpp"
 #include "dynamic_gap/scan.hpp"
 
 using namespace dynamic_gap;
@@ -203,23 +203,9 @@ TEST(ScanSmoothing, NoiseOnAWallShrinksBySqrtOfTheWindow) {
 }
 
 TEST(ScanSmoothing, ParametersAreValidated) {
-  ScanConfig c;
-  c.smoothing_beams = -1;
-  try {
-    c.validate();
-    FAIL() << "no throw";
-  } catch (const InvalidConfig& e) {
-    EXPECT_STREQ(e.what(), "scan.smoothing_beams must be >= 0 (got -1)");
-  }
-  c = ScanConfig{};
-  c.smoothing_jump = 0.0;
-  EXPECT_THROW(c.validate(), InvalidConfig);
-  c = ScanConfig{};
-  c.smoothing_min_noise = -0.01;
-  try {
-    c.validate();
-    FAIL() << "no throw";
-  } catch (const InvalidConfig& e) {
-    EXPECT_STREQ(e.what(), "scan.smoothing_min_noise must be finite and >= 0 (got -0.01)");
-  }
+  auto message = [](auto set) { return dynamic_gap::testing::validation_error_after<ScanConfig>(set); };
+  EXPECT_EQ(message([](auto& c) { c.smoothing_beams = -1; }), "scan.smoothing_beams must be >= 0 (got -1)");
+  EXPECT_EQ(message([](auto& c) { c.smoothing_jump = 0.0; }), "scan.smoothing_jump must be finite and > 0 (got 0)");
+  EXPECT_EQ(message([](auto& c) { c.smoothing_min_noise = -0.01; }),
+            "scan.smoothing_min_noise must be finite and >= 0 (got -0.01)");
 }
