@@ -33,7 +33,7 @@ double std_of_second_differences(std::vector<double>& samples, std::vector<doubl
                                  std::size_t minimum) {
   if (samples.size() < minimum || samples.empty()) return RangeNoiseEstimate::kNone;
   const double median = kth_smallest(samples, samples.size() / 2, scratch);
-  return 1.4826 * median / std::sqrt(6.0);
+  return RangeNoiseEstimate::kMadToStd * median / std::sqrt(6.0);
 }
 
 double RangeNoiseEstimate::blended(double variance) const {

@@ -43,10 +43,10 @@ void PolarScan::smooth_surfaces(const ScanConfig& config) {
   const long n = static_cast<long>(ranges_.size());
   const long k = std::min<long>(config.smoothing_beams, n / 2);
   const double jump = config.smoothing_jump;
-  unsmoothed_ = ranges_;  // kept capacity: no allocation once warm
-  const std::vector<double>& raw = unsmoothed_;
   thread_local std::vector<double> window, roughness, scratch;  // reused
   window.reserve(static_cast<std::size_t>(2 * k + 1));
+  // The returns as measured: ranges_ until the smoothing pass writes it, then the copy.
+  const double* raw = ranges_.data();
   auto wrapped = [n](long j) { return static_cast<std::size_t>((j % n + n) % n); };
   auto averaged = [&](long j) {
     if (!full_circle_ && (j < 0 || j >= n)) return false;
@@ -58,10 +58,6 @@ void PolarScan::smooth_surfaces(const ScanConfig& config) {
   auto second_difference = [&](long i) {
     return std::abs(raw[wrapped(i - 1)] - 2.0 * raw[static_cast<std::size_t>(i)] + raw[wrapped(i + 1)]);
   };
-  auto smooth_triple = [&](long i) {
-    return averaged(i - 1) && averaged(i + 1) && std::abs(raw[wrapped(i - 1)] - raw[static_cast<std::size_t>(i)]) < jump &&
-           std::abs(raw[wrapped(i + 1)] - raw[static_cast<std::size_t>(i)]) < jump;
-  };
   // Only roughness the scan's own noise explains is smoothed: a return whose second
   // difference exceeds kNoiseGate times that of the noise (sqrt 6 sigma) is geometry and
   // keeps its range. The noise is this scan's, measured as RangeNoiseEstimate does (the
@@ -71,13 +67,38 @@ void PolarScan::smooth_surfaces(const ScanConfig& config) {
   // smoothing_min_noise is not smoothed at all: with 1 cm noise, smoothed returns made the
   // static room's surfaces estimated faster (test_surface_tracking.cpp: 0.088 m/s against
   // under 0.06), for nothing: the nearest of such returns is 2-3 cm off.
+  // Quiet or not is a count: the median exceeds a value when more than half the samples do,
+  // so a quiet scan (the usual one) needs no selection and no copy.
+  const double quiet = config.smoothing_min_noise * std::sqrt(6.0) / RangeNoiseEstimate::kMadToStd;
   roughness.clear();
   roughness.reserve(static_cast<std::size_t>(n));
-  for (long i = 0; i < n; ++i)
-    if (kinds_[static_cast<std::size_t>(i)] == BeamKind::Hit && smooth_triple(i)) roughness.push_back(second_difference(i));
+  std::size_t rough = 0;
+  // Every scan passes here: neighbours by index, not by wrapped() (its divisions were most of
+  // this loop's time).
+  const auto measured = [&](std::size_t b) {
+    return kinds_[b] == BeamKind::Hit || kinds_[b] == BeamKind::Filled;
+  };
+  const auto beams = static_cast<std::size_t>(n);
+  for (std::size_t i = 0; i < beams; ++i) {
+    if (kinds_[i] != BeamKind::Hit) continue;
+    const bool first = i == 0, last = i + 1 == beams;
+    if ((first || last) && !full_circle_) continue;
+    const std::size_t before = first ? beams - 1 : i - 1, after = last ? 0 : i + 1;
+    if (!measured(before) || !measured(after)) continue;
+    const double a = raw[before], b = raw[i], c = raw[after];
+    if (!(std::abs(a - b) < jump && std::abs(c - b) < jump)) continue;
+    roughness.push_back(std::abs(a - 2.0 * b + c));
+    rough += roughness.back() > quiet;
+  }
+  // Too few returns to tell noise from geometry, or a sensor quiet enough as it is (the
+  // median, element size/2 of the sorted samples, is at most `quiet`).
+  if (roughness.size() < RangeNoiseEstimate::kMinimumSamples || roughness.size() - rough > roughness.size() / 2) {
+    unsmoothed_.clear();
+    return;
+  }
   const double sigma = std_of_second_differences(roughness, scratch, RangeNoiseEstimate::kMinimumSamples);
-  // Too few returns to tell noise from geometry, or a sensor quiet enough as it is.
-  if (!(sigma > config.smoothing_min_noise)) return;
+  unsmoothed_ = ranges_;  // kept capacity: no allocation once warm
+  raw = unsmoothed_.data();
   const double gate = kNoiseGate * std::sqrt(6.0) * sigma;
   for (long i = 0; i < n; ++i) {
     if (kinds_[static_cast<std::size_t>(i)] != BeamKind::Hit) continue;

@@ -50,6 +50,8 @@ class RangeNoiseEstimate {
   void reset();
 
   static constexpr std::size_t kMinimumSamples = 30;
+  /// sigma = kMadToStd * median|d| / sqrt(6): the median absolute deviation of a normal.
+  static constexpr double kMadToStd = 1.4826;
   static constexpr double kScanWeight = 0.2;
   static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
