@@ -395,11 +395,14 @@ void propagate_scan(const PolarScan& scan, const std::vector<GapPoint>& points,
       }
     }
     // Then the points themselves, where no surface crossed their beam (isolated points, run
-    // ends): off-axis by at most half a beam.
+    // ends): off-axis by at most half a beam. Whether a surface crossed it is read before
+    // any point goes in: read as they went in, a point deposited first made a later surface
+    // point skip its beam, so the result depended on the beams' order, and a scene and its
+    // mirror image were propagated differently (test_scan_propagation_mirror.py).
+    for (std::size_t i : moving) land[i].crossed = land[i].beam >= 0 && moved[static_cast<std::size_t>(land[i].beam)];
     for (std::size_t i : moving) {
       if (land[i].beam < 0) continue;  // left the field of view or the range
-      const auto b = static_cast<std::size_t>(land[i].beam);
-      if (in_surface[i] && src[b] != base_source[b]) continue;
+      if (in_surface[i] && land[i].crossed) continue;
       deposit(land[i].beam, land[i].at, land[i].range, static_cast<long>(i));
     }
     // Last, the beams the moving surfaces vacated: their background (vacated_background).

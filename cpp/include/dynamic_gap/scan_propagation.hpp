@@ -271,6 +271,7 @@ struct ScanPropagationWorkspace {
     Vec2 at = Vec2::Zero();
     double range = 0.0;  // |at|
     long beam = -1;
+    bool crossed = false;  // a surface segment crossed `beam` at t_k
   };
   // assign_scan_dynamics
   std::vector<double> offsets;
