@@ -121,10 +121,13 @@ OFFSET_DOOR = ROOM + (Wall((2.0, -2.5), (2.0, -0.7)), Wall((2.0, 0.3), (2.0, 2.5
 
 # Known asymmetry, not fixed: from cycle 88 of the holonomic run the same candidate (its
 # mirror matches to 4e-14 m) is scored differently in the two scenes (a collision at pose 7,
-# min distance 0.31516 m, against safe at 0.31485 m), so the propagated scans or the moving
-# points scoring checks between samples are not mirror images at the 0.3 mm level. The run
-# reaches that cycle since early evasion's tolerance (issue 12) changed its choices from
-# cycle 67 on; the scoring it exposes is older. Strict: it fails once the asymmetry is gone.
+# min distance 0.31516 m, against safe at 0.31485 m). Scan propagation was one cause: it
+# depended on the beams' order and is now mirror-exact (test_scan_propagation_mirror.py),
+# but the verdict at cycle 88 is unchanged, so what scoring reads besides the propagated
+# gap-point scans (surface motion, the moving points checked between samples) is not yet
+# mirror-exact at the 0.3 mm level. The run reaches that cycle since early evasion's
+# tolerance (issue 12) changed its choices from cycle 67 on; the scoring it exposes is
+# older. Strict: it fails once the asymmetry is gone.
 MIRROR_KNOWN_ASYMMETRY = pytest.mark.xfail(strict=True, reason="scoring of mirrored scenes differs at 0.3 mm "
                                            "(cycle 88 of the holonomic run); see the comment above")
 
